@@ -1,0 +1,15 @@
+//! Rigid-body kinematics for the dual-spin model: rotations, Euler sequences, the paper's frame
+//! chain, angular velocity from Euler-angle rates, and inertia tensors.
+//!
+//! All rotation and angular-velocity code is generic over [`Real`], so that it runs on `f64`
+//! and on the truncated-polynomial scalar of `nutate-lagrange` alike.
+//!
+//! ```
+//! use nutate_kinematics::Real;
+//! let x = 0.3_f64;
+//! assert!((Real::sin(&x).powi(2) + Real::cos(&x).powi(2) - 1.0).abs() < 1e-15);
+//! ```
+
+mod scalar;
+
+pub use scalar::Real;

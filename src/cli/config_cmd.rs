@@ -1,0 +1,53 @@
+//! `nutate config default` and `nutate config check`.
+
+use super::{Global, print_json};
+
+/// Arguments of `nutate config`.
+#[derive(clap::Args, Debug)]
+pub struct Args {
+    #[command(subcommand)]
+    action: Action,
+}
+
+#[derive(clap::Subcommand, Debug)]
+enum Action {
+    /// Print the embedded default configuration (TOML; JSON with --json).
+    Default,
+    /// Validate a configuration (with --config) and name each problem.
+    Check,
+}
+
+/// Runs `nutate config`.
+pub fn run(args: &Args, g: &Global) -> anyhow::Result<()> {
+    match args.action {
+        Action::Default => {
+            let cfg = nutate::config::NutateConfig::default();
+            if g.json {
+                print_json(&cfg)
+            } else {
+                print!("{}", cfg.to_toml()?);
+                Ok(())
+            }
+        }
+        Action::Check => {
+            let cfg = g.config_unchecked()?;
+            let problems = cfg.problems();
+            if g.json {
+                print_json(
+                    &serde_json::json!({ "valid": problems.is_empty(), "problems": problems }),
+                )?;
+            } else if problems.is_empty() {
+                println!("configuration is valid");
+            } else {
+                for p in &problems {
+                    println!("{p}");
+                }
+            }
+            if problems.is_empty() {
+                Ok(())
+            } else {
+                anyhow::bail!("{} problem(s) in the configuration", problems.len())
+            }
+        }
+    }
+}

@@ -1,0 +1,64 @@
+//! The `nutate` command: every capability of the workspace behind one binary.
+//!
+//! Conventions shared by all subcommands: `--config FILE` (TOML or JSON by extension; the
+//! embedded default without it), repeated `--set dotted.key=value` overrides applied after
+//! loading, `--json` for machine-readable output on stdout, errors on stderr with a non-zero
+//! exit code.
+
+mod cli;
+
+use clap::{Parser, Subcommand};
+use std::process::ExitCode;
+
+/// Attitude stability of dual-spin spacecraft with flexible appendages, and range-only orbit
+/// determination.
+#[derive(Parser, Debug)]
+#[command(name = "nutate", version, about, long_about = None)]
+struct Cli {
+    #[command(flatten)]
+    global: cli::Global,
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Print or check the configuration.
+    Config(cli::config_cmd::Args),
+    /// Natural frequencies of the solar array (Fig. 3 with --sweep-tension).
+    Modes(cli::modes::Args),
+    /// Labelled linearized equations of motion of the satellite.
+    Linearize(cli::linearize::Args),
+    /// Eigenvalues, mode labels, nutation mode, decay time and stability verdict.
+    Eigen(cli::stability::EigenArgs),
+    /// Stability boundaries by root finding (c_d band, inertia-ratio boundary).
+    Boundary(cli::stability::BoundaryArgs),
+    /// Grids over inertia ratio, spin rate and damper coefficient.
+    Sweep(cli::stability::SweepArgs),
+    /// Range-only orbit determination.
+    Od(cli::od::Args),
+    /// Regenerate every figure of the paper with plots, data and a report.
+    Reproduce(cli::reproduce::Args),
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let g = &cli.global;
+    let result = match &cli.command {
+        Command::Config(a) => cli::config_cmd::run(a, g),
+        Command::Modes(a) => cli::modes::run(a, g),
+        Command::Linearize(a) => cli::linearize::run(a, g),
+        Command::Eigen(a) => cli::stability::run_eigen(a, g),
+        Command::Boundary(a) => cli::stability::run_boundary(a, g),
+        Command::Sweep(a) => cli::stability::run_sweep(a, g),
+        Command::Od(a) => cli::od::run(a, g),
+        Command::Reproduce(a) => cli::reproduce::run(a, g),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            ExitCode::FAILURE
+        }
+    }
+}
