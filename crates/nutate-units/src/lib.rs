@@ -175,14 +175,15 @@ mod tests {
 
     #[test]
     fn slug_is_about_14_6_kg() {
-        // 1 slug = 14.593 902 9 kg (NIST SP 811 B.9).
-        assert_relative_eq!(SLUG, 14.593_902_9, max_relative = 1e-9);
+        // NIST SP 811 B.9 prints 1 slug = 1.459 390 E+01 kg: seven significant digits, so the
+        // printed value is good to half a unit in the last place, 5e-6 / 14.6 ≈ 3.4e-7.
+        assert_relative_eq!(SLUG, 14.593_90, max_relative = 3.5e-7);
     }
 
     #[test]
     fn psi_matches_nist() {
-        // 1 psi = 6894.757 Pa (NIST SP 811 B.9).
-        assert_relative_eq!(PSI, 6_894.757_293, max_relative = 1e-9);
+        // NIST SP 811 B.9 prints 1 psi = 6.894 757 E+03 Pa (seven digits, ±7.3e-8 relative).
+        assert_relative_eq!(PSI, 6_894.757, max_relative = 7.5e-8);
     }
 
     #[test]
