@@ -10,6 +10,16 @@
 //! assert!((Real::sin(&x).powi(2) + Real::cos(&x).powi(2) - 1.0).abs() < 1e-15);
 //! ```
 
+mod dual;
+mod error;
+pub mod euler;
+pub mod rotation;
 mod scalar;
 
+pub use dual::Dual;
+pub use error::{KinematicsError, Result};
+pub use euler::{EulerSequence, KINEMATIC_SINGULARITY_TOLERANCE};
+pub use rotation::{
+    Axis, DCM_TOLERANCE, compose, frame_rotation, rot1, rot2, rot3, skew, validate_dcm,
+};
 pub use scalar::Real;

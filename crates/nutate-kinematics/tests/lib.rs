@@ -1,0 +1,6 @@
+//! Integration tests of `nutate-kinematics`: rotations, Euler sequences, genericity (dual
+//! numbers), quaternions, the paper's frame chain and inertia properties.
+
+mod common;
+mod euler_rates;
+mod rotations;
