@@ -13,12 +13,19 @@
 mod dual;
 mod error;
 pub mod euler;
+pub mod extract;
+pub mod quaternion;
 pub mod rotation;
 mod scalar;
 
 pub use dual::Dual;
 pub use error::{KinematicsError, Result};
 pub use euler::{EulerSequence, KINEMATIC_SINGULARITY_TOLERANCE};
+pub use extract::{EulerDecomposition, GIMBAL_LOCK_TOLERANCE, GimbalState};
+pub use quaternion::{
+    UNIT_QUATERNION_TOLERANCE, compose_quaternions, dcm_from_quaternion, quaternion_from_dcm,
+    unit_quaternion,
+};
 pub use rotation::{
     Axis, DCM_TOLERANCE, compose, frame_rotation, rot1, rot2, rot3, skew, validate_dcm,
 };

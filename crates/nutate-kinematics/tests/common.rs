@@ -30,3 +30,27 @@ pub fn rates() -> impl Strategy<Value = [f64; 3]> {
 pub fn max_diff(a: &Matrix3<f64>, b: &Matrix3<f64>) -> f64 {
     (a - b).amax()
 }
+
+/// `a − b` wrapped to (−π, π], rad.
+pub fn angle_diff(a: f64, b: f64) -> f64 {
+    let d = (a - b).rem_euclid(core::f64::consts::TAU);
+    if d > core::f64::consts::PI {
+        d - core::f64::consts::TAU
+    } else {
+        d
+    }
+}
+
+/// A uniformly spread unit quaternion from four normal-ish components (rejecting tiny norms).
+pub fn unit_quaternion() -> impl Strategy<Value = nalgebra::UnitQuaternion<f64>> {
+    let c = -1.0..1.0f64;
+    [c.clone(), c.clone(), c.clone(), c]
+        .prop_filter("norm bounded away from 0", |v| {
+            v.iter().map(|x| x * x).sum::<f64>() > 0.01
+        })
+        .prop_map(|v| {
+            nalgebra::UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(
+                v[0], v[1], v[2], v[3],
+            ))
+        })
+}

@@ -3,4 +3,6 @@
 
 mod common;
 mod euler_rates;
+mod extraction;
+mod quaternions;
 mod rotations;
