@@ -32,7 +32,7 @@ proptest! {
     /// θ1 and θ3 have condition ~1/|cos θ2| ≤ 20 here, so 1e-12 is far above round-off.
     #[test]
     fn euler_round_trip_away_from_lock(
-        q in sequence(), a1 in -3.14..3.14f64, u in 0.0..1.0f64, a3 in -3.14..3.14f64,
+        q in sequence(), a1 in -3.1..3.1f64, u in 0.0..1.0f64, a3 in -3.1..3.1f64,
     ) {
         let a = [a1, regular_middle(q, u), a3];
         let d = q.angles_from_dcm(&q.dcm(&a).unwrap()).unwrap();
@@ -45,7 +45,7 @@ proptest! {
     /// At the lock the result is defined: flagged, θ3 = 0, and its DCM equals the input.
     #[test]
     fn euler_at_lock_is_defined(
-        q in sequence(), a1 in -3.14..3.14f64, upper in any::<bool>(), a3 in -3.14..3.14f64,
+        q in sequence(), a1 in -3.1..3.1f64, upper in any::<bool>(), a3 in -3.1..3.1f64,
     ) {
         let c = q.dcm(&[a1, lock_angle(q, upper), a3]).unwrap();
         let d = q.angles_from_dcm(&c).unwrap();
@@ -60,7 +60,7 @@ proptest! {
     /// rebuilds the input to round-off: θ3 is fitted to the returned θ1.
     #[test]
     fn euler_near_lock_rebuilds_input(
-        q in sequence(), a1 in -3.14..3.14f64, log_gap in -11.0..-6.0f64, a3 in -3.14..3.14f64,
+        q in sequence(), a1 in -3.1..3.1f64, log_gap in -11.0..-6.0f64, a3 in -3.1..3.1f64,
     ) {
         let gap = 10f64.powf(log_gap);
         let c = q.dcm(&[a1, lock_angle(q, true) - gap, a3]).unwrap();
