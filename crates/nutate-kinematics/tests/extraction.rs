@@ -50,7 +50,7 @@ proptest! {
         let c = q.dcm(&[a1, lock_angle(q, upper), a3]).unwrap();
         let d = q.angles_from_dcm(&c).unwrap();
         prop_assert_eq!(d.gimbal, GimbalState::Locked);
-        prop_assert_eq!(d.angles[2], 0.0);
+        prop_assert!(d.angles[2] == 0.0, "θ3 = {}", d.angles[2]);
         prop_assert!(max_diff(&q.dcm(&d.angles).unwrap(), &c) < 1e-14);
         // The combination θ1 ± θ3 is what the lock preserves.
         prop_assert!((d.angles[1] - lock_angle(q, upper)).abs() < 1e-14);
