@@ -24,7 +24,7 @@
 //! the gimbal lock.
 
 use crate::error::{KinematicsError, Result};
-use crate::rotation::{Axis, check_finite, frame_rotation};
+use crate::rotation::{Axis, check_finite, sequence_dcm, sequence_rate_columns};
 use crate::scalar::Real;
 use nalgebra::{Matrix3, Vector3};
 
@@ -110,6 +110,17 @@ impl EulerSequence {
         a1.index() == a3.index()
     }
 
+    /// The elementary rotations `[(a1, θ1), (a2, θ2), (a3, θ3)]` of this sequence (rad).
+    #[must_use]
+    pub fn steps<S: Real>(self, angles: &[S; 3]) -> [(Axis, S); 3] {
+        let [a1, a2, a3] = self.axes();
+        [
+            (a1, angles[0].clone()),
+            (a2, angles[1].clone()),
+            (a3, angles[2].clone()),
+        ]
+    }
+
     /// The direction cosine matrix `C_BA = R_a3(θ3) R_a2(θ2) R_a1(θ1)` for `angles = [θ1, θ2, θ3]`
     /// (rad).
     ///
@@ -123,10 +134,7 @@ impl EulerSequence {
     /// [`Self::dcm`] without the finiteness check (non-finite input propagates).
     #[must_use]
     pub fn dcm_unchecked<S: Real>(self, angles: &[S; 3]) -> Matrix3<S> {
-        let [a1, a2, a3] = self.axes();
-        frame_rotation(a3, &angles[2])
-            * frame_rotation(a2, &angles[1])
-            * frame_rotation(a1, &angles[0])
+        sequence_dcm(&self.steps(angles))
     }
 
     /// The kinematic matrix `K(θ)` (dimensionless) with `ω = K θ̇`, ω the angular velocity of
@@ -138,13 +146,9 @@ impl EulerSequence {
     /// [`KinematicsError::NonFinite`] if an angle's nominal value is not finite.
     pub fn kinematic_matrix<S: Real>(self, angles: &[S; 3]) -> Result<Matrix3<S>> {
         check_finite("angle", angles)?;
-        let [a1, a2, a3] = self.axes();
-        let r3 = frame_rotation(a3, &angles[2]);
-        let r2 = frame_rotation(a2, &angles[1]);
-        let col3 = a3.unit_vector::<S>();
-        let col2 = &r3 * a2.unit_vector::<S>();
-        let col1 = &r3 * (&r2 * a1.unit_vector::<S>());
-        Ok(Matrix3::from_columns(&[col1, col2, col3]))
+        Ok(Matrix3::from_columns(&sequence_rate_columns(
+            &self.steps(angles),
+        )))
     }
 
     /// The angular velocity of B relative to A, expressed in B (rad/s): `ω = K(θ) θ̇` for angles

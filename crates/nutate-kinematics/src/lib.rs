@@ -14,6 +14,7 @@ mod dual;
 mod error;
 pub mod euler;
 pub mod extract;
+pub mod frames;
 pub mod quaternion;
 pub mod rotation;
 mod scalar;
@@ -22,6 +23,7 @@ pub use dual::Dual;
 pub use error::{KinematicsError, Result};
 pub use euler::{EulerSequence, KINEMATIC_SINGULARITY_TOLERANCE};
 pub use extract::{EulerDecomposition, GIMBAL_LOCK_TOLERANCE, GimbalState};
+pub use frames::{ArrayMountParent, ChainCoordinates, Frame, FrameChain};
 pub use quaternion::{
     UNIT_QUATERNION_TOLERANCE, compose_quaternions, dcm_from_quaternion, quaternion_from_dcm,
     unit_quaternion,

@@ -148,6 +148,45 @@ pub fn compose<S: Real>(c_cb: &Matrix3<S>, c_ba: &Matrix3<S>) -> Matrix3<S> {
     c_cb * c_ba
 }
 
+/// The DCM of a sequence of elementary frame rotations applied in order:
+/// `steps = [(a1, θ1), …, (aN, θN)]` gives `C = R_aN(θN) ⋯ R_a1(θ1)` (angles in rad).
+///
+/// Pure algebra: a non-finite angle propagates.
+#[must_use]
+pub fn sequence_dcm<S: Real, const N: usize>(steps: &[(Axis, S); N]) -> Matrix3<S> {
+    steps.iter().fold(Matrix3::identity(), |c, (axis, angle)| {
+        frame_rotation(*axis, angle) * c
+    })
+}
+
+/// The columns of the kinematic matrix of a sequence of elementary rotations: the angular
+/// velocity of the final frame relative to the start frame, expressed in the final frame, is
+/// `ω = Σ_m col_m θ̇_m` with `col_m = R_aN(θN) ⋯ R_a(m+1)(θ(m+1)) e_am` (dimensionless).
+#[must_use]
+pub fn sequence_rate_columns<S: Real, const N: usize>(steps: &[(Axis, S); N]) -> [Vector3<S>; N] {
+    let mut cols: [Vector3<S>; N] = core::array::from_fn(|m| steps[m].0.unit_vector());
+    // Walk backwards, carrying the product of the later rotations.
+    let mut later = Matrix3::<S>::identity();
+    for m in (0..N).rev() {
+        cols[m] = &later * &cols[m];
+        later *= frame_rotation(steps[m].0, &steps[m].1);
+    }
+    cols
+}
+
+/// The angular velocity (rad/s, expressed in the final frame) of a sequence of elementary
+/// rotations `steps` (rad) with angle rates `rates` (rad/s).
+#[must_use]
+pub fn sequence_angular_velocity<S: Real, const N: usize>(
+    steps: &[(Axis, S); N],
+    rates: &[S; N],
+) -> Vector3<S> {
+    sequence_rate_columns(steps)
+        .iter()
+        .zip(rates)
+        .fold(Vector3::zeros(), |w, (col, rate)| w + col * rate.clone())
+}
+
 /// Largest accepted `max |CᵀC − I|` and `|det C − 1|` for a matrix accepted as a DCM.
 ///
 /// 1e-9 admits DCMs assembled from many products of rounded `f64` matrices (each product adds

@@ -4,5 +4,6 @@
 mod common;
 mod euler_rates;
 mod extraction;
+mod frames;
 mod quaternions;
 mod rotations;
