@@ -1,0 +1,510 @@
+//! The [`System`]: coordinates, frames and components, expanded to second order and turned
+//! into [`LinearSystem`]s.
+
+use crate::component::{Component, Context, Contribution};
+use crate::coords::{CoordId, CoordinateRegistry};
+use crate::error::LagrangeError;
+use crate::frames::{Angle, FrameDef, FrameId, FrameState, angle_jet};
+use crate::linear::{LinearSystem, QuadraticForm};
+use crate::series::Series;
+use nalgebra::{DMatrix, DVector, Vector3};
+
+/// Relative tolerance of the checks on the extracted matrices (residual f0, time
+/// independence). Coefficients are sums of products of O(1)-conditioned terms, so rounding is
+/// ~1e-15 of the largest term; 1e-9 leaves six orders of margin yet catches any physical
+/// residual or periodic coefficient.
+pub const CHECK_TOLERANCE: f64 = 1e-9;
+
+/// The whole second-order expansion at one time: totals of every component plus the system
+/// terms (mass-centre correction, gravity).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Expansion {
+    /// Time (s).
+    pub time: f64,
+    /// The summed contribution.
+    pub total: Contribution,
+}
+
+/// A mechanical model: generalized coordinates, frames and components.
+///
+/// ```
+/// use nutate_lagrange::{System, components::{CoordinateInertia, CoordinateSpring}};
+/// let mut sys = System::new();
+/// let x = sys.add_coordinate("x", "oscillator").unwrap();
+/// sys.add(CoordinateInertia::new(x, 2.0).unwrap());      // T = ½·2·ẋ²
+/// sys.add(CoordinateSpring::new(x, 50.0, 0.0).unwrap()); // U = ½·50·x²
+/// let lin = sys.linearize().unwrap();
+/// let omega2 = lin.stiffness[(0, 0)] / lin.mass[(0, 0)];
+/// assert!((omega2 - 25.0).abs() < 1e-12);
+/// ```
+pub struct System {
+    registry: CoordinateRegistry,
+    frames: Vec<FrameDef>,
+    components: Vec<Box<dyn Component>>,
+    gravity: Option<Vector3<f64>>,
+    about_mass_centre: bool,
+    reference_time: f64,
+    time_samples: usize,
+    check_tolerance: f64,
+}
+
+impl Default for System {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl core::fmt::Debug for System {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("System")
+            .field("coordinates", &self.registry.names())
+            .field(
+                "frames",
+                &self.frames.iter().map(|d| &d.name).collect::<Vec<_>>(),
+            )
+            .field(
+                "components",
+                &self.components.iter().map(|c| c.name()).collect::<Vec<_>>(),
+            )
+            .field("gravity", &self.gravity)
+            .field("about_mass_centre", &self.about_mass_centre)
+            .finish_non_exhaustive()
+    }
+}
+
+impl System {
+    /// An empty system: no coordinates, inertial reference, no gravity, expansion at t = 0
+    /// with three extra time samples for the time-independence check.
+    #[must_use]
+    pub fn new() -> Self {
+        Self {
+            registry: CoordinateRegistry::new(),
+            frames: Vec::new(),
+            components: Vec::new(),
+            gravity: None,
+            about_mass_centre: false,
+            reference_time: 0.0,
+            time_samples: 3,
+            check_tolerance: CHECK_TOLERANCE,
+        }
+    }
+
+    /// Adds a generalized coordinate with nominal value 0.
+    ///
+    /// # Errors
+    /// [`LagrangeError::DuplicateName`] if the name is taken.
+    pub fn add_coordinate(&mut self, name: &str, group: &str) -> Result<CoordId, LagrangeError> {
+        self.registry.add(name, group, 0.0)
+    }
+
+    /// Adds a generalized coordinate expanded about `nominal` (rad or m).
+    ///
+    /// # Errors
+    /// [`LagrangeError::DuplicateName`] if the name is taken;
+    /// [`LagrangeError::InvalidParameter`] if `nominal` is not finite.
+    pub fn add_coordinate_at(
+        &mut self,
+        name: &str,
+        group: &str,
+        nominal: f64,
+    ) -> Result<CoordId, LagrangeError> {
+        self.registry.add(name, group, nominal)
+    }
+
+    /// The coordinate registry.
+    #[must_use]
+    pub fn registry(&self) -> &CoordinateRegistry {
+        &self.registry
+    }
+
+    /// Adds a frame; its parent (if any) and every coordinate it uses must already exist.
+    ///
+    /// # Errors
+    /// [`LagrangeError::DuplicateName`] for a repeated frame name,
+    /// [`LagrangeError::FrameOrder`] for a parent defined later,
+    /// [`LagrangeError::UnknownId`] for a coordinate of another system.
+    pub fn add_frame(&mut self, def: FrameDef) -> Result<FrameId, LagrangeError> {
+        if self.frames.iter().any(|f| f.name == def.name) {
+            return Err(LagrangeError::DuplicateName { name: def.name });
+        }
+        if let Some(p) = def.parent
+            && p.0 >= self.frames.len()
+        {
+            return Err(LagrangeError::FrameOrder { frame: def.name });
+        }
+        let check = |id: CoordId| self.registry.get(id).map(|_| ());
+        for (_, a) in &def.rotations {
+            match a {
+                Angle::Coordinate(id)
+                | Angle::Spinning {
+                    perturbation: Some(id),
+                    ..
+                } => check(*id)?,
+                _ => {}
+            }
+        }
+        for (id, _) in &def.origin.along {
+            check(*id)?;
+        }
+        self.frames.push(def);
+        Ok(FrameId(self.frames.len() - 1))
+    }
+
+    /// The id of the frame called `name`.
+    #[must_use]
+    pub fn frame_id(&self, name: &str) -> Option<FrameId> {
+        self.frames.iter().position(|f| f.name == name).map(FrameId)
+    }
+
+    /// Adds a component.
+    pub fn add<C: Component + 'static>(&mut self, component: C) -> &mut Self {
+        self.components.push(Box::new(component));
+        self
+    }
+
+    /// Adds a boxed component.
+    pub fn add_boxed(&mut self, component: Box<dyn Component>) -> &mut Self {
+        self.components.push(component);
+        self
+    }
+
+    /// Names of the components in order.
+    #[must_use]
+    pub fn component_names(&self) -> Vec<&str> {
+        self.components.iter().map(|c| c.name()).collect()
+    }
+
+    /// Uniform gravity `g` (m/s², inertial axes): U −= g · Σ m r.
+    pub fn set_gravity(&mut self, g: Vector3<f64>) -> &mut Self {
+        self.gravity = Some(g);
+        self
+    }
+
+    /// Refers the kinetic energy to the system mass centre: T −= |Σ m ṙ|² / (2 Σ m), the
+    /// −(1/2m)|Σ m ρ̇|² and ∫ḋ dm terms of the paper's Eq. 7 (a free spacecraft whose mass
+    /// centre moves uniformly).
+    pub fn about_mass_centre(&mut self, on: bool) -> &mut Self {
+        self.about_mass_centre = on;
+        self
+    }
+
+    /// The time of the expansion t₀ (s); default 0.
+    pub fn set_reference_time(&mut self, t: f64) -> &mut Self {
+        self.reference_time = t;
+        self
+    }
+
+    /// Number of extra times at which the expansion is repeated to verify that the
+    /// linearized coefficients do not depend on time (default 3; 0 disables the check).
+    pub fn set_time_samples(&mut self, n: usize) -> &mut Self {
+        self.time_samples = n;
+        self
+    }
+
+    /// Relative tolerance of the residual and time-independence checks (default
+    /// [`CHECK_TOLERANCE`]).
+    pub fn set_check_tolerance(&mut self, tol: f64) -> &mut Self {
+        self.check_tolerance = tol;
+        self
+    }
+
+    /// Evaluates every frame at time `t`.
+    fn frame_states(&self, t: f64) -> Result<Vec<FrameState>, LagrangeError> {
+        let names: Vec<String> = self.frames.iter().map(|f| f.name.clone()).collect();
+        let mut states: Vec<FrameState> = Vec::with_capacity(self.frames.len());
+        let inertial = FrameState::inertial();
+        for def in &self.frames {
+            let ctx = Context {
+                registry: &self.registry,
+                time: t,
+                frames: &states,
+                frame_names: &names,
+            };
+            let parent = match def.parent {
+                Some(p) => ctx.frame(p)?,
+                None => &inertial,
+            };
+            let offset = def.origin.jet(&ctx)?;
+            let rotations = def
+                .rotations
+                .iter()
+                .map(|(axis, a)| Ok((*axis, angle_jet(a, &ctx)?)))
+                .collect::<Result<Vec<_>, LagrangeError>>()?;
+            let state = parent.child(&offset, &rotations);
+            if !state.is_finite() {
+                return Err(LagrangeError::SingularExpansion {
+                    component: format!("frame {}", def.name),
+                    what: "orientation or velocity".into(),
+                });
+            }
+            states.push(state);
+        }
+        Ok(states)
+    }
+
+    /// The second-order expansion of every energy and force at time `t` (s).
+    ///
+    /// # Errors
+    /// Any component's error; [`LagrangeError::SingularExpansion`] naming the component whose
+    /// contribution has non-finite coefficients.
+    pub fn expand(&self, t: f64) -> Result<Expansion, LagrangeError> {
+        let states = self.frame_states(t)?;
+        let names: Vec<String> = self.frames.iter().map(|f| f.name.clone()).collect();
+        let ctx = Context {
+            registry: &self.registry,
+            time: t,
+            frames: &states,
+            frame_names: &names,
+        };
+        let dof = self.registry.len();
+        let mut total = Contribution::new(dof);
+        for c in &self.components {
+            let mut part = Contribution::new(dof);
+            c.contribute(&ctx, &mut part)?;
+            if let Some(what) = part.first_non_finite() {
+                return Err(LagrangeError::SingularExpansion {
+                    component: c.name().into(),
+                    what: what.into(),
+                });
+            }
+            total.absorb(&part);
+        }
+        if self.about_mass_centre && total.mass > 0.0 {
+            let p = &total.mass_moment;
+            let p2 = &(&(&p[0].rate * &p[0].rate) + &(&p[1].rate * &p[1].rate))
+                + &(&p[2].rate * &p[2].rate);
+            total.kinetic.add_scaled(&p2, -0.5 / total.mass);
+        }
+        if let Some(g) = self.gravity {
+            for k in 0..3 {
+                total
+                    .potential
+                    .add_scaled(&total.mass_moment[k].value.clone(), -g[k]);
+            }
+        }
+        Ok(Expansion { time: t, total })
+    }
+
+    /// Linearizes about the nominal motion and checks it: M positive definite, coefficients
+    /// independent of time, and the nominal motion a solution (f0 = 0 within the tolerance).
+    ///
+    /// # Errors
+    /// [`LagrangeError::NominalNotSolution`] with the residual by coordinate,
+    /// [`LagrangeError::TimeDependent`], [`LagrangeError::SingularMassMatrix`], or any
+    /// expansion error.
+    pub fn linearize(&self) -> Result<LinearSystem, LagrangeError> {
+        let lin = self.linearize_with_residual()?;
+        let bad = residual_violations(&lin, self.check_tolerance);
+        if !bad.is_empty() {
+            return Err(LagrangeError::NominalNotSolution { residuals: bad });
+        }
+        Ok(lin)
+    }
+
+    /// As [`linearize`](Self::linearize) but returns the system even when the nominal motion
+    /// is not a solution; the caller must inspect `nominal_force` (see
+    /// [`LinearSystem::residuals_above`]).
+    ///
+    /// # Errors
+    /// As [`linearize`](Self::linearize) except [`LagrangeError::NominalNotSolution`].
+    pub fn linearize_with_residual(&self) -> Result<LinearSystem, LagrangeError> {
+        let t0 = self.reference_time;
+        let names = self.registry.names();
+        let reference = extract(&self.registry, &self.expand(t0)?);
+        for t in self.sample_times() {
+            let other = extract(&self.registry, &self.expand(t)?);
+            compare_in_time(&reference, &other, self.check_tolerance, &names)?;
+        }
+        let lin = reference.into_linear(&self.registry);
+        if lin.dof() > 0 {
+            check_mass(&lin)?;
+        }
+        Ok(lin)
+    }
+
+    /// Extra sample times for the time-independence check: irrational fractions of the
+    /// shortest spin period (1 s without spinning frames), so that no periodic coefficient of
+    /// the spin frequency or its harmonics can agree at all of them by accident.
+    fn sample_times(&self) -> Vec<f64> {
+        let max_rate = self
+            .frames
+            .iter()
+            .flat_map(|f| f.rotations.iter())
+            .filter_map(|(_, a)| match a {
+                Angle::Spinning { rate, .. } => Some(rate.abs()),
+                _ => None,
+            })
+            .fold(0.0, f64::max);
+        let tau = if max_rate > 0.0 { 1.0 / max_rate } else { 1.0 };
+        [0.723_606_798, 1.931_851_653, 3.316_624_79, 4.123_105_626]
+            .iter()
+            .take(self.time_samples)
+            .map(|k| self.reference_time + k * tau)
+            .collect()
+    }
+}
+
+/// Raw coefficients before splitting: M, C (velocity), Kt (displacement), f0, and the nominal
+/// generalized momenta p0 = ∂L/∂q̇ (whose time derivative would enter f0).
+struct Raw {
+    time: f64,
+    m: DMatrix<f64>,
+    c: DMatrix<f64>,
+    k: DMatrix<f64>,
+    f0: DVector<f64>,
+    p0: DVector<f64>,
+    kinetic: QuadraticForm,
+    potential: QuadraticForm,
+    dissipation: QuadraticForm,
+}
+
+fn quadratic(s: &Series, nv: usize) -> QuadraticForm {
+    QuadraticForm {
+        constant: s.constant_term(),
+        gradient: DVector::from_fn(nv, |i, _| s.gradient(i)),
+        hessian: DMatrix::from_fn(nv, nv, |i, j| s.hessian(i, j)),
+    }
+}
+
+/// Lagrange's equations (Eq. 4) for a second-order Lagrangian L = T − U, dissipation R and
+/// forces Q (see docs/lagrange.md): with x = (q, q̇),
+/// `M = L_q̇q̇`, `C = L_q̇q − (L_q̇q)ᵀ + R_q̇q̇ − Q_q̇`, `Kt = −L_qq + R_q̇q − Q_q`,
+/// `f0 = L_q + Q(0) − R_q̇(0)`.
+fn extract(registry: &CoordinateRegistry, e: &Expansion) -> Raw {
+    let n = registry.len();
+    let nv = 2 * n;
+    let t = &e.total;
+    let lag = &t.kinetic - &t.potential;
+    let r = &t.dissipation;
+    let m = DMatrix::from_fn(n, n, |i, j| lag.hessian(n + i, n + j));
+    let b = DMatrix::from_fn(n, n, |i, j| lag.hessian(n + i, j));
+    let mut c = &b - b.transpose();
+    let mut k = DMatrix::from_fn(n, n, |i, j| -lag.hessian(i, j));
+    let mut f0 = DVector::from_fn(n, |i, _| lag.gradient(i) - r.gradient(n + i));
+    for i in 0..n {
+        let q = &t.forces[i];
+        f0[i] += q.constant_term();
+        for j in 0..n {
+            c[(i, j)] += r.hessian(n + i, n + j) - q.gradient(n + j);
+            k[(i, j)] += r.hessian(n + i, j) - q.gradient(j);
+        }
+    }
+    Raw {
+        time: e.time,
+        m,
+        c,
+        k,
+        f0,
+        p0: DVector::from_fn(n, |i, _| lag.gradient(n + i)),
+        kinetic: quadratic(&t.kinetic, nv),
+        potential: quadratic(&t.potential, nv),
+        dissipation: quadratic(r, nv),
+    }
+}
+
+impl Raw {
+    fn into_linear(self, registry: &CoordinateRegistry) -> LinearSystem {
+        let sym = |a: &DMatrix<f64>| (a + a.transpose()) * 0.5;
+        let skew = |a: &DMatrix<f64>| (a - a.transpose()) * 0.5;
+        LinearSystem {
+            coordinates: registry.coordinates().to_vec(),
+            mass: sym(&self.m),
+            gyroscopic: skew(&self.c),
+            damping: sym(&self.c),
+            stiffness: sym(&self.k),
+            circulatory: skew(&self.k),
+            nominal_force: self.f0,
+            kinetic: self.kinetic,
+            potential: self.potential,
+            dissipation: self.dissipation,
+            time: self.time,
+        }
+    }
+}
+
+/// Per-row scale of the equations: the largest coefficient magnitude in the row.
+fn row_scale(lin: &LinearSystem, i: usize) -> f64 {
+    let mut s: f64 = 0.0;
+    for m in [
+        &lin.mass,
+        &lin.velocity_matrix(),
+        &lin.displacement_matrix(),
+    ] {
+        s = s.max(m.row(i).amax());
+    }
+    s
+}
+
+fn residual_violations(lin: &LinearSystem, rtol: f64) -> Vec<(String, f64)> {
+    (0..lin.dof())
+        .filter(|&i| {
+            let f = lin.nominal_force[i];
+            !f.is_finite() || f.abs() > rtol * row_scale(lin, i).max(f64::MIN_POSITIVE)
+        })
+        .map(|i| (lin.coordinates[i].name.clone(), lin.nominal_force[i]))
+        .collect()
+}
+
+fn compare_in_time(a: &Raw, b: &Raw, rtol: f64, names: &[String]) -> Result<(), LagrangeError> {
+    let scale =
+        a.m.amax()
+            .max(a.c.amax())
+            .max(a.k.amax())
+            .max(a.f0.amax())
+            .max(a.p0.amax())
+            .max(f64::MIN_POSITIVE);
+    let tol = rtol * scale;
+    let pairs: [(&'static str, &DMatrix<f64>, &DMatrix<f64>); 3] =
+        [("M", &a.m, &b.m), ("C", &a.c, &b.c), ("K", &a.k, &b.k)];
+    let n = a.m.nrows();
+    let name = |i: usize| names.get(i).cloned().unwrap_or_default();
+    for (q, x, y) in pairs {
+        for i in 0..n {
+            for j in 0..n {
+                if (x[(i, j)] - y[(i, j)]).abs() > tol {
+                    return Err(time_error(q, name(i), name(j), x[(i, j)], y[(i, j)], a, b));
+                }
+            }
+        }
+    }
+    for (q, x, y) in [("f0", &a.f0, &b.f0), ("p0", &a.p0, &b.p0)] {
+        for i in 0..n {
+            if (x[i] - y[i]).abs() > tol {
+                return Err(time_error(q, name(i), String::new(), x[i], y[i], a, b));
+            }
+        }
+    }
+    Ok(())
+}
+
+fn time_error(
+    quantity: &'static str,
+    row: String,
+    col: String,
+    at_reference: f64,
+    at_sample: f64,
+    a: &Raw,
+    b: &Raw,
+) -> LagrangeError {
+    LagrangeError::TimeDependent {
+        quantity,
+        row,
+        col,
+        at_reference,
+        at_sample,
+        reference_time: a.time,
+        sample_time: b.time,
+    }
+}
+
+/// M must be symmetric positive definite: smallest eigenvalue above 1e-12 of the largest
+/// (the mass-matrix eigenvalues of a gimbal-locked sequence are rounding-level, ~1e-16).
+fn check_mass(lin: &LinearSystem) -> Result<(), LagrangeError> {
+    let eig = lin.mass.clone().symmetric_eigen();
+    let min = eig.eigenvalues.min();
+    let max = eig.eigenvalues.max();
+    if !(min.is_finite() && max.is_finite()) || min <= 1e-12 * max.abs().max(f64::MIN_POSITIVE) {
+        return Err(lin.mass_error());
+    }
+    Ok(())
+}
