@@ -1,0 +1,27 @@
+//! The flexible-array results (hybrid coordinates): Figs. 6, 8 and 9.
+
+use super::Ctx;
+use crate::cli::reproduce::model::Outcome;
+
+/// Fig. 6: c_d boundaries, rigid and with the low- and high-frequency arrays.
+pub fn fig6(_ctx: &Ctx) -> anyhow::Result<Outcome> {
+    Ok(Outcome::Missing(
+        "nutate-stability: flexible-array satellite model and the calibrated low/high-frequency \
+         arrays"
+            .into(),
+    ))
+}
+
+/// Fig. 8: −Re(N) with the (2,2,1) low-frequency array, no array damping.
+pub fn fig8(_ctx: &Ctx) -> anyhow::Result<Outcome> {
+    Ok(Outcome::Missing(
+        "nutate-stability: flexible-array nutation eigenvalue against inertia ratio".into(),
+    ))
+}
+
+/// Fig. 9: as Fig. 8 with 0.2 % critical damping in each array mode.
+pub fn fig9(_ctx: &Ctx) -> anyhow::Result<Outcome> {
+    Ok(Outcome::Missing(
+        "nutate-stability: flexible-array model with structural damping per mode".into(),
+    ))
+}
