@@ -15,6 +15,8 @@ mod error;
 pub mod euler;
 pub mod extract;
 pub mod frames;
+pub mod inertia;
+pub mod mass;
 pub mod quaternion;
 pub mod rotation;
 mod scalar;
@@ -24,6 +26,8 @@ pub use error::{KinematicsError, Result};
 pub use euler::{EulerSequence, KINEMATIC_SINGULARITY_TOLERANCE};
 pub use extract::{EulerDecomposition, GIMBAL_LOCK_TOLERANCE, GimbalState};
 pub use frames::{ArrayMountParent, ChainCoordinates, Frame, FrameChain};
+pub use inertia::{INERTIA_TOLERANCE, InertiaTensor, PrincipalAxes};
+pub use mass::MassProperties;
 pub use quaternion::{
     UNIT_QUATERNION_TOLERANCE, compose_quaternions, dcm_from_quaternion, quaternion_from_dcm,
     unit_quaternion,

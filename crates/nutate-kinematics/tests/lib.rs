@@ -5,5 +5,6 @@ mod common;
 mod euler_rates;
 mod extraction;
 mod frames;
+mod inertia;
 mod quaternions;
 mod rotations;
