@@ -31,15 +31,18 @@
 mod component;
 pub mod components;
 mod coords;
+mod coupling;
 mod error;
 mod frames;
 mod jet;
 mod linear;
+pub mod listing;
 mod series;
 mod system;
 
 pub use component::{Component, Context, Contribution};
 pub use coords::{CoordId, Coordinate, CoordinateRegistry};
+pub use coupling::{CouplingEntry, CouplingReport, GroupLink};
 pub use error::LagrangeError;
 pub use frames::{Angle, AngleFn, FrameDef, FrameId, FrameState, Offset};
 pub use jet::Jet;

@@ -1,9 +1,18 @@
 //! Built-in components: rigid body, particle, modal elastic appendage, springs and dampers on
-//! coordinates or between points, and direct linear generalized forces.
+//! coordinates or between points, direct linear generalized forces, and the Eq. 11
+//! transformation for prescribed rotor spin.
 
+mod appendage;
+mod bodies;
 mod coordinate;
+mod prescribed;
+mod spring;
 
+pub use appendage::{ModalAppendage, ModalData, ModeData};
+pub use bodies::{Particle, RigidBody, validate_inertia};
 pub use coordinate::{CoordinateDamper, CoordinateInertia, CoordinateSpring, LinearForce};
+pub use prescribed::despun_to_rotor;
+pub use spring::PointSpring;
 
 use crate::error::LagrangeError;
 

@@ -1,0 +1,198 @@
+//! An elastic appendage in hybrid coordinates (Likins): a body attached to a frame, deforming
+//! in fixed-base modes with modal coordinates ηᵢ.
+
+use super::bodies::{rotational_energy, validate_inertia};
+use super::check_nonneg;
+use crate::component::{Component, Context, Contribution};
+use crate::coords::CoordId;
+use crate::error::LagrangeError;
+use crate::frames::FrameId;
+use crate::jet::Jet;
+use crate::series::Series;
+use crate::system::System;
+use nalgebra::{Matrix3, Vector3};
+use serde::{Deserialize, Serialize};
+
+/// One fixed-base natural mode φᵢ(r) of an appendage. With the deformation d = Σ φᵢ ηᵢ the
+/// modal coordinate ηᵢ carries the normalisation of φᵢ (e.g. m for a tip-normalised mode).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ModeData {
+    /// Mode label, used in the coordinate name (`<appendage>.<name>`).
+    pub name: String,
+    /// Modal mass mᵢ = ∫ φᵢ·φᵢ dm (kg per unit η²; must be > 0).
+    pub modal_mass: f64,
+    /// Modal stiffness kᵢ = mᵢ ωᵢ² (N per unit η; ≥ 0).
+    pub modal_stiffness: f64,
+    /// Momentum coefficient Pᵢ = ∫ φᵢ dm, frame axes (kg per unit η).
+    pub momentum: [f64; 3],
+    /// Angular-momentum coefficient Hᵢ = ∫ r × φᵢ dm about the frame origin, frame axes
+    /// (kg m per unit η).
+    pub angular_momentum: [f64; 3],
+}
+
+/// Rigid and modal data of an appendage, all in the axes of the frame it is attached to,
+/// about that frame's origin (the attachment point). Modes are assumed orthogonal (diagonal
+/// modal mass and stiffness), as fixed-base natural modes are.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ModalData {
+    /// Total mass m (kg, > 0).
+    pub mass: f64,
+    /// First moment ∫ r dm = m r_c of the undeformed appendage (kg m).
+    pub first_moment: [f64; 3],
+    /// Inertia tensor ∫ (|r|² 1 − r rᵀ) dm of the undeformed appendage about the frame origin
+    /// (kg m², row-major).
+    pub inertia: [[f64; 3]; 3],
+    /// The retained modes.
+    pub modes: Vec<ModeData>,
+}
+
+impl ModalData {
+    /// Checks the data: positive mass, valid inertia, positive modal masses, non-negative
+    /// modal stiffnesses, finite coefficients.
+    ///
+    /// # Errors
+    /// [`LagrangeError::NonPositiveModalMass`], [`LagrangeError::DegenerateInertia`],
+    /// [`LagrangeError::InvalidParameter`].
+    pub fn validate(&self, name: &str) -> Result<(), LagrangeError> {
+        check_nonneg(name, "mass", self.mass, true)?;
+        for c in self.first_moment {
+            check_nonneg(name, "|first moment|", c.abs(), false)?;
+        }
+        validate_inertia(name, &Matrix3::from_fn(|i, j| self.inertia[i][j]))?;
+        for (i, m) in self.modes.iter().enumerate() {
+            if !(m.modal_mass.is_finite() && m.modal_mass > 0.0) {
+                return Err(LagrangeError::NonPositiveModalMass {
+                    component: name.into(),
+                    mode: i,
+                    modal_mass: m.modal_mass,
+                });
+            }
+            check_nonneg(name, "modal stiffness", m.modal_stiffness, false)?;
+            for c in m.momentum.iter().chain(&m.angular_momentum) {
+                check_nonneg(name, "|modal coefficient|", c.abs(), false)?;
+            }
+        }
+        Ok(())
+    }
+}
+
+/// An elastic appendage (e.g. a solar-array wing) in hybrid coordinates. With u = C ȯ the
+/// frame-origin velocity and ω the frame's angular velocity (both frame axes),
+///
+/// ```text
+/// T = ½ m|u|² + u·(ω × S) + u·Σ(Pᵢ η̇ᵢ + ω × Pᵢ ηᵢ) + ½ ωᵀJω + ω·Σ Hᵢ η̇ᵢ + ½ Σ mᵢ η̇ᵢ²,
+/// U = ½ Σ kᵢ ηᵢ²
+/// ```
+///
+/// — the appendage terms of Eq. 7 (the −(1/m)(Σ m ρ̇)·∫ḋ dm and −(1/2m)|∫ḋ dm|² terms follow
+/// from [`System::about_mass_centre`]). The omitted terms ∫(ω×r)·(ω×d), ∫|ω×d|² and ∫(ω×d)·ḋ
+/// are of third order when the frame's nominal angular velocity is zero (a despun array, as in
+/// the paper), which is therefore required.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModalAppendage {
+    name: String,
+    frame: FrameId,
+    data: ModalData,
+    coordinates: Vec<CoordId>,
+}
+
+impl ModalAppendage {
+    /// Validates the data and declares one coordinate `<name>.<mode name>` per mode in group
+    /// `group`.
+    ///
+    /// # Errors
+    /// As [`ModalData::validate`]; [`LagrangeError::DuplicateName`] for a repeated name.
+    pub fn new(
+        system: &mut System,
+        name: &str,
+        group: &str,
+        frame: FrameId,
+        data: ModalData,
+    ) -> Result<Self, LagrangeError> {
+        data.validate(name)?;
+        let coordinates = data
+            .modes
+            .iter()
+            .map(|m| system.add_coordinate(&format!("{name}.{}", m.name), group))
+            .collect::<Result<Vec<_>, _>>()?;
+        Ok(Self {
+            name: name.into(),
+            frame,
+            data,
+            coordinates,
+        })
+    }
+
+    /// The modal coordinates, in mode order.
+    #[must_use]
+    pub fn coordinates(&self) -> &[CoordId] {
+        &self.coordinates
+    }
+}
+
+fn vec3(a: [f64; 3]) -> Vector3<f64> {
+    Vector3::new(a[0], a[1], a[2])
+}
+
+fn dot(a: &Vector3<Series>, b: &Vector3<Series>) -> Series {
+    let mut s = &a[0] * &b[0];
+    s += &a[1] * &b[1];
+    s += &a[2] * &b[2];
+    s
+}
+
+impl Component for ModalAppendage {
+    fn name(&self) -> &str {
+        &self.name
+    }
+    fn contribute(&self, ctx: &Context<'_>, out: &mut Contribution) -> Result<(), LagrangeError> {
+        let f = ctx.frame(self.frame)?;
+        let omega = &f.angular_velocity;
+        let spin = omega.map(|w| w.constant_term()).amax();
+        if spin != 0.0 {
+            return Err(LagrangeError::Unsupported {
+                component: self.name.clone(),
+                reason: format!(
+                    "the attachment frame spins at {spin} rad/s nominally; modal data without \
+                     centrifugal and geometric-stiffness integrals need a despun frame"
+                ),
+            });
+        }
+        let u: Vector3<Series> = &f.dcm * &f.origin.map(|j| j.rate);
+        // Deformation first moment Σ Pᵢ ηᵢ and its rate (frame axes).
+        let mut p_eta: Vector3<Series> = Vector3::zeros();
+        let mut p_etadot: Vector3<Series> = Vector3::zeros();
+        let mut t = Series::constant(0.0);
+        let mut u_pot = Series::constant(0.0);
+        for (mode, id) in self.data.modes.iter().zip(&self.coordinates) {
+            let eta = ctx.coordinate(*id)?;
+            let deta = eta.value.perturbation();
+            let p = vec3(mode.momentum);
+            for k in 0..3 {
+                p_eta[k].add_scaled(&deta, p[k]);
+                p_etadot[k].add_scaled(&eta.rate, p[k]);
+            }
+            let h = vec3(mode.angular_momentum);
+            for k in 0..3 {
+                t.add_scaled(&(&omega[k] * &eta.rate), h[k]);
+            }
+            t.add_scaled(&(&eta.rate * &eta.rate), 0.5 * mode.modal_mass);
+            u_pot.add_scaled(&(&deta * &deta), 0.5 * mode.modal_stiffness);
+        }
+        let s = vec3(self.data.first_moment).map(Series::constant);
+        let j = Matrix3::from_fn(|a, b| self.data.inertia[a][b]);
+        t.add_scaled(&dot(&u, &u), 0.5 * self.data.mass);
+        t += dot(&u, &omega.cross(&s));
+        t += dot(&u, &(&p_etadot + omega.cross(&p_eta)));
+        t += rotational_energy(&j, omega);
+        out.add_kinetic(t);
+        out.add_potential(u_pot);
+        // Mass moment m·o + Cᵀ(S + Σ Pᵢ ηᵢ): a point at (S + Pη)/m moving with η̇.
+        let inv_m = 1.0 / self.data.mass;
+        let r: Vector3<Jet> = Vector3::from_fn(|k, _| {
+            Jet::new((&s[k] + &p_eta[k]).scale(inv_m), p_etadot[k].scale(inv_m))
+        });
+        out.add_mass(self.data.mass, &f.point(&r));
+        Ok(())
+    }
+}

@@ -1,0 +1,147 @@
+//! Decoupling analysis: which coordinate groups are coupled, and through which matrix entries,
+//! so that balance conditions (the paper's x_ac = I_a13 = I_a23 = y_pc = x_pc = λ1 = 0) can be
+//! checked on any configuration.
+
+use crate::linear::{LinearSystem, MatrixKind};
+use serde::{Deserialize, Serialize};
+
+/// One off-group matrix entry.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CouplingEntry {
+    /// Which matrix.
+    pub matrix: MatrixKind,
+    /// Row coordinate.
+    pub row: String,
+    /// Column coordinate.
+    pub col: String,
+    /// The entry (SI units of that matrix entry).
+    pub value: f64,
+}
+
+/// The entries coupling two groups (each pair listed once, with `row` in group `a`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct GroupLink {
+    /// First group.
+    pub a: String,
+    /// Second group.
+    pub b: String,
+    /// The coupling entries.
+    pub entries: Vec<CouplingEntry>,
+}
+
+/// Result of [`LinearSystem::coupling`].
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CouplingReport {
+    /// Groups in order of first appearance.
+    pub groups: Vec<String>,
+    /// Every coupled pair of groups with its entries.
+    pub links: Vec<GroupLink>,
+    /// The groups partitioned into mutually decoupled sets (connected components).
+    pub blocks: Vec<Vec<String>>,
+    /// Entries with |value| ≤ `relative_tolerance` × (largest |entry| of the same matrix) are
+    /// treated as zero.
+    pub relative_tolerance: f64,
+}
+
+impl CouplingReport {
+    /// Whether groups `a` and `b` are decoupled (no significant entry links them directly).
+    #[must_use]
+    pub fn decoupled(&self, a: &str, b: &str) -> bool {
+        !self
+            .links
+            .iter()
+            .any(|l| (l.a == a && l.b == b) || (l.a == b && l.b == a))
+    }
+
+    /// The entries linking groups `a` and `b` (empty if decoupled).
+    #[must_use]
+    pub fn entries(&self, a: &str, b: &str) -> Vec<&CouplingEntry> {
+        self.links
+            .iter()
+            .filter(|l| (l.a == a && l.b == b) || (l.a == b && l.b == a))
+            .flat_map(|l| l.entries.iter())
+            .collect()
+    }
+}
+
+impl LinearSystem {
+    /// Which coordinate groups couple, through which entries of M, G, D, K, H.
+    #[must_use]
+    pub fn coupling(&self, relative_tolerance: f64) -> CouplingReport {
+        let mut groups: Vec<String> = Vec::new();
+        for c in &self.coordinates {
+            if !groups.contains(&c.group) {
+                groups.push(c.group.clone());
+            }
+        }
+        let gi = |i: usize| {
+            groups
+                .iter()
+                .position(|g| *g == self.coordinates[i].group)
+                .unwrap_or(0)
+        };
+        let ng = groups.len();
+        let mut links: Vec<Vec<Vec<CouplingEntry>>> = vec![vec![Vec::new(); ng]; ng];
+        let n = self.dof();
+        for kind in MatrixKind::ALL {
+            let m = self.matrix(kind);
+            let floor = relative_tolerance * m.amax();
+            for i in 0..n {
+                for j in 0..n {
+                    let (a, b) = (gi(i), gi(j));
+                    // Each unordered group pair once, row in the earlier group.
+                    if a < b && (m[(i, j)].abs() > floor || m[(j, i)].abs() > floor) {
+                        let (row, col) = if m[(i, j)].abs() > floor {
+                            (i, j)
+                        } else {
+                            (j, i)
+                        };
+                        links[a][b].push(CouplingEntry {
+                            matrix: kind,
+                            row: self.coordinates[row].name.clone(),
+                            col: self.coordinates[col].name.clone(),
+                            value: m[(row, col)],
+                        });
+                    }
+                }
+            }
+        }
+        // Connected components by union-find over coupled group pairs.
+        let mut parent: Vec<usize> = (0..ng).collect();
+        fn root(p: &mut [usize], mut x: usize) -> usize {
+            while p[x] != x {
+                p[x] = p[p[x]];
+                x = p[x];
+            }
+            x
+        }
+        let mut out_links = Vec::new();
+        for a in 0..ng {
+            for b in a + 1..ng {
+                if !links[a][b].is_empty() {
+                    let (ra, rb) = (root(&mut parent, a), root(&mut parent, b));
+                    parent[ra] = rb;
+                    out_links.push(GroupLink {
+                        a: groups[a].clone(),
+                        b: groups[b].clone(),
+                        entries: core::mem::take(&mut links[a][b]),
+                    });
+                }
+            }
+        }
+        let mut blocks: Vec<(usize, Vec<String>)> = Vec::new();
+        for g in 0..ng {
+            let r = root(&mut parent, g);
+            match blocks.iter_mut().find(|(k, _)| *k == r) {
+                Some((_, v)) => v.push(groups[g].clone()),
+                None => blocks.push((r, vec![groups[g].clone()])),
+            }
+        }
+        CouplingReport {
+            groups,
+            links: out_links,
+            blocks: blocks.into_iter().map(|(_, v)| v).collect(),
+            relative_tolerance,
+        }
+    }
+}
