@@ -1,38 +1,29 @@
-//! Range-only orbit determination.
+//! Range-only orbit determination of a synchronous tracker and a subsynchronous target.
 //!
-//! (Scaffold: the crate's own issue fills this in.)
+//! WIP
 //!
 //! ```
 //! let _ = nutate_orbit::OdConfig::default();
 //! ```
 
-use serde::{Deserialize, Serialize};
+pub mod config;
+pub mod constants;
+pub mod elements;
+mod error;
+pub mod force;
+pub mod integrator;
+pub mod estimate;
+pub mod kepler;
+pub mod measurement;
+pub mod observability;
+pub mod propagate;
+pub mod simulate;
 
-/// Errors of this crate.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[non_exhaustive]
-pub enum OrbitError {
-    /// A configuration or input parameter is outside its physical range.
-    #[error("invalid parameter {field} = {value}: {constraint}")]
-    InvalidParameter {
-        /// Dotted name of the parameter.
-        field: String,
-        /// The offending value.
-        value: f64,
-        /// The constraint it violates.
-        constraint: String,
-    },
-}
+pub use error::OrbitError;
 
-/// Configuration section of this crate (embedded default through [`Default`]).
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct OdConfig {}
+/// Cartesian state [r; v] of one satellite, m and m/s, geocentric inertial frame.
+pub type State6 = nalgebra::Vector6<f64>;
+/// 6×6 matrix (state transition matrix, covariance of one satellite).
+pub type Matrix6 = nalgebra::Matrix6<f64>;
 
-impl OdConfig {
-    /// Every problem of the section, each naming field, value and constraint.
-    #[must_use]
-    pub fn validate(&self) -> Vec<OrbitError> {
-        Vec::new()
-    }
-}
+pub use config::OdConfig;

@@ -1,0 +1,371 @@
+//! The `od` configuration section: scenario, orbits, noise, force models, estimator options.
+
+use crate::constants::{er_to_m, m_to_er, R_EARTH};
+use crate::elements::ClassicalElements;
+use crate::force::ForceModel;
+use crate::measurement::GroundStation;
+use crate::OrbitError;
+use serde::{Deserialize, Serialize};
+
+/// Length unit of the configured semi-major axes and of measurement files.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Units {
+    /// Metres and seconds.
+    #[default]
+    Si,
+    /// The paper's Earth radii (R_E = 6378.137 km) and seconds.
+    Paper,
+}
+
+impl Units {
+    /// Converts a length in these units to metres.
+    #[must_use]
+    pub fn to_m(self, x: f64) -> f64 {
+        match self {
+            Self::Si => x,
+            Self::Paper => er_to_m(x),
+        }
+    }
+
+    /// Converts metres to these units.
+    #[must_use]
+    pub fn from_m(self, x: f64) -> f64 {
+        match self {
+            Self::Si => x,
+            Self::Paper => m_to_er(x),
+        }
+    }
+}
+
+/// One orbit in the paper's element set (a, e, i, Ω, ω, T); angles in degrees here.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct OrbitConfig {
+    /// Semi-major axis a, in [`OdConfig::units`] (m or Earth radii).
+    pub semi_major_axis: f64,
+    /// Eccentricity e, 0 ≤ e < 1.
+    pub eccentricity: f64,
+    /// Inclination i, degrees.
+    pub inclination_deg: f64,
+    /// Longitude of the ascending node Ω, degrees.
+    pub raan_deg: f64,
+    /// Argument of perigee ω, degrees.
+    pub arg_perigee_deg: f64,
+    /// Epoch of perigee passage T, s from the scenario epoch.
+    pub time_of_perigee: f64,
+}
+
+impl Default for OrbitConfig {
+    /// The geostationary tracker (a = 42 164.17 km, e = i = 0).
+    fn default() -> Self {
+        Self {
+            semi_major_axis: 42_164_172.0,
+            eccentricity: 0.0,
+            inclination_deg: 0.0,
+            raan_deg: 0.0,
+            arg_perigee_deg: 0.0,
+            time_of_perigee: 0.0,
+        }
+    }
+}
+
+impl OrbitConfig {
+    /// A LAGEOS-like geodetic target: a = 12 270 km, e = 0.0045, i = 109.84°.
+    #[must_use]
+    pub fn lageos_like() -> Self {
+        Self {
+            semi_major_axis: 12_270_000.0,
+            eccentricity: 0.0045,
+            inclination_deg: 109.84,
+            raan_deg: 30.0,
+            arg_perigee_deg: 60.0,
+            time_of_perigee: -1200.0,
+        }
+    }
+
+    /// SI classical elements.
+    #[must_use]
+    pub fn elements(&self, units: Units) -> ClassicalElements {
+        ClassicalElements {
+            semi_major_axis: units.to_m(self.semi_major_axis),
+            eccentricity: self.eccentricity,
+            inclination: self.inclination_deg.to_radians(),
+            raan: self.raan_deg.to_radians(),
+            arg_perigee: self.arg_perigee_deg.to_radians(),
+            time_of_perigee: self.time_of_perigee,
+        }
+    }
+
+    fn validate(&self, name: &str, units: Units, out: &mut Vec<OrbitError>) {
+        let el = self.elements(units);
+        if let Err(e) = el.validate() {
+            out.push(match e {
+                OrbitError::InvalidParameter { field, value, constraint } => OrbitError::InvalidParameter {
+                    field: format!("{name}.{field}"),
+                    value,
+                    constraint,
+                },
+                other => other,
+            });
+            return;
+        }
+        let perigee = el.semi_major_axis * (1.0 - el.eccentricity);
+        if perigee <= R_EARTH {
+            out.push(OrbitError::invalid(
+                &format!("{name}.semi_major_axis"),
+                self.semi_major_axis,
+                "perigee a(1-e) must lie above the Earth's surface",
+            ));
+        }
+    }
+}
+
+/// Simulated measurements.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct MeasurementConfig {
+    /// Time between ranges, s.
+    pub interval: f64,
+    /// Length of the arc, s.
+    pub duration: f64,
+    /// Range noise standard deviation σ, m.
+    pub sigma: f64,
+    /// Solve the light-time equation.
+    pub light_time: bool,
+    /// Height above the equatorial radius the tracker–target line of sight must clear, m.
+    pub graze_height: f64,
+    /// Seed of the noise generator.
+    pub seed: u64,
+    /// Greenwich sidereal angle at the epoch, degrees (ground stations only).
+    pub gmst0_deg: f64,
+    /// Optional ground stations ranging to both satellites.
+    pub stations: Vec<GroundStation>,
+}
+
+impl Default for MeasurementConfig {
+    fn default() -> Self {
+        Self {
+            interval: 60.0,
+            duration: 86_400.0,
+            sigma: 10.0,
+            light_time: true,
+            graze_height: 100_000.0,
+            seed: 1973,
+            gmst0_deg: 0.0,
+            stations: Vec::new(),
+        }
+    }
+}
+
+/// Which estimator.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum EstimatorKind {
+    /// The paper's recursive rectification: sequential extended Kalman filter.
+    #[default]
+    Ekf,
+    /// Iterated batch weighted least squares.
+    Batch,
+}
+
+/// Which states are estimated.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SolveFor {
+    /// The target's 6 states; the tracker's orbit is known.
+    #[default]
+    Target,
+    /// Both satellites jointly: 12 states [tracker; target].
+    Both,
+}
+
+/// How the rank defect of a joint fit is removed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum GaugeKind {
+    /// Nothing: a rank-deficient problem is an error ([`OrbitError::RankDeficient`]).
+    None,
+    /// A priori information (the a-priori σ below); prior-dominated directions are flagged.
+    #[default]
+    APriori,
+    /// Hold the states listed in [`EstimatorConfig::fixed`] at their initial values.
+    Fixed,
+    /// Minimum-norm (pseudo-inverse) correction; the null space is reported (batch only).
+    MinimumNorm,
+}
+
+/// Estimator options.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct EstimatorConfig {
+    /// Estimator.
+    pub kind: EstimatorKind,
+    /// Estimated states.
+    pub solve_for: SolveFor,
+    /// Gauge for the joint problem.
+    pub gauge: GaugeKind,
+    /// States held fixed with `gauge = "fixed"`: `tracker.x|y|z|vx|vy|vz`, `target.…`.
+    pub fixed: Vec<String>,
+    /// A-priori position σ per axis, m (also the spread of the simulated initial guess).
+    pub prior_position_sigma: f64,
+    /// A-priori velocity σ per axis, m/s.
+    pub prior_velocity_sigma: f64,
+    /// Seed of the initial-guess perturbation.
+    pub guess_seed: u64,
+    /// White acceleration noise PSD of the EKF (SNC), m²/s³; 0 = none (the paper's case).
+    pub process_noise: f64,
+    /// Edit (reject) residuals larger than this many σ (of the innovation, or of the batch
+    /// weighted RMS); 0 disables editing.
+    pub edit_sigma: f64,
+    /// Maximum Gauss–Newton iterations.
+    pub max_iterations: usize,
+    /// Convergence: largest correction, in formal σ.
+    pub convergence: f64,
+    /// Relative singular-value threshold of the numerical rank.
+    pub rank_tolerance: f64,
+    /// Relative singular value below which an observable direction is reported as weak.
+    pub weak_tolerance: f64,
+    /// Integrator relative tolerance.
+    pub integrator_rtol: f64,
+}
+
+impl Default for EstimatorConfig {
+    fn default() -> Self {
+        Self {
+            kind: EstimatorKind::Ekf,
+            solve_for: SolveFor::Target,
+            gauge: GaugeKind::APriori,
+            fixed: Vec::new(),
+            prior_position_sigma: 1000.0,
+            prior_velocity_sigma: 1.0,
+            guess_seed: 7,
+            process_noise: 0.0,
+            edit_sigma: 5.0,
+            max_iterations: 20,
+            convergence: 1e-3,
+            rank_tolerance: 1e-9,
+            weak_tolerance: 1e-5,
+            integrator_rtol: 1e-12,
+        }
+    }
+}
+
+/// The `od` configuration section (embedded default: GEO tracker + LAGEOS-like target,
+/// one range a minute for a day, σ = 10 m, J2 in truth and in the estimator).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct OdConfig {
+    /// Length unit of the semi-major axes below and of measurement files.
+    pub units: Units,
+    /// The synchronous tracker's orbit.
+    pub tracker: OrbitConfig,
+    /// The subsynchronous target's orbit.
+    pub target: OrbitConfig,
+    /// Simulated measurements.
+    pub measurements: MeasurementConfig,
+    /// Force model generating the truth.
+    pub truth_force: ForceModel,
+    /// Force model of the estimator.
+    pub estimation_force: ForceModel,
+    /// Estimator options.
+    pub estimator: EstimatorConfig,
+}
+
+impl Default for OdConfig {
+    fn default() -> Self {
+        Self {
+            units: Units::Si,
+            tracker: OrbitConfig::default(),
+            target: OrbitConfig::lageos_like(),
+            measurements: MeasurementConfig::default(),
+            truth_force: ForceModel::earth_j2(),
+            estimation_force: ForceModel::earth_j2(),
+            estimator: EstimatorConfig::default(),
+        }
+    }
+}
+
+/// Parses a state name such as `tracker.vy` into its index in the 12-state vector.
+///
+/// # Errors
+/// [`OrbitError::InvalidParameter`] for an unknown name.
+pub fn state_index(name: &str) -> Result<usize, OrbitError> {
+    let (sat, comp) = name.split_once('.').unwrap_or((name, ""));
+    let base = match sat {
+        "tracker" => 0,
+        "target" => 6,
+        _ => return Err(OrbitError::invalid(&format!("fixed[{name}]"), f64::NAN, "must start with tracker. or target.")),
+    };
+    let off = ["x", "y", "z", "vx", "vy", "vz"]
+        .iter()
+        .position(|c| *c == comp)
+        .ok_or_else(|| OrbitError::invalid(&format!("fixed[{name}]"), f64::NAN, "component must be x|y|z|vx|vy|vz"))?;
+    Ok(base + off)
+}
+
+impl OdConfig {
+    /// Every problem of the section, each naming field, value and constraint.
+    #[must_use]
+    pub fn validate(&self) -> Vec<OrbitError> {
+        let mut out = Vec::new();
+        self.tracker.validate("tracker", self.units, &mut out);
+        self.target.validate("target", self.units, &mut out);
+        let m = &self.measurements;
+        let positive = |name: &str, v: f64, out: &mut Vec<OrbitError>| {
+            if !(v.is_finite() && v > 0.0) {
+                out.push(OrbitError::invalid(name, v, "must be finite and > 0"));
+            }
+        };
+        positive("measurements.interval", m.interval, &mut out);
+        positive("measurements.duration", m.duration, &mut out);
+        positive("measurements.sigma", m.sigma, &mut out);
+        if !(m.graze_height.is_finite() && m.graze_height >= 0.0) {
+            out.push(OrbitError::invalid("measurements.graze_height", m.graze_height, "must be >= 0"));
+        }
+        if m.interval.is_finite() && m.interval > 0.0 && m.duration / m.interval > 1e6 {
+            out.push(OrbitError::invalid(
+                "measurements.duration",
+                m.duration,
+                "at most 1e6 measurement epochs",
+            ));
+        }
+        for (i, s) in m.stations.iter().enumerate() {
+            if !(-90.0..=90.0).contains(&s.latitude_deg) {
+                out.push(OrbitError::invalid(&format!("measurements.stations[{i}].latitude_deg"), s.latitude_deg, "must be in [-90, 90]"));
+            }
+            if !s.longitude_deg.is_finite() || !s.altitude.is_finite() || !s.elevation_mask_deg.is_finite() {
+                out.push(OrbitError::invalid(&format!("measurements.stations[{i}]"), f64::NAN, "coordinates must be finite"));
+            }
+        }
+        out.extend(self.truth_force.validate("truth_force"));
+        out.extend(self.estimation_force.validate("estimation_force"));
+        let e = &self.estimator;
+        positive("estimator.prior_position_sigma", e.prior_position_sigma, &mut out);
+        positive("estimator.prior_velocity_sigma", e.prior_velocity_sigma, &mut out);
+        positive("estimator.convergence", e.convergence, &mut out);
+        positive("estimator.rank_tolerance", e.rank_tolerance, &mut out);
+        positive("estimator.weak_tolerance", e.weak_tolerance, &mut out);
+        if !(e.integrator_rtol.is_finite() && e.integrator_rtol >= 1e-15 && e.integrator_rtol <= 1e-6) {
+            out.push(OrbitError::invalid("estimator.integrator_rtol", e.integrator_rtol, "must be in [1e-15, 1e-6]"));
+        }
+        if !(e.process_noise.is_finite() && e.process_noise >= 0.0) {
+            out.push(OrbitError::invalid("estimator.process_noise", e.process_noise, "must be >= 0"));
+        }
+        if !(e.edit_sigma.is_finite() && e.edit_sigma >= 0.0) {
+            out.push(OrbitError::invalid("estimator.edit_sigma", e.edit_sigma, "must be >= 0 (0 disables)"));
+        }
+        if e.max_iterations == 0 {
+            out.push(OrbitError::invalid("estimator.max_iterations", 0.0, "must be >= 1"));
+        }
+        for name in &e.fixed {
+            if let Err(err) = state_index(name) {
+                out.push(err);
+            }
+        }
+        if e.gauge == GaugeKind::Fixed && e.fixed.is_empty() {
+            out.push(OrbitError::invalid("estimator.fixed", 0.0, "gauge = \"fixed\" needs at least one state name"));
+        }
+        out
+    }
+}

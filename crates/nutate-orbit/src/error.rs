@@ -1,0 +1,108 @@
+//! The crate's error type.
+
+/// Errors of `nutate-orbit`. Every variant names the offending value.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum OrbitError {
+    /// A configuration or input parameter is outside its physical range.
+    #[error("invalid parameter {field} = {value}: {constraint}")]
+    InvalidParameter {
+        /// Dotted name of the parameter.
+        field: String,
+        /// The offending value.
+        value: f64,
+        /// The constraint it violates.
+        constraint: String,
+    },
+    /// A state or element set contains a NaN or an infinity.
+    #[error("non-finite value in {what}")]
+    NonFinite {
+        /// Which quantity.
+        what: String,
+    },
+    /// The state is not on a closed (elliptic) orbit, where one is required.
+    #[error("orbit is not elliptic: eccentricity {eccentricity} (specific energy {energy} J/kg)")]
+    NotElliptic {
+        /// Eccentricity of the osculating orbit.
+        eccentricity: f64,
+        /// Specific orbital energy, J/kg.
+        energy: f64,
+    },
+    /// The numerical integrator could not reach the requested time.
+    #[error("integration failed at t = {t} s: {reason}")]
+    Integration {
+        /// Time reached, s.
+        t: f64,
+        /// Why.
+        reason: String,
+    },
+    /// The trajectory went below the Earth's surface (radius in m).
+    #[error("trajectory hits the Earth: radius {radius} m at t = {t} s")]
+    Impact {
+        /// Geocentric radius, m.
+        radius: f64,
+        /// Time, s.
+        t: f64,
+    },
+    /// No measurement is usable (none visible, all edited, or an empty file).
+    #[error("no usable measurement: {reason}")]
+    NoMeasurements {
+        /// Why.
+        reason: String,
+    },
+    /// The information matrix is rank deficient and no gauge was chosen.
+    #[error(
+        "unobservable: information rank {rank} of {dimension}; {description}. \
+         Choose a gauge (a priori, fixed parameters, or minimum norm)"
+    )]
+    RankDeficient {
+        /// Numerical rank of the equilibrated information matrix.
+        rank: usize,
+        /// Number of estimated parameters.
+        dimension: usize,
+        /// The unobservable directions, matched to the physical symmetry.
+        description: String,
+    },
+    /// The iteration did not converge.
+    #[error("{estimator} did not converge in {iterations} iterations (last correction {last_step})")]
+    NotConverged {
+        /// Which estimator.
+        estimator: String,
+        /// Iterations done.
+        iterations: usize,
+        /// Size of the last equilibrated correction.
+        last_step: f64,
+    },
+    /// A matrix that must be positive definite is not.
+    #[error("{what} is not positive definite")]
+    NotPositiveDefinite {
+        /// Which matrix.
+        what: String,
+    },
+    /// A requested combination of options is not supported.
+    #[error("unsupported option: {reason}")]
+    Unsupported {
+        /// Why.
+        reason: String,
+    },
+    /// A measurement file could not be parsed.
+    #[error("measurement file line {line}: {reason}")]
+    Parse {
+        /// 1-based line (0 for JSON).
+        line: usize,
+        /// Why.
+        reason: String,
+    },
+}
+
+impl OrbitError {
+    /// Shorthand for [`OrbitError::InvalidParameter`].
+    #[must_use]
+    pub fn invalid(field: &str, value: f64, constraint: &str) -> Self {
+        Self::InvalidParameter {
+            field: field.to_string(),
+            value,
+            constraint: constraint.to_string(),
+        }
+    }
+}

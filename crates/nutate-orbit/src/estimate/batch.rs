@@ -1,0 +1,275 @@
+//! Iterated batch weighted least squares (Gauss–Newton), solved by Householder QR of the
+//! whitened, column-equilibrated Jacobian (never the normal equations, which would square a
+//! condition number of ~1e5 and more), with optional a-priori information and gauge options.
+
+use super::{Linearization, Problem, Residual, ResidualStats, rotation_generators, whitened_jacobian};
+use crate::config::GaugeKind;
+use crate::measurement::MeasurementModel;
+use crate::observability::{ObservabilityReport, analyse};
+use crate::OrbitError;
+use nalgebra::{DMatrix, DVector};
+use serde::{Deserialize, Serialize};
+
+/// Options of the batch estimator.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BatchOptions {
+    /// Gauge.
+    pub gauge: GaugeKind,
+    /// A-priori mean and covariance (used with [`GaugeKind::APriori`]).
+    pub prior: Option<(DVector<f64>, DMatrix<f64>)>,
+    /// Indices of states held fixed ([`GaugeKind::Fixed`]).
+    pub fixed: Vec<usize>,
+    /// Edit residuals beyond this many σ × max(1, weighted RMS); 0 disables.
+    pub edit_sigma: f64,
+    /// Maximum iterations.
+    pub max_iterations: usize,
+    /// Converged when every correction is below this many formal σ.
+    pub convergence: f64,
+    /// Relative singular-value threshold of the numerical rank.
+    pub rank_tolerance: f64,
+    /// Relative threshold for weak directions in the report.
+    pub weak_tolerance: f64,
+}
+
+/// Result of a batch fit.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct BatchSolution {
+    /// Estimated epoch state (6 or 12), m and m/s.
+    pub state: Vec<f64>,
+    /// Formal covariance (row-major, dim × dim); zero rows/columns for fixed states; the
+    /// pseudo-inverse for the minimum-norm gauge.
+    pub covariance: Vec<Vec<f64>>,
+    /// Gauss–Newton iterations done.
+    pub iterations: usize,
+    /// Post-fit residuals at the solution.
+    pub residuals: Vec<Residual>,
+    /// Their statistics.
+    pub stats: ResidualStats,
+    /// Observability of the data (and prior share, if any).
+    pub observability: ObservabilityReport,
+    /// Gauge in force.
+    pub gauge: GaugeKind,
+}
+
+impl BatchSolution {
+    /// The state as a vector.
+    #[must_use]
+    pub fn state_vector(&self) -> DVector<f64> {
+        DVector::from_column_slice(&self.state)
+    }
+
+    /// The covariance as a matrix.
+    #[must_use]
+    pub fn covariance_matrix(&self) -> DMatrix<f64> {
+        let n = self.state.len();
+        DMatrix::from_fn(n, n, |i, j| self.covariance[i][j])
+    }
+}
+
+/// Converts a matrix to nested rows (for serialisation).
+#[must_use]
+pub fn to_rows(m: &DMatrix<f64>) -> Vec<Vec<f64>> {
+    (0..m.nrows()).map(|i| m.row(i).iter().copied().collect()).collect()
+}
+
+struct Step {
+    dx: DVector<f64>,
+    cov: DMatrix<f64>,
+}
+
+fn used_flags(lin: &Linearization, edit: f64, wrms: f64) -> Vec<bool> {
+    (0..lin.residuals.len())
+        .map(|i| lin.visible[i] && (edit <= 0.0 || (lin.residuals[i] / lin.sigma[i]).abs() <= edit * wrms.max(1.0)))
+        .collect()
+}
+
+/// One Gauss–Newton correction on the free columns.
+fn solve_step(
+    lin: &Linearization,
+    used: &[bool],
+    x: &DVector<f64>,
+    opts: &BatchOptions,
+    free: &[usize],
+) -> Result<Step, OrbitError> {
+    let dim = x.len();
+    let jw = whitened_jacobian(lin, used);
+    let rw: Vec<f64> = (0..lin.residuals.len()).filter(|&i| used[i]).map(|i| lin.residuals[i] / lin.sigma[i]).collect();
+    let mut rows = jw.nrows();
+    let prior_rows = match (&opts.gauge, &opts.prior) {
+        (GaugeKind::APriori, Some((mean, cov))) => {
+            let chol = cov.clone().cholesky().ok_or_else(|| OrbitError::NotPositiveDefinite { what: "a-priori covariance".into() })?;
+            let l_inv = chol.l().try_inverse().ok_or_else(|| OrbitError::NotPositiveDefinite { what: "a-priori covariance".into() })?;
+            rows += dim;
+            Some((l_inv.clone(), &l_inv * (mean - x)))
+        }
+        (GaugeKind::APriori, None) => {
+            return Err(OrbitError::Unsupported { reason: "gauge = a_priori needs a prior".into() });
+        }
+        _ => None,
+    };
+    let nf = free.len();
+    let mut a = DMatrix::zeros(rows, nf);
+    let mut b = DVector::zeros(rows);
+    for i in 0..jw.nrows() {
+        for (c, &j) in free.iter().enumerate() {
+            a[(i, c)] = jw[(i, j)];
+        }
+        b[i] = rw[i];
+    }
+    if let Some((l_inv, rp)) = &prior_rows {
+        for i in 0..dim {
+            for (c, &j) in free.iter().enumerate() {
+                a[(jw.nrows() + i, c)] = l_inv[(i, j)];
+            }
+            b[jw.nrows() + i] = rp[i];
+        }
+    }
+    let scale = DVector::from_fn(nf, |c, _| {
+        let n = a.column(c).norm();
+        if n > 0.0 { 1.0 / n } else { 1.0 }
+    });
+    for c in 0..nf {
+        let s = scale[c];
+        a.column_mut(c).scale_mut(s);
+    }
+    let (dx_eq, cov_eq) = if opts.gauge == GaugeKind::MinimumNorm {
+        let svd = a.svd(true, true);
+        let smax = svd.singular_values.max();
+        let tol = opts.rank_tolerance * smax;
+        let u = svd.u.as_ref().ok_or_else(|| OrbitError::Unsupported { reason: "SVD failed".into() })?;
+        let vt = svd.v_t.as_ref().ok_or_else(|| OrbitError::Unsupported { reason: "SVD failed".into() })?;
+        let mut dx = DVector::zeros(nf);
+        let mut cov = DMatrix::zeros(nf, nf);
+        for k in 0..svd.singular_values.len() {
+            let s = svd.singular_values[k];
+            if s > tol {
+                let vk = vt.row(k).transpose();
+                dx += &vk * (u.column(k).dot(&b) / s);
+                cov += &vk * vk.transpose() / (s * s);
+            }
+        }
+        (dx, cov)
+    } else {
+        if a.nrows() < nf {
+            return Err(OrbitError::NoMeasurements { reason: format!("{} usable rows for {nf} unknowns", a.nrows()) });
+        }
+        let qr = a.qr();
+        let r = qr.r();
+        let mut qtb = b.clone();
+        qr.q_tr_mul(&mut qtb);
+        let r_inv = r.clone().try_inverse().ok_or_else(|| OrbitError::NotPositiveDefinite { what: "triangular factor of the information matrix".into() })?;
+        let dx = &r_inv * qtb.rows(0, nf);
+        (dx, &r_inv * r_inv.transpose())
+    };
+    let mut dx = DVector::zeros(dim);
+    let mut cov = DMatrix::zeros(dim, dim);
+    for (c, &j) in free.iter().enumerate() {
+        dx[j] = dx_eq[c] * scale[c];
+        for (c2, &j2) in free.iter().enumerate() {
+            cov[(j, j2)] = cov_eq[(c, c2)] * scale[c] * scale[c2];
+        }
+    }
+    Ok(Step { dx, cov })
+}
+
+/// Fits the epoch state by iterated weighted least squares from the guess `x0`.
+///
+/// With [`GaugeKind::None`] (or [`GaugeKind::Fixed`] that leaves a defect) a rank-deficient
+/// problem is refused with [`OrbitError::RankDeficient`], whose message names the
+/// unobservable directions (e.g. "common rotation of the orbits about the polar axis").
+///
+/// # Errors
+/// [`OrbitError::RankDeficient`], [`OrbitError::NotConverged`], [`OrbitError::NoMeasurements`],
+/// propagation and measurement errors.
+pub fn fit<M: MeasurementModel>(
+    problem: &Problem<'_, M>,
+    x0: &DVector<f64>,
+    opts: &BatchOptions,
+) -> Result<BatchSolution, OrbitError> {
+    let dim = problem.dim();
+    if x0.len() != dim {
+        return Err(OrbitError::invalid("initial guess length", x0.len() as f64, "must match solve_for (6 or 12)"));
+    }
+    let fixed: Vec<usize> = if opts.gauge == GaugeKind::Fixed { opts.fixed.clone() } else { Vec::new() };
+    if fixed.iter().any(|&i| i >= dim) {
+        return Err(OrbitError::invalid("fixed", dim as f64, "fixed state index beyond the estimated vector"));
+    }
+    let free: Vec<usize> = (0..dim).filter(|i| !fixed.contains(i)).collect();
+    let mut x = x0.clone();
+    let mut wrms = f64::INFINITY;
+    let mut last_step = f64::INFINITY;
+    let prior_info = match (&opts.gauge, &opts.prior) {
+        (GaugeKind::APriori, Some((_, cov))) => cov.clone().try_inverse(),
+        _ => None,
+    };
+    for it in 1..=opts.max_iterations {
+        let lin = problem.linearize(&x)?;
+        let used = used_flags(&lin, opts.edit_sigma, wrms);
+        if !used.iter().any(|&u| u) {
+            return Err(OrbitError::NoMeasurements { reason: "no visible, unedited observation".into() });
+        }
+        if it == 1 && matches!(opts.gauge, GaugeKind::None | GaugeKind::Fixed) {
+            let jw = whitened_jacobian(&lin, &used);
+            let jf = DMatrix::from_fn(jw.nrows(), free.len(), |i, c| jw[(i, free[c])]);
+            let gen_full = rotation_generators(&x);
+            let gens = DMatrix::from_fn(free.len(), 3, |c, k| gen_full[(free[c], k)]);
+            let rep = analyse(&jf, &gens, None, opts.rank_tolerance, opts.weak_tolerance);
+            if rep.rank < free.len() {
+                let labels: Vec<String> = rep.weakest.iter().map(|w| {
+                    format!("{} (relative singular value {:.1e}, rotation cosine {:.6})", w.label, w.relative, w.rotation_share)
+                }).collect();
+                return Err(OrbitError::RankDeficient {
+                    rank: rep.rank,
+                    dimension: free.len(),
+                    description: labels.join("; "),
+                });
+            }
+        }
+        let step = solve_step(&lin, &used, &x, opts, &free)?;
+        x += &step.dx;
+        let n_used = used.iter().filter(|&&u| u).count().max(1) as f64;
+        wrms = ((0..lin.residuals.len()).filter(|&i| used[i]).map(|i| (lin.residuals[i] / lin.sigma[i]).powi(2)).sum::<f64>() / n_used).sqrt();
+        last_step = free
+            .iter()
+            .map(|&j| {
+                let s = step.cov[(j, j)].sqrt();
+                if s > 0.0 { step.dx[j].abs() / s } else { 0.0 }
+            })
+            .fold(0.0, f64::max);
+        if last_step < opts.convergence {
+            return finish(problem, &x, opts, &free, it, wrms, prior_info.as_ref());
+        }
+    }
+    Err(OrbitError::NotConverged { estimator: "batch least squares".into(), iterations: opts.max_iterations, last_step })
+}
+
+fn finish<M: MeasurementModel>(
+    problem: &Problem<'_, M>,
+    x: &DVector<f64>,
+    opts: &BatchOptions,
+    free: &[usize],
+    iterations: usize,
+    wrms: f64,
+    prior_info: Option<&DMatrix<f64>>,
+) -> Result<BatchSolution, OrbitError> {
+    let lin = problem.linearize(x)?;
+    let used = used_flags(&lin, opts.edit_sigma, wrms);
+    let step = solve_step(&lin, &used, x, opts, free)?;
+    let residuals: Vec<Residual> = problem
+        .observations
+        .iter()
+        .enumerate()
+        .map(|(i, o)| Residual { t: o.t, link: o.link, residual: lin.residuals[i], sigma: o.sigma, used: used[i] })
+        .collect();
+    let jw = whitened_jacobian(&lin, &used);
+    let observability = analyse(&jw, &rotation_generators(x), prior_info, opts.rank_tolerance, opts.weak_tolerance);
+    Ok(BatchSolution {
+        state: x.iter().copied().collect(),
+        covariance: to_rows(&step.cov),
+        iterations,
+        stats: ResidualStats::of(&residuals),
+        residuals,
+        observability,
+        gauge: opts.gauge,
+    })
+}
