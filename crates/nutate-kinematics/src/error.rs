@@ -88,9 +88,9 @@ pub enum KinematicsError {
         row: usize,
         /// Column of the upper entry.
         col: usize,
-        /// I[row][col], kg·m².
+        /// `I[row][col]`, kg·m².
         upper: f64,
-        /// I[col][row], kg·m².
+        /// `I[col][row]`, kg·m².
         lower: f64,
     },
     /// An inertia tensor has a principal moment that is not positive.
