@@ -42,6 +42,7 @@ fn cylinder_closed_form_matches_quadrature_with_second_order_convergence() {
     assert!((i[(0, 0)] - m * (3.0 * a * a + h * h) / 12.0).abs() < 1e-12 * i[(0, 0)]);
     let err = |n| rel_diff(cylinder_by_quadrature(m, a, h, n).inertia.matrix(), i);
     let (coarse, fine) = (err(20), err(40));
+    eprintln!("cylinder quadrature: rel. error n=20 {coarse:.3e}, n=40 {fine:.3e}");
     // Midpoint rule: error ∝ 1/n², so halving the cell size divides it by ~4.
     assert!(coarse < 1e-3, "coarse {coarse}");
     let ratio = coarse / fine;
@@ -69,6 +70,7 @@ fn solid_sphere_is_a_sum_of_shells() {
         (i0 - exact).abs() / exact
     };
     let (coarse, fine) = (by_shells(50), by_shells(100));
+    eprintln!("sphere from shells: rel. error n=50 {coarse:.3e}, n=100 {fine:.3e}");
     assert!(coarse < 1e-3);
     assert!((3.5..4.5).contains(&(coarse / fine)), "{coarse} {fine}");
 }
