@@ -93,7 +93,8 @@ pub enum KinematicsError {
         /// `I[col][row]`, kg·m².
         lower: f64,
     },
-    /// An inertia tensor has a principal moment that is not positive.
+    /// An inertia tensor has a negative principal moment (beyond tolerance) or, from
+    /// `InertiaTensor::require_positive_definite`, one that is not strictly positive.
     #[error(
         "inertia tensor is not positive definite: smallest principal moment {min_moment} kg·m²"
     )]

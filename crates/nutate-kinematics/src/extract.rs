@@ -35,7 +35,7 @@ use nalgebra::{Matrix3, Vector3};
 pub const GIMBAL_LOCK_TOLERANCE: f64 = 1e-12;
 
 /// Whether an Euler decomposition was regular or at the gimbal lock.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize)]
 pub enum GimbalState {
     /// The three angles are unique (within the documented ranges).
     Regular,
@@ -44,7 +44,7 @@ pub enum GimbalState {
 }
 
 /// Euler angles extracted from a DCM.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct EulerDecomposition {
     /// `[θ1, θ2, θ3]`, rad. θ1, θ3 ∈ (−π, π]; θ2 ∈ [−π/2, π/2] (Tait-Bryan) or [0, π] (proper).
     pub angles: [f64; 3],

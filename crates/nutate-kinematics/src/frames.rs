@@ -80,7 +80,7 @@ impl core::fmt::Display for Frame {
 
 /// The generalized coordinates of the frame chain (rad), or their rates (rad/s) when used for
 /// rates. Field names follow the paper; ψ3 = ω_s t + β is the rotor angle relative to F_A.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct ChainCoordinates<S> {
     /// α1: third (roll) 3-2-1 angle of the platform F_A relative to F_I.
     pub alpha1: S,

@@ -23,7 +23,10 @@ pub const INERTIA_TOLERANCE: f64 = 1e-10;
 /// Semi-definite rather than definite so that the idealised bodies (thin rod: zero axial
 /// moment; point mass: zero tensor about its own position) are representable; use
 /// [`InertiaTensor::require_positive_definite`] where the tensor must be invertible.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+///
+/// Serialized as a row-major `[[f64; 3]; 3]` (kg·m²); deserialization validates.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(try_from = "[[f64; 3]; 3]", into = "[[f64; 3]; 3]")]
 pub struct InertiaTensor {
     matrix: Matrix3<f64>,
 }
@@ -191,6 +194,20 @@ impl InertiaTensor {
             axes.set_column(2, &(-axes.column(2)));
         }
         PrincipalAxes { moments, axes }
+    }
+}
+
+impl TryFrom<[[f64; 3]; 3]> for InertiaTensor {
+    type Error = KinematicsError;
+    /// Validates a row-major matrix (kg·m²) with [`InertiaTensor::new`].
+    fn try_from(rows: [[f64; 3]; 3]) -> Result<Self> {
+        Self::new(Matrix3::from_fn(|r, c| rows[r][c]))
+    }
+}
+
+impl From<InertiaTensor> for [[f64; 3]; 3] {
+    fn from(t: InertiaTensor) -> Self {
+        core::array::from_fn(|r| core::array::from_fn(|c| t.matrix[(r, c)]))
     }
 }
 

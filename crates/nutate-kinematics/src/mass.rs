@@ -10,7 +10,10 @@ use crate::rotation::validate_dcm;
 use nalgebra::{Matrix3, Vector3};
 
 /// Mass, mass centre and central inertia of a rigid body, all in one reference frame F.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+///
+/// Serializes as `{ mass, centre: [x, y, z], inertia: [[..]; 3] }`; deserialization validates.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(try_from = "RawMassProperties", into = "RawMassProperties")]
 pub struct MassProperties {
     /// Mass, kg (finite, > 0).
     pub mass: f64,
@@ -18,6 +21,32 @@ pub struct MassProperties {
     pub centre: Vector3<f64>,
     /// Inertia about the mass centre, components in F, kg·m².
     pub inertia: InertiaTensor,
+}
+
+/// Unvalidated serde form of [`MassProperties`].
+#[derive(serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawMassProperties {
+    mass: f64,
+    centre: [f64; 3],
+    inertia: InertiaTensor,
+}
+
+impl TryFrom<RawMassProperties> for MassProperties {
+    type Error = KinematicsError;
+    fn try_from(raw: RawMassProperties) -> Result<Self> {
+        Self::new(raw.mass, Vector3::from(raw.centre), raw.inertia)
+    }
+}
+
+impl From<MassProperties> for RawMassProperties {
+    fn from(p: MassProperties) -> Self {
+        Self {
+            mass: p.mass,
+            centre: p.centre.into(),
+            inertia: p.inertia,
+        }
+    }
 }
 
 fn check_length(what: &'static str, value: f64) -> Result<()> {

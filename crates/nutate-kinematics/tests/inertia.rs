@@ -277,3 +277,25 @@ fn cylinder_offset_about_spin_axis_is_huygens_steiner() {
     assert!((i.matrix()[(2, 2)] - (m * a * a / 2.0 + m * d * d)).abs() < 1e-12 * i.trace());
     assert!((i.matrix()[(0, 0)] - m * (3.0 * a * a + h * h) / 12.0).abs() < 1e-12 * i.trace());
 }
+
+#[test]
+fn serde_round_trip_validates() {
+    let body = MassProperties::solid_cylinder(476.3, 1.372, 1.676)
+        .unwrap()
+        .translated(&Vector3::new(0.0, 0.0, 0.3))
+        .unwrap();
+    let json = serde_json::to_string(&body).unwrap();
+    let back: MassProperties = serde_json::from_str(&json).unwrap();
+    // serde_json's default float parser may be off by one ulp (no `float_roundtrip` feature).
+    assert!((back.mass - body.mass).abs() < 1e-15 * body.mass);
+    assert!((back.centre - body.centre).amax() < 1e-15);
+    assert!(rel_diff(back.inertia.matrix(), body.inertia.matrix()) < 1e-15);
+    let bad = r#"{"mass": 1.0, "centre": [0, 0, 0], "inertia": [[1, 0, 0], [0, 1, 0], [0, 0, 3]]}"#;
+    let err = serde_json::from_str::<MassProperties>(bad)
+        .unwrap_err()
+        .to_string();
+    assert!(err.contains("triangle"), "{err}");
+    let neg =
+        r#"{"mass": -1.0, "centre": [0, 0, 0], "inertia": [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}"#;
+    assert!(serde_json::from_str::<MassProperties>(neg).is_err());
+}
