@@ -42,6 +42,22 @@ fn non_unit_quaternions_are_rejected_with_norm() {
 proptest! {
     #![proptest_config(config())]
 
+    /// Half-turns (scalar part 0, where trace-based conversions lose accuracy) and rotations
+    /// within 1e-6 rad of them still round-trip to round-off.
+    #[test]
+    fn half_turn_round_trip(axis in proptest::array::uniform3(-1.0..1.0f64), d in -1e-6..1e-6f64) {
+        let v = Vector3::from(axis);
+        prop_assume!(v.norm() > 0.1);
+        let q = UnitQuaternion::from_axis_angle(&nalgebra::Unit::new_normalize(v), core::f64::consts::PI + d);
+        let c = dcm_from_quaternion(&q);
+        let back = quaternion_from_dcm(&c).unwrap();
+        prop_assert!(max_diff(&dcm_from_quaternion(&back), &c) < 1e-14);
+    }
+}
+
+proptest! {
+    #![proptest_config(config())]
+
     /// DCM → quaternion → DCM, and quaternion → DCM → quaternion (up to sign).
     #[test]
     fn quaternion_dcm_round_trip(r in unit_quaternion()) {
