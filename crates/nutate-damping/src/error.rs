@@ -1,0 +1,129 @@
+//! The error type of the crate.
+
+/// Everything that can go wrong while building or evaluating a damping model.
+///
+/// Every variant carries the offending value so that the message alone locates the problem.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum DampingError {
+    /// A parameter is outside its physical range (non-finite, non-positive, …).
+    #[error("invalid parameter {field} = {value}: {constraint}")]
+    InvalidParameter {
+        /// Dotted name of the parameter, e.g. `damper.mass`.
+        field: String,
+        /// The offending value.
+        value: f64,
+        /// The constraint it violates.
+        constraint: String,
+    },
+    /// A damping coefficient or damping ratio is negative: it would feed energy in.
+    #[error("negative damping {field} = {value}: a damper must not supply energy")]
+    NegativeDamping {
+        /// Dotted name of the parameter.
+        field: String,
+        /// The offending value.
+        value: f64,
+    },
+    /// The hollow ratio c = r_f/R_f of the fuel's cylindrical void is outside [0, 1).
+    #[error("fuel hollow ratio c = r_f/R_f = {value} outside [0, 1)")]
+    HollowRatioOutOfRange {
+        /// The offending value.
+        value: f64,
+    },
+    /// The pendulum arm b_d is zero (or negative): the damper angles would be inert.
+    #[error("damper arm length b_d = {value} m must be positive")]
+    ZeroArm {
+        /// The offending value [m].
+        value: f64,
+    },
+    /// The damper arm is (nearly) perpendicular to the spin axis: one damper angle moves nothing.
+    #[error(
+        "damper arm direction {direction:?} has spin-axis component {axial} (need |a3 · u| ≥ 1e-6 \
+         after normalisation): rotation about the arm itself would be an inert coordinate"
+    )]
+    DegenerateArmDirection {
+        /// The direction as given (platform axes).
+        direction: [f64; 3],
+        /// Its normalised component along the spin axis a3.
+        axial: f64,
+    },
+    /// The damper cannot be tuned to the nutation frequency (Eq. 3): ω_N is zero or not finite,
+    /// typically because there is no spin.
+    #[error(
+        "damper cannot be tuned: nutation frequency ω_N = {nutation_frequency} rad/s (no spin?)"
+    )]
+    Untunable {
+        /// The nutation frequency offered for tuning [rad/s].
+        nutation_frequency: f64,
+    },
+    /// An energy-sink estimate with the nutation frequency equal to a body's spin rate.
+    #[error(
+        "energy sink singular: nutation frequency λ = {lambda} rad/s equals body spin rate Ω = {body_rate} rad/s"
+    )]
+    SingularEnergySink {
+        /// Inertial nutation frequency λ [rad/s].
+        lambda: f64,
+        /// Body spin rate Ω_k [rad/s].
+        body_rate: f64,
+    },
+    /// A damper coordinate is missing from the coordinate list it is scattered into.
+    #[error("coordinate '{name}' of the damper is not among the system's coordinates")]
+    UnknownCoordinate {
+        /// The missing coordinate name.
+        name: String,
+    },
+    /// A motion vector does not have one entry per coordinate of the model.
+    #[error("{what}: expected length {expected}, got {got}")]
+    DimensionMismatch {
+        /// Which argument.
+        what: String,
+        /// Expected length.
+        expected: usize,
+        /// Supplied length.
+        got: usize,
+    },
+}
+
+/// `Err(InvalidParameter)` unless `value` is finite and `> 0`.
+pub(crate) fn positive(field: &str, value: f64) -> Result<f64, DampingError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(value)
+    } else {
+        Err(DampingError::InvalidParameter {
+            field: field.to_string(),
+            value,
+            constraint: "must be finite and > 0".into(),
+        })
+    }
+}
+
+/// `Err` unless `value` is a finite, non-negative damping quantity.
+pub(crate) fn non_negative_damping(field: &str, value: f64) -> Result<f64, DampingError> {
+    if !value.is_finite() {
+        Err(DampingError::InvalidParameter {
+            field: field.to_string(),
+            value,
+            constraint: "must be finite".into(),
+        })
+    } else if value < 0.0 {
+        Err(DampingError::NegativeDamping {
+            field: field.to_string(),
+            value,
+        })
+    } else {
+        Ok(value)
+    }
+}
+
+/// `Err(InvalidParameter)` unless `value` is finite.
+pub(crate) fn finite(field: &str, value: f64) -> Result<f64, DampingError> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(DampingError::InvalidParameter {
+            field: field.to_string(),
+            value,
+            constraint: "must be finite".into(),
+        })
+    }
+}

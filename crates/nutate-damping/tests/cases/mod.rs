@@ -1,0 +1,7 @@
+//! The test modules (kept below `tests/` in a directory so that cargo builds one binary).
+
+mod config;
+mod energy;
+mod fuel;
+mod power;
+mod tuned;
