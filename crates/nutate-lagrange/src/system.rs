@@ -310,10 +310,12 @@ impl System {
     pub fn linearize_with_residual(&self) -> Result<LinearSystem, LagrangeError> {
         let t0 = self.reference_time;
         let names = self.registry.names();
-        let reference = extract(&self.registry, &self.expand(t0)?);
-        for t in self.sample_times() {
-            let other = extract(&self.registry, &self.expand(t)?);
-            compare_in_time(&reference, &other, self.check_tolerance, &names)?;
+        let (reference, time_dependent) = self.coefficients_at(t0)?;
+        if time_dependent {
+            for t in self.sample_times() {
+                let (other, _) = self.coefficients_at(t)?;
+                compare_in_time(&reference, &other, self.check_tolerance, &names)?;
+            }
         }
         let lin = reference.into_linear(&self.registry);
         if lin.dof() > 0 {
@@ -322,10 +324,67 @@ impl System {
         Ok(lin)
     }
 
+    /// Step of the time differences: 1e-3 of the shortest spin period scale 1/ω (1 ms without
+    /// spinning frames). With one Richardson step the truncation error is ~(ωh)⁴ ≈ 1e-12 and
+    /// rounding ~1e-16/(ωh) ≈ 1e-13, both relative to the coefficient's own rate.
+    fn time_step(&self) -> f64 {
+        1e-3 * self.time_scale()
+    }
+
+    /// The equation coefficients at time `t`, including the explicit-time terms of
+    /// d/dt ∂L/∂q̇ (Ṁ q̇ + Ḃ q + ṗ₀, see docs/lagrange.md), and whether anything depends on
+    /// time explicitly (the expansions at t ± h differ).
+    fn coefficients_at(&self, t: f64) -> Result<(Raw, bool), LagrangeError> {
+        let e0 = self.expand(t)?;
+        let mut raw = extract(&self.registry, &e0);
+        if self.time_samples == 0 {
+            return Ok((raw, false));
+        }
+        let h = self.time_step();
+        let plus = self.expand(t + h)?;
+        let minus = self.expand(t - h)?;
+        if plus.total == minus.total && plus.total == e0.total {
+            return Ok((raw, false));
+        }
+        let half_plus = self.expand(t + 0.5 * h)?;
+        let half_minus = self.expand(t - 0.5 * h)?;
+        let n = self.registry.len();
+        let parts = |e: &Expansion| momentum_parts(&e.total, n);
+        let (p1, m1, p2, m2) = (
+            parts(&plus),
+            parts(&minus),
+            parts(&half_plus),
+            parts(&half_minus),
+        );
+        // Richardson: (4·D(h/2) − D(h))/3 with central differences D.
+        let rich = |a1: &DMatrix<f64>, b1: &DMatrix<f64>, a2: &DMatrix<f64>, b2: &DMatrix<f64>| {
+            ((a2 - b2) * (4.0 / h) - (a1 - b1) * (1.0 / (2.0 * h))) / 3.0
+        };
+        let m_dot = rich(&p1.0, &m1.0, &p2.0, &m2.0);
+        let b_dot = rich(&p1.1, &m1.1, &p2.1, &m2.1);
+        let p_dot = rich(&p1.2, &m1.2, &p2.2, &m2.2);
+        raw.c += m_dot;
+        raw.k += b_dot;
+        for i in 0..n {
+            raw.f0[i] -= p_dot[(i, 0)];
+        }
+        Ok((raw, true))
+    }
+
     /// Extra sample times for the time-independence check: irrational fractions of the
     /// shortest spin period (1 s without spinning frames), so that no periodic coefficient of
     /// the spin frequency or its harmonics can agree at all of them by accident.
     fn sample_times(&self) -> Vec<f64> {
+        let tau = self.time_scale();
+        [0.723_606_798, 1.931_851_653, 3.316_624_79, 4.123_105_626]
+            .iter()
+            .take(self.time_samples)
+            .map(|k| self.reference_time + k * tau)
+            .collect()
+    }
+
+    /// 1/ω for the fastest spinning frame (s); 1 s without spinning frames.
+    fn time_scale(&self) -> f64 {
         let max_rate = self
             .frames
             .iter()
@@ -335,17 +394,23 @@ impl System {
                 _ => None,
             })
             .fold(0.0, f64::max);
-        let tau = if max_rate > 0.0 { 1.0 / max_rate } else { 1.0 };
-        [0.723_606_798, 1.931_851_653, 3.316_624_79, 4.123_105_626]
-            .iter()
-            .take(self.time_samples)
-            .map(|k| self.reference_time + k * tau)
-            .collect()
+        if max_rate > 0.0 { 1.0 / max_rate } else { 1.0 }
     }
 }
 
+/// The parts of ∂L/∂q̇ = p₀ + B q + M q̇ whose explicit time derivative enters the equations:
+/// (M, B, p₀ as an n × 1 matrix).
+fn momentum_parts(t: &Contribution, n: usize) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
+    let lag = &t.kinetic - &t.potential;
+    (
+        DMatrix::from_fn(n, n, |i, j| lag.hessian(n + i, n + j)),
+        DMatrix::from_fn(n, n, |i, j| lag.hessian(n + i, j)),
+        DMatrix::from_fn(n, 1, |i, _| lag.gradient(n + i)),
+    )
+}
+
 /// Raw coefficients before splitting: M, C (velocity), Kt (displacement), f0, and the nominal
-/// generalized momenta p0 = ∂L/∂q̇ (whose time derivative would enter f0).
+/// generalized momenta p0 = ∂L/∂q̇ (compared in time as well).
 struct Raw {
     time: f64,
     m: DMatrix<f64>,
