@@ -1,38 +1,31 @@
-//! Eigenvalue stability of the dual-spin satellite.
-//!
-//! (Scaffold: the crate's own issue fills this in.)
+//! Eigenvalue stability of the rigid dual-spin satellite (Cherchas & Hughes 1973): the
+//! linearized nutation equations, their eigen-analysis with labelled modes, nutation decay
+//! times, and stability boundaries in the damper coefficient c_d and inertia ratio R found by
+//! root finding (Figs. 5, 7 and 10 of the paper, array rigid).
 //!
 //! ```
-//! let _ = nutate_stability::SatelliteConfig::default();
+//! use nutate_stability::{analyze, SatelliteConfig};
+//! let report = analyze(&SatelliteConfig::default()).unwrap();
+//! // The default (R = 0.45, ω_s = 7.65 rad/s, c_d = 0.015 lb-s/ft) is stable, and its
+//! // nutation frequency is close to Eq. 3's ω_N = R ω_s.
+//! assert!(report.verdict.is_stable());
+//! let n = &report.modes[report.nutation_mode];
+//! assert!((n.frequency / report.eq3_nutation_frequency - 1.0).abs() < 0.05);
 //! ```
 
-use serde::{Deserialize, Serialize};
+pub mod analysis;
+pub mod config;
+pub mod eigen;
+mod error;
+pub mod linalg;
+pub mod mass;
+pub mod model;
+pub mod reference;
+pub mod roots;
+pub mod satellite;
 
-/// Errors of this crate.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[non_exhaustive]
-pub enum StabilityError {
-    /// A configuration or input parameter is outside its physical range.
-    #[error("invalid parameter {field} = {value}: {constraint}")]
-    InvalidParameter {
-        /// Dotted name of the parameter.
-        field: String,
-        /// The offending value.
-        value: f64,
-        /// The constraint it violates.
-        constraint: String,
-    },
-}
-
-/// Configuration section of this crate (embedded default through [`Default`]).
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct SatelliteConfig {}
-
-impl SatelliteConfig {
-    /// Every problem of the section, each naming field, value and constraint.
-    #[must_use]
-    pub fn validate(&self) -> Vec<StabilityError> {
-        Vec::new()
-    }
-}
+pub use analysis::{analyze, analyze_model, EigenReport, Mode, Verdict};
+pub use config::{BodyMode, FuelBodyModel, SatelliteConfig};
+pub use error::StabilityError;
+pub use model::{Group, MatrixModel, StateSystem};
+pub use satellite::Satellite;
