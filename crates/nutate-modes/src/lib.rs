@@ -1,38 +1,43 @@
-//! Exact natural modes of a FRUSA-type solar array.
+//! Exact natural modes of a FRUSA-type solar array wing (Cherchas & Hughes, "Solar Array
+//! Flexibility", Table 1, Figs. 2–3, Fig. 6 caption), with a Wittrick–Williams guarantee that
+//! no mode is missed.
 //!
-//! (Scaffold: the crate's own issue fills this in.)
+//! Model: two Euler–Bernoulli beam-column booms clamped at the root and compressed by the
+//! blanket tension (N = P·W/2 each); a membrane blanket in uniform tension P per unit width,
+//! attached only at the root and at the rigid tip piece; pinned or moment-connected tip.
+//! Three classes (bending, twisting, lateral) each reduce to one beam-column, one string and
+//! one tip node. The characteristic function is an entire 5×5 determinant (no string poles,
+//! no cosh overflow); roots are isolated by the exact mode count and refined by Brent to
+//! 1e-12 relative. Mass-normalised mode shapes and the modal integrals of the hybrid-coordinate
+//! method are in [`shapes`]; an independent finite-element model in [`fe`]; calibration to
+//! target frequencies in [`calibrate`]; the tension sweep of Fig. 3 in [`sweep`].
+//! See docs/modes.md for the derivation and the validation record.
 //!
 //! ```
-//! let _ = nutate_modes::ArrayConfig::default();
+//! use nutate_modes::{ArrayConfig, ModeClass, natural_frequencies_hz};
+//! let array = ArrayConfig::default(); // the paper's low-frequency array, calibrated
+//! let f = natural_frequencies_hz(&array, ModeClass::Bending, 3).unwrap();
+//! assert!((f[0] - 0.513).abs() < 1e-6);
+//! let t = natural_frequencies_hz(&array, ModeClass::Twisting, 1).unwrap();
+//! assert!((t[0] - 0.542).abs() < 1e-6);
 //! ```
 
-use serde::{Deserialize, Serialize};
+pub mod calibrate;
+pub mod class;
+pub mod config;
+pub mod critical;
+pub mod dynamic;
+mod error;
+pub mod field;
+pub mod frequencies;
+pub mod roots;
 
-/// Errors of this crate.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[non_exhaustive]
-pub enum ModesError {
-    /// A configuration or input parameter is outside its physical range.
-    #[error("invalid parameter {field} = {value}: {constraint}")]
-    InvalidParameter {
-        /// Dotted name of the parameter.
-        field: String,
-        /// The offending value.
-        value: f64,
-        /// The constraint it violates.
-        constraint: String,
-    },
-}
+pub use config::{ArrayConfig, ModeClass, Table1English, TipConnection};
+pub use critical::{array_critical_tension, critical_tension, euler_tension};
+pub use error::ModesError;
+pub use frequencies::{
+    ArrayFrequencies, array_frequencies, count_below, natural_frequencies, natural_frequencies_hz,
+};
 
-/// Configuration section of this crate (embedded default through [`Default`]).
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct ArrayConfig {}
-
-impl ArrayConfig {
-    /// Every problem of the section, each naming field, value and constraint.
-    #[must_use]
-    pub fn validate(&self) -> Vec<ModesError> {
-        Vec::new()
-    }
-}
+/// Largest number of modes one call may ask for per class.
+pub const MAX_MODES: usize = 2000;

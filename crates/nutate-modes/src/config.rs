@@ -1,0 +1,298 @@
+//! The array configuration section ([`ArrayConfig`]): every physical parameter of the model,
+//! in SI, with the paper's Table 1 accepted in English units through [`Table1English`].
+
+use crate::error::{ModesError, invalid};
+use serde::{Deserialize, Serialize};
+
+/// How the booms are joined to the rigid tip piece.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum TipConnection {
+    /// Booms hinged to the tip piece: zero boom moment at the tip.
+    Pinned,
+    /// Booms rigidly joined to a rigid tip bar: the boom tip slope is the bar's rotation.
+    /// Bending: the bar pitches with inertia `tip_pitch_inertia`; twisting and lateral: the
+    /// booms' tip slopes are held at zero (a rigid bar cannot give opposite slopes, and bar yaw
+    /// would stretch the axially rigid booms).
+    #[default]
+    MomentConnected,
+}
+
+/// One of the three mode classes of the paper ("Solar Array Flexibility").
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ModeClass {
+    /// Out of plane; booms deflect equally; blanket deflection uniform across the width.
+    Bending,
+    /// Rotation about the array centreline; booms opposite; blanket linear across the width.
+    Twisting,
+    /// In the array plane; both booms deflect equally.
+    Lateral,
+}
+
+impl ModeClass {
+    /// The three classes in the paper's order.
+    pub const ALL: [ModeClass; 3] = [ModeClass::Bending, ModeClass::Twisting, ModeClass::Lateral];
+
+    /// Lower-case name ("bending", "twisting", "lateral").
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            ModeClass::Bending => "bending",
+            ModeClass::Twisting => "twisting",
+            ModeClass::Lateral => "lateral",
+        }
+    }
+}
+
+impl std::fmt::Display for ModeClass {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// One FRUSA-type wing: two booms (clamped at the root, compressed by the blanket tension),
+/// a tensioned blanket attached at the root and at the tip piece only, and a rigid tip piece.
+///
+/// SI throughout. Wing axes: x along the wing from the root, y across the width in the array
+/// plane (booms at y = ±width/2), z normal to the array plane.
+///
+/// `Default` is the paper's low-frequency array (Fig. 6 caption: bending 0.513 Hz, twisting
+/// 0.542 Hz, lateral 4.52 Hz first modes) as calibrated by this crate from Table 1's length,
+/// width and densities: see [`crate::calibrate::calibrate_low_frequency_array`] and the test
+/// that re-runs it. [`ArrayConfig::high_frequency`] gives the paper's high-frequency array.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct ArrayConfig {
+    /// Wing length L from root to tip piece, m (Table 1: 18.2 ft).
+    pub length: f64,
+    /// Blanket width W = boom spacing, m (Table 1: 6 ft).
+    pub width: f64,
+    /// Mass per unit length of one boom, kg/m (Table 1: 0.195 lb/ft).
+    pub boom_line_density: f64,
+    /// Bending stiffness EI of one boom (same in and out of plane), N·m²
+    /// (Table 1: 3.32e5 lb·in²; the default is the calibrated value, see the type docs).
+    pub boom_bending_stiffness: f64,
+    /// Blanket mass per unit area σ, kg/m² (Table 1: 0.25 lb/ft²).
+    pub blanket_areal_density: f64,
+    /// Blanket longitudinal tension per unit width P, N/m. Each boom carries N = P·W/2.
+    pub tension_per_width: f64,
+    /// Effective in-plane shear stiffness of the blanket per unit width G·t, N/m: the lateral
+    /// class treats the blanket as a string of tension (P + G·t)·W (see docs/modes.md).
+    pub blanket_shear_stiffness: f64,
+    /// Mass of the rigid tip piece, kg.
+    pub tip_mass: f64,
+    /// Roll inertia of the tip piece about the wing's x axis, kg·m² (twisting class).
+    pub tip_roll_inertia: f64,
+    /// Pitch inertia of the tip piece about the y axis (the bar's long axis), kg·m²
+    /// (bending class, moment-connected tip only).
+    pub tip_pitch_inertia: f64,
+    /// Boom-to-tip connection.
+    pub tip_connection: TipConnection,
+    /// Number of bending modes wanted (≥ 1).
+    pub bending_modes: usize,
+    /// Number of twisting modes wanted (≥ 1).
+    pub twisting_modes: usize,
+    /// Number of lateral modes wanted (≥ 1).
+    pub lateral_modes: usize,
+}
+
+/// Calibrated boom bending stiffness of the default (low-frequency) array, N·m².
+/// Produced by [`crate::calibrate::calibrate_low_frequency_array`]; a test re-runs it.
+pub const LOW_ARRAY_BOOM_STIFFNESS: f64 = 7_432.546_654_191_795;
+/// Calibrated blanket tension per unit width of the default array, N/m.
+pub const LOW_ARRAY_TENSION: f64 = 44.565_010_109_948_2;
+/// Calibrated effective blanket shear stiffness of the default array, N/m.
+pub const LOW_ARRAY_SHEAR_STIFFNESS: f64 = 12_154.028_592_627_674;
+
+impl Default for ArrayConfig {
+    fn default() -> Self {
+        let mut a = Self::table1();
+        a.boom_bending_stiffness = LOW_ARRAY_BOOM_STIFFNESS;
+        a.tension_per_width = LOW_ARRAY_TENSION;
+        a.blanket_shear_stiffness = LOW_ARRAY_SHEAR_STIFFNESS;
+        a
+    }
+}
+
+/// The paper's Table 1 in its own English units.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Table1English {
+    /// Length, ft.
+    pub length_ft: f64,
+    /// Width, ft.
+    pub width_ft: f64,
+    /// Support boom mass density, lb/ft (pound-mass per foot).
+    pub boom_density_lb_per_ft: f64,
+    /// Support boom bending stiffness, lbf·in².
+    pub boom_stiffness_lbf_in2: f64,
+    /// Blanket mass density, lb/ft² (pound-mass per square foot).
+    pub blanket_density_lb_per_ft2: f64,
+    /// Blanket Young's modulus, psi (enters only through the implied thickness of
+    /// [`crate::calibrate::implied_blanket_thickness`]).
+    pub blanket_modulus_psi: f64,
+}
+
+impl Table1English {
+    /// Table 1 exactly as printed.
+    pub const PAPER: Table1English = Table1English {
+        length_ft: 18.2,
+        width_ft: 6.0,
+        boom_density_lb_per_ft: 0.195,
+        boom_stiffness_lbf_in2: 3.32e5,
+        blanket_density_lb_per_ft2: 0.25,
+        blanket_modulus_psi: 7.0e6,
+    };
+
+    /// Blanket Young's modulus in Pa.
+    #[must_use]
+    pub fn blanket_modulus_pa(&self) -> f64 {
+        nutate_units::psi_to_pa(self.blanket_modulus_psi)
+    }
+}
+
+impl ArrayConfig {
+    /// An array from Table 1 in English units, with a blanket tension in lbf/ft; no tip piece,
+    /// no blanket in-plane shear stiffness, moment-connected tip, 3 modes per class.
+    /// The conversions happen here and nowhere else.
+    #[must_use]
+    pub fn from_table1_english(t: &Table1English, tension_lbf_per_ft: f64) -> Self {
+        use nutate_units as u;
+        ArrayConfig {
+            length: u::ft_to_m(t.length_ft),
+            width: u::ft_to_m(t.width_ft),
+            boom_line_density: u::lb_per_ft_to_kg_per_m(t.boom_density_lb_per_ft),
+            boom_bending_stiffness: u::lbf_in2_to_n_m2(t.boom_stiffness_lbf_in2),
+            blanket_areal_density: u::lb_ft2_to_kg_m2(t.blanket_density_lb_per_ft2),
+            tension_per_width: u::lbf_per_ft_to_n_per_m(tension_lbf_per_ft),
+            blanket_shear_stiffness: 0.0,
+            tip_mass: 0.0,
+            tip_roll_inertia: 0.0,
+            tip_pitch_inertia: 0.0,
+            tip_connection: TipConnection::MomentConnected,
+            bending_modes: 3,
+            twisting_modes: 3,
+            lateral_modes: 3,
+        }
+    }
+
+    /// Table 1 as printed, at a blanket tension of 2.71 lbf/ft (the tension whose bare
+    /// fixed–fixed string frequency is 0.513 Hz).
+    #[must_use]
+    pub fn table1() -> Self {
+        Self::from_table1_english(&Table1English::PAPER, 2.71)
+    }
+
+    /// The paper's high-frequency array (Fig. 6 caption: 1.026 / 1.084 / 8.375 Hz first
+    /// modes): the default array with tension and boom stiffness both ×4 (boom diameter ×2 at
+    /// the same mass per length, I ∝ A·D²). Every bending and twisting frequency doubles
+    /// exactly (scaling law, tested); the blanket shear stiffness does not scale, so the
+    /// lateral frequency less than doubles.
+    #[must_use]
+    pub fn high_frequency() -> Self {
+        let mut a = Self::default();
+        a.tension_per_width *= 4.0;
+        a.boom_bending_stiffness *= 4.0;
+        a
+    }
+
+    /// Number of modes wanted for a class.
+    #[must_use]
+    pub fn modes_for(&self, class: ModeClass) -> usize {
+        match class {
+            ModeClass::Bending => self.bending_modes,
+            ModeClass::Twisting => self.twisting_modes,
+            ModeClass::Lateral => self.lateral_modes,
+        }
+    }
+
+    /// Compression of one boom, N = P·W/2, in N.
+    #[must_use]
+    pub fn boom_compression(&self) -> f64 {
+        self.tension_per_width * self.width / 2.0
+    }
+
+    /// Mass of one wing (two booms, blanket, tip piece), kg.
+    #[must_use]
+    pub fn wing_mass(&self) -> f64 {
+        2.0 * self.boom_line_density * self.length
+            + self.blanket_areal_density * self.width * self.length
+            + self.tip_mass
+    }
+
+    /// Roll inertia of one wing about its x axis (the centreline), kg·m²: the sum-rule limit
+    /// of the twisting class.
+    #[must_use]
+    pub fn wing_roll_inertia(&self) -> f64 {
+        let half = self.width / 2.0;
+        2.0 * self.boom_line_density * self.length * half * half
+            + self.blanket_areal_density * self.length * self.width.powi(3) / 12.0
+            + self.tip_roll_inertia
+    }
+
+    /// Problems with the geometry, densities, stiffnesses and mode counts (not the tension
+    /// against its critical value, which needs these to be valid first).
+    pub(crate) fn parameter_problems(&self) -> Vec<ModesError> {
+        let mut out = Vec::new();
+        let positive = [
+            ("length", self.length),
+            ("width", self.width),
+            ("boom_line_density", self.boom_line_density),
+            ("boom_bending_stiffness", self.boom_bending_stiffness),
+            ("blanket_areal_density", self.blanket_areal_density),
+            ("tension_per_width", self.tension_per_width),
+        ];
+        for (name, v) in positive {
+            if !(v.is_finite() && v > 0.0) {
+                out.push(invalid(name, v, "must be finite and > 0"));
+            }
+        }
+        let non_negative = [
+            ("blanket_shear_stiffness", self.blanket_shear_stiffness),
+            ("tip_mass", self.tip_mass),
+            ("tip_roll_inertia", self.tip_roll_inertia),
+            ("tip_pitch_inertia", self.tip_pitch_inertia),
+        ];
+        for (name, v) in non_negative {
+            if !(v.is_finite() && v >= 0.0) {
+                out.push(invalid(name, v, "must be finite and >= 0"));
+            }
+        }
+        for class in ModeClass::ALL {
+            let n = self.modes_for(class);
+            if n == 0 || n > crate::MAX_MODES {
+                out.push(invalid(
+                    &format!("{}_modes", class.name()),
+                    n as f64,
+                    &format!("must be between 1 and {}", crate::MAX_MODES),
+                ));
+            }
+        }
+        out
+    }
+
+    /// Every problem of the section, each naming field, value and constraint: non-positive or
+    /// non-finite dimensions, densities, stiffness or tension; negative tip properties; zero
+    /// modes; tension at or above the critical tension of any class.
+    #[must_use]
+    pub fn validate(&self) -> Vec<ModesError> {
+        let mut out = self.parameter_problems();
+        if out.is_empty()
+            && let Err(e) = crate::critical::check_below_critical(self)
+        {
+            out.push(e);
+        }
+        out
+    }
+
+    /// `Ok(())` when [`Self::validate`] finds nothing, else its first problem.
+    ///
+    /// # Errors
+    /// The first problem found by [`Self::validate`].
+    pub fn check(&self) -> Result<(), ModesError> {
+        match self.validate().into_iter().next() {
+            None => Ok(()),
+            Some(e) => Err(e),
+        }
+    }
+}
