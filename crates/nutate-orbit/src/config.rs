@@ -228,6 +228,9 @@ pub struct EstimatorConfig {
     pub weak_tolerance: f64,
     /// Integrator relative tolerance.
     pub integrator_rtol: f64,
+    /// EKF passes: pass k > 1 restarts from the RTS-smoothed epoch state of pass k − 1 with
+    /// the same P₀ (re-centred prior). 1 is the paper's single recursive pass.
+    pub ekf_passes: usize,
 }
 
 impl Default for EstimatorConfig {
@@ -247,6 +250,7 @@ impl Default for EstimatorConfig {
             rank_tolerance: 1e-9,
             weak_tolerance: 1e-5,
             integrator_rtol: 1e-12,
+            ekf_passes: 1,
         }
     }
 }

@@ -12,12 +12,15 @@ pub mod elements;
 mod error;
 pub mod force;
 pub mod integrator;
+pub mod io;
 pub mod estimate;
 pub mod kepler;
 pub mod measurement;
 pub mod observability;
+pub mod plots;
 pub mod propagate;
 pub mod simulate;
+pub mod solve;
 
 pub use error::OrbitError;
 

@@ -156,8 +156,10 @@ pub fn analyse(
             let pv = (v.transpose() * pe * v)[(0, 0)];
             pv / (sv[idx] * sv[idx] + pv)
         });
-        let label = if share > 0.99 {
+        let label = if share > 0.99 && dim == 12 {
             format!("common rotation of the orbits about {}", axis_name(&axis))
+        } else if share > 0.99 {
+            format!("rotation of the target orbit about {} (not a symmetry: the tracker is known)", axis_name(&axis))
         } else {
             let phys = &d * v;
             let big_c = (0..dim).max_by(|&a, &b| phys[a].abs().total_cmp(&phys[b].abs())).unwrap_or(0);

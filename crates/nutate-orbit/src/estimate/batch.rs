@@ -90,6 +90,7 @@ fn solve_step(
     x: &DVector<f64>,
     opts: &BatchOptions,
     free: &[usize],
+    lambda: f64,
 ) -> Result<Step, OrbitError> {
     let dim = x.len();
     let jw = whitened_jacobian(lin, used);
@@ -131,6 +132,15 @@ fn solve_step(
     for c in 0..nf {
         let s = scale[c];
         a.column_mut(c).scale_mut(s);
+    }
+    if lambda > 0.0 {
+        // Levenberg–Marquardt rows √λ I in equilibrated coordinates (scale invariant).
+        let m = a.nrows();
+        a = a.resize_vertically(m + nf, 0.0);
+        b = b.resize_vertically(m + nf, 0.0);
+        for c in 0..nf {
+            a[(m + c, c)] = lambda.sqrt();
+        }
     }
     let (dx_eq, cov_eq) = if opts.gauge == GaugeKind::MinimumNorm {
         let svd = a.svd(true, true);
@@ -195,40 +205,66 @@ pub fn fit<M: MeasurementModel>(
         return Err(OrbitError::invalid("fixed", dim as f64, "fixed state index beyond the estimated vector"));
     }
     let free: Vec<usize> = (0..dim).filter(|i| !fixed.contains(i)).collect();
-    let mut x = x0.clone();
-    let mut wrms = f64::INFINITY;
-    let mut last_step = f64::INFINITY;
     let prior_info = match (&opts.gauge, &opts.prior) {
         (GaugeKind::APriori, Some((_, cov))) => cov.clone().try_inverse(),
         _ => None,
     };
+    // Without a prior the joint problem's weak directions make Gauss–Newton crawl from a poor
+    // guess; when a prior is supplied it is used to reach the basin first, and the requested
+    // gauge then takes over from that point (the final solution carries no prior).
+    let mut x = match (&opts.gauge, &opts.prior) {
+        (GaugeKind::None | GaugeKind::Fixed | GaugeKind::MinimumNorm, Some(_)) => {
+            let warm = BatchOptions { gauge: GaugeKind::APriori, ..opts.clone() };
+            if matches!(opts.gauge, GaugeKind::None | GaugeKind::Fixed) {
+                let lin0 = problem.linearize(x0)?;
+                let used0 = used_flags(&lin0, 0.0, f64::INFINITY);
+                check_rank(&lin0, &used0, x0, &free, opts)?;
+            }
+            let mut start = fit(problem, x0, &warm)?.state_vector();
+            for &j in &fixed {
+                start[j] = x0[j];
+            }
+            start
+        }
+        _ => x0.clone(),
+    };
+    let mut lin = problem.linearize(&x)?;
+    let mut wrms = f64::INFINITY;
+    let mut used = used_flags(&lin, opts.edit_sigma, wrms);
+    let mut last_step = f64::INFINITY;
+    let mut lambda = 0.0;
+    let mut small_cost_changes = 0;
     for it in 1..=opts.max_iterations {
-        let lin = problem.linearize(&x)?;
-        let used = used_flags(&lin, opts.edit_sigma, wrms);
         if !used.iter().any(|&u| u) {
             return Err(OrbitError::NoMeasurements { reason: "no visible, unedited observation".into() });
         }
         if it == 1 && matches!(opts.gauge, GaugeKind::None | GaugeKind::Fixed) {
-            let jw = whitened_jacobian(&lin, &used);
-            let jf = DMatrix::from_fn(jw.nrows(), free.len(), |i, c| jw[(i, free[c])]);
-            let gen_full = rotation_generators(&x);
-            let gens = DMatrix::from_fn(free.len(), 3, |c, k| gen_full[(free[c], k)]);
-            let rep = analyse(&jf, &gens, None, opts.rank_tolerance, opts.weak_tolerance);
-            if rep.rank < free.len() {
-                let labels: Vec<String> = rep.weakest.iter().map(|w| {
-                    format!("{} (relative singular value {:.1e}, rotation cosine {:.6})", w.label, w.relative, w.rotation_share)
-                }).collect();
-                return Err(OrbitError::RankDeficient {
-                    rank: rep.rank,
-                    dimension: free.len(),
-                    description: labels.join("; "),
-                });
-            }
+            check_rank(&lin, &used, &x, &free, opts)?;
         }
-        let step = solve_step(&lin, &used, &x, opts, &free)?;
-        x += &step.dx;
+        let cost = cost_of(&lin, &used, &x, opts);
+        // Levenberg–Marquardt: pure Gauss–Newton while the cost falls, damped otherwise
+        // (the joint problem's weak directions make the first undamped steps far too long).
+        let (step, x_new, lin_new) = loop {
+            let step = solve_step(&lin, &used, &x, opts, &free, lambda)?;
+            let x_try = &x + &step.dx;
+            let trial = problem.linearize(&x_try);
+            if let Ok(lt) = trial {
+                let used_try: Vec<bool> = used.iter().zip(&lt.visible).map(|(u, v)| *u && *v).collect();
+                if cost_of(&lt, &used_try, &x_try, opts) <= cost {
+                    lambda = if lambda < 1e-6 { 0.0 } else { lambda / 10.0 };
+                    break (step, x_try, lt);
+                }
+            }
+            lambda = if lambda == 0.0 { 1e-3 } else { lambda * 10.0 };
+            if lambda > 1e12 {
+                return Err(OrbitError::NotConverged { estimator: "batch least squares (no descent step)".into(), iterations: it, last_step });
+            }
+        };
+        x = x_new;
+        lin = lin_new;
         let n_used = used.iter().filter(|&&u| u).count().max(1) as f64;
         wrms = ((0..lin.residuals.len()).filter(|&i| used[i]).map(|i| (lin.residuals[i] / lin.sigma[i]).powi(2)).sum::<f64>() / n_used).sqrt();
+        used = used_flags(&lin, opts.edit_sigma, wrms);
         last_step = free
             .iter()
             .map(|&j| {
@@ -236,32 +272,71 @@ pub fn fit<M: MeasurementModel>(
                 if s > 0.0 { step.dx[j].abs() / s } else { 0.0 }
             })
             .fold(0.0, f64::max);
-        if last_step < opts.convergence {
-            return finish(problem, &x, opts, &free, it, wrms, prior_info.as_ref());
+        // A χ² change below COST_TOLERANCE is statistically invisible (χ² of n ranges has a
+        // spread √(2n) ≈ 50); along the J2-weak directions of the joint problem Gauss–Newton
+        // otherwise crawls for many iterations through a flat, slightly curved valley.
+        let new_cost = cost_of(&lin, &used, &x, opts);
+        let cost_settled = (cost - new_cost).abs() < COST_TOLERANCE;
+        small_cost_changes = if cost_settled { small_cost_changes + 1 } else { 0 };
+        if last_step < opts.convergence || small_cost_changes >= 2 {
+            return finish(problem, &x, &lin, &used, opts, &free, it, prior_info.as_ref());
         }
     }
     Err(OrbitError::NotConverged { estimator: "batch least squares".into(), iterations: opts.max_iterations, last_step })
 }
 
+/// Absolute change of the weighted cost χ² below which an iteration counts as settled.
+pub const COST_TOLERANCE: f64 = 1e-2;
+
+/// Weighted cost Σ (r/σ)² over `used` plus the a-priori term.
+fn cost_of(lin: &Linearization, used: &[bool], x: &DVector<f64>, opts: &BatchOptions) -> f64 {
+    let data: f64 = (0..lin.residuals.len()).filter(|&i| used[i]).map(|i| (lin.residuals[i] / lin.sigma[i]).powi(2)).sum();
+    let prior = match (&opts.gauge, &opts.prior) {
+        (GaugeKind::APriori, Some((mean, cov))) => {
+            let d = x - mean;
+            cov.clone().cholesky().map_or(0.0, |c| d.dot(&c.solve(&d)))
+        }
+        _ => 0.0,
+    };
+    data + prior
+}
+
+/// Refuses a rank-deficient problem when no gauge regularises it.
+fn check_rank(lin: &Linearization, used: &[bool], x: &DVector<f64>, free: &[usize], opts: &BatchOptions) -> Result<(), OrbitError> {
+    let jw = whitened_jacobian(lin, used);
+    let jf = DMatrix::from_fn(jw.nrows(), free.len(), |i, c| jw[(i, free[c])]);
+    let gen_full = rotation_generators(x);
+    let gens = DMatrix::from_fn(free.len(), 3, |c, k| gen_full[(free[c], k)]);
+    let rep = analyse(&jf, &gens, None, opts.rank_tolerance, opts.weak_tolerance);
+    if rep.rank < free.len() {
+        let labels: Vec<String> = rep
+            .weakest
+            .iter()
+            .map(|w| format!("{} (relative singular value {:.1e}, rotation cosine {:.6})", w.label, w.relative, w.rotation_share))
+            .collect();
+        return Err(OrbitError::RankDeficient { rank: rep.rank, dimension: free.len(), description: labels.join("; ") });
+    }
+    Ok(())
+}
+
 fn finish<M: MeasurementModel>(
     problem: &Problem<'_, M>,
     x: &DVector<f64>,
+    lin: &Linearization,
+    used: &[bool],
     opts: &BatchOptions,
     free: &[usize],
     iterations: usize,
-    wrms: f64,
     prior_info: Option<&DMatrix<f64>>,
 ) -> Result<BatchSolution, OrbitError> {
-    let lin = problem.linearize(x)?;
-    let used = used_flags(&lin, opts.edit_sigma, wrms);
-    let step = solve_step(&lin, &used, x, opts, free)?;
+    let step = solve_step(lin, used, x, opts, free, 0.0)?;
     let residuals: Vec<Residual> = problem
         .observations
         .iter()
         .enumerate()
         .map(|(i, o)| Residual { t: o.t, link: o.link, residual: lin.residuals[i], sigma: o.sigma, used: used[i] })
         .collect();
-    let jw = whitened_jacobian(&lin, &used);
+    let jw = whitened_jacobian(lin, used);
     let observability = analyse(&jw, &rotation_generators(x), prior_info, opts.rank_tolerance, opts.weak_tolerance);
     Ok(BatchSolution {
         state: x.iter().copied().collect(),
