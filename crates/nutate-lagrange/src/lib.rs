@@ -33,6 +33,7 @@ pub mod components;
 mod coords;
 mod coupling;
 mod error;
+pub mod example;
 mod frames;
 mod jet;
 mod linear;

@@ -9,8 +9,8 @@ use nutate_lagrange::components::{
     RigidBody,
 };
 use nutate_lagrange::{
-    Angle, Axis, Component, Context, Contribution, EulerSequence, FrameDef, LagrangeError,
-    Series, System,
+    Angle, Axis, Component, Context, Contribution, EulerSequence, FrameDef, LagrangeError, Series,
+    System,
 };
 use proptest::prelude::*;
 
@@ -103,11 +103,20 @@ fn explicit_time_dependence_of_a_total_derivative_cancels() {
 fn bad_inputs_are_typed_errors() {
     let mut sys = System::new();
     let a = sys.add_coordinate("a", "g").unwrap();
-    assert!(matches!(sys.add_coordinate("a", "h"), Err(LagrangeError::DuplicateName { .. })));
+    assert!(matches!(
+        sys.add_coordinate("a", "h"),
+        Err(LagrangeError::DuplicateName { .. })
+    ));
     let f = sys.add_frame(FrameDef::new("f", None)).unwrap();
-    assert!(matches!(sys.add_frame(FrameDef::new("f", None)), Err(LagrangeError::DuplicateName { .. })));
+    assert!(matches!(
+        sys.add_frame(FrameDef::new("f", None)),
+        Err(LagrangeError::DuplicateName { .. })
+    ));
     let later = nutate_lagrange::FrameId(7);
-    assert!(matches!(sys.add_frame(FrameDef::new("g", Some(later))), Err(LagrangeError::FrameOrder { .. })));
+    assert!(matches!(
+        sys.add_frame(FrameDef::new("g", Some(later))),
+        Err(LagrangeError::FrameOrder { .. })
+    ));
     // Degenerate inertia: triangle inequality, negative moment, asymmetry.
     for i in [
         Matrix3::from_diagonal(&Vector3::new(1.0, 1.0, 3.0)),
@@ -138,12 +147,19 @@ fn bad_inputs_are_typed_errors() {
         }],
     };
     match ModalAppendage::new(&mut sys, "w", "array", f, data) {
-        Err(LagrangeError::NonPositiveModalMass { mode: 0, modal_mass, .. }) => assert!(modal_mass <= 0.0),
+        Err(LagrangeError::NonPositiveModalMass {
+            mode: 0,
+            modal_mass,
+            ..
+        }) => assert!(modal_mass <= 0.0),
         other => panic!("{other:?}"),
     }
     // A coordinate nothing gives inertia to: the mass matrix is singular.
     sys.add(CoordinateSpring::new(a, 1.0, 0.0).unwrap());
-    assert!(matches!(sys.linearize(), Err(LagrangeError::SingularMassMatrix { .. })));
+    assert!(matches!(
+        sys.linearize(),
+        Err(LagrangeError::SingularMassMatrix { .. })
+    ));
 }
 
 #[test]
@@ -158,33 +174,79 @@ fn expansions_about_singular_points_are_errors() {
     let f = sys
         .add_frame(FrameDef::new("body", None).euler(
             EulerSequence::S321,
-            [Angle::Coordinate(ids[0]), Angle::Coordinate(ids[1]), Angle::Coordinate(ids[2])],
+            [
+                Angle::Coordinate(ids[0]),
+                Angle::Coordinate(ids[1]),
+                Angle::Coordinate(ids[2]),
+            ],
         ))
         .unwrap();
-    sys.add(RigidBody::new("b", f, 1.0, Vector3::zeros(), Matrix3::from_diagonal(&Vector3::new(2.0, 3.0, 4.0))).unwrap());
+    sys.add(
+        RigidBody::new(
+            "b",
+            f,
+            1.0,
+            Vector3::zeros(),
+            Matrix3::from_diagonal(&Vector3::new(2.0, 3.0, 4.0)),
+        )
+        .unwrap(),
+    );
     match sys.linearize() {
-        Err(LagrangeError::SingularMassMatrix { min_eigenvalue, .. }) => assert!(min_eigenvalue.abs() < 1e-12),
+        Err(LagrangeError::SingularMassMatrix { min_eigenvalue, .. }) => {
+            assert!(min_eigenvalue.abs() < 1e-12)
+        }
         other => panic!("{other:?}"),
     }
     // A spring whose ends coincide: its length has no expansion.
     let mut sys = System::new();
     let x = sys.add_coordinate("x", "g").unwrap();
-    let g = sys.add_frame(FrameDef::new("g", None).rotate(Axis::One, Angle::Coordinate(x))).unwrap();
+    let g = sys
+        .add_frame(FrameDef::new("g", None).rotate(Axis::One, Angle::Coordinate(x)))
+        .unwrap();
     sys.add(CoordinateInertia::new(x, 1.0).unwrap());
-    sys.add(PointSpring::new("s", (g, Vector3::zeros()), (g, Vector3::zeros()), 1.0, 0.0, 0.0).unwrap());
-    assert!(matches!(sys.linearize(), Err(LagrangeError::SingularExpansion { .. })));
+    sys.add(
+        PointSpring::new(
+            "s",
+            (g, Vector3::zeros()),
+            (g, Vector3::zeros()),
+            1.0,
+            0.0,
+            0.0,
+        )
+        .unwrap(),
+    );
+    assert!(matches!(
+        sys.linearize(),
+        Err(LagrangeError::SingularExpansion { .. })
+    ));
     // A spinning attachment for modal data is refused rather than silently wrong.
     let mut sys = System::new();
     let s = sys
-        .add_frame(FrameDef::new("s", None).rotate(Axis::Three, Angle::Spinning { rate: 1.0, phase: 0.0, perturbation: None }))
+        .add_frame(FrameDef::new("s", None).rotate(
+            Axis::Three,
+            Angle::Spinning {
+                rate: 1.0,
+                phase: 0.0,
+                perturbation: None,
+            },
+        ))
         .unwrap();
     let data = ModalData {
         mass: 1.0,
         first_moment: [0.0; 3],
         inertia: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.5]],
-        modes: vec![ModeData { name: "m".into(), modal_mass: 1.0, modal_stiffness: 1.0, momentum: [0.0; 3], angular_momentum: [1.0, 0.0, 0.0] }],
+        modes: vec![ModeData {
+            name: "m".into(),
+            modal_mass: 1.0,
+            modal_stiffness: 1.0,
+            momentum: [0.0; 3],
+            angular_momentum: [1.0, 0.0, 0.0],
+        }],
     };
     let app = ModalAppendage::new(&mut sys, "w", "array", s, data).unwrap();
     sys.add(app);
-    assert!(matches!(sys.linearize(), Err(LagrangeError::Unsupported { .. })));
+    assert!(matches!(
+        sys.linearize(),
+        Err(LagrangeError::Unsupported { .. })
+    ));
 }
