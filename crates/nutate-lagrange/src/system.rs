@@ -360,9 +360,19 @@ impl System {
         let rich = |a1: &DMatrix<f64>, b1: &DMatrix<f64>, a2: &DMatrix<f64>, b2: &DMatrix<f64>| {
             ((a2 - b2) * (4.0 / h) - (a1 - b1) * (1.0 / (2.0 * h))) / 3.0
         };
-        let m_dot = rich(&p1.0, &m1.0, &p2.0, &m2.0);
-        let b_dot = rich(&p1.1, &m1.1, &p2.1, &m2.1);
-        let p_dot = rich(&p1.2, &m1.2, &p2.2, &m2.2);
+        // Rounding in the coefficients (~1e2 ε of their scale) divided by h is the resolution
+        // of these differences; anything below 1e3 ε·scale/h is noise and is set to zero so
+        // that time-independent systems get exactly time-independent equations.
+        let p0 = parts(&e0);
+        let scale = p0.0.amax().max(p0.1.amax()).max(p0.2.amax());
+        let floor = 1e3 * f64::EPSILON * scale / h;
+        let clean = |mut d: DMatrix<f64>| {
+            d.iter_mut().filter(|v| v.abs() <= floor).for_each(|v| *v = 0.0);
+            d
+        };
+        let m_dot = clean(rich(&p1.0, &m1.0, &p2.0, &m2.0));
+        let b_dot = clean(rich(&p1.1, &m1.1, &p2.1, &m2.1));
+        let p_dot = clean(rich(&p1.2, &m1.2, &p2.2, &m2.2));
         raw.c += m_dot;
         raw.k += b_dot;
         for i in 0..n {
