@@ -72,6 +72,9 @@ pub enum DampingError {
         /// The missing coordinate name.
         name: String,
     },
+    /// The Lagrange builder refused a coordinate, frame or component this crate added.
+    #[error("lagrange builder: {0}")]
+    Lagrange(#[from] nutate_lagrange::LagrangeError),
     /// A motion vector does not have one entry per coordinate of the model.
     #[error("{what}: expected length {expected}, got {got}")]
     DimensionMismatch {

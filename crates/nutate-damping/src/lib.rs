@@ -25,6 +25,7 @@
 //! assert!(fuel.dissipated_power(&[0.1, -0.2], &[0.3, 0.05]).unwrap() >= 0.0);
 //! ```
 
+pub mod components;
 mod dissipator;
 pub mod energy_sink;
 mod error;
@@ -33,6 +34,10 @@ pub mod modal;
 pub mod pendulum;
 pub mod tuned;
 
+pub use components::{
+    DissipatorComponent, FuelBoundaryLayer, FuelHandles, PendulumDamperComponent, RotorSpin,
+    attach_dissipator, attach_fuel, attach_pendulum_damper,
+};
 pub use dissipator::{Dissipator, rayleigh_power_factor};
 pub use energy_sink::{EnergySink, RotorDampingRule};
 pub use error::DampingError;
