@@ -51,7 +51,7 @@ fn main() {
         let t = Instant::now();
         let run = ekf::run(&pr, &x0, &p0, &eo).unwrap();
         let el = t.elapsed();
-        let sm = smoother::smooth(&run);
+        let sm = smoother::smooth(&pr, &run).unwrap();
         let e = &sm[0].x - &truth;
         println!("{sf:?} ekf {:?} nis {:.3} smoothed epoch err {:.3} wrms {:.3} used {}", el, run.mean_nis, e.rows(0,3).norm(), run.stats.weighted_rms, run.stats.used);
         println!("  {}", run.observability.verdict);

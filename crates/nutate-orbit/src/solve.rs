@@ -155,7 +155,7 @@ pub fn estimate(
             let mut last = None;
             for _ in 0..passes {
                 let run = ekf::run(&problem, &start, &p0, &opts)?;
-                let sm = smoother::smooth(&run);
+                let sm = smoother::smooth(&problem, &run)?;
                 start = sm[0].x.clone();
                 last = Some((run, sm));
             }

@@ -59,6 +59,8 @@ pub struct FilterStep {
     pub postfit: f64,
     /// Whether the observation was used.
     pub accepted: bool,
+    /// Whether process noise was added in the time update (P⁻ ≠ Φ P Φᵀ).
+    pub process_noise_added: bool,
 }
 
 /// A whole filter run.
@@ -173,6 +175,7 @@ pub fn run<M: MeasurementModel>(
         innovation_sigma: 0.0,
         postfit: 0.0,
         accepted: false,
+        process_noise_added: false,
     });
     let mut x = x0.clone();
     let mut t = 0.0;
@@ -185,6 +188,7 @@ pub fn run<M: MeasurementModel>(
         if opts.process_noise > 0.0 {
             pp += process_noise(opts.process_noise, o.t - t, dim / 6);
         }
+        let t_prev = t;
         t = o.t;
         let tracker_known = problem.known_tracker(k).copied();
         let pred_of = |xv: &DVector<f64>| {
@@ -230,6 +234,7 @@ pub fn run<M: MeasurementModel>(
             innovation_sigma: s.sqrt(),
             postfit: post,
             accepted,
+            process_noise_added: opts.process_noise > 0.0 && o.t > t_prev,
         });
         x = xu;
         p = pu;
