@@ -102,9 +102,9 @@ pub fn attach_pendulum_damper(
 /// `Angle::Spinning` that turns the rotor frame.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RotorSpin {
-    /// ω_s [rad/s].
+    /// ω_s (rad/s).
     pub rate: f64,
-    /// Phase at t = 0 [rad].
+    /// Phase at t = 0 (rad).
     pub phase: f64,
     /// The spin perturbation coordinate β, if the rotor angle is free.
     pub perturbation: Option<CoordId>,
@@ -132,7 +132,7 @@ pub struct FuelBoundaryLayer {
 }
 
 impl FuelBoundaryLayer {
-    /// Damping D_f = I_s1 c_f [N·m·s/rad] on the slip of the despun tilts `xi` for the rotor
+    /// Damping D_f = I_s1 c_f (N·m·s/rad) on the slip of the despun tilts `xi` for the rotor
     /// angle `spin`.
     ///
     /// # Errors

@@ -27,7 +27,7 @@
 //! use nalgebra::DMatrix;
 //! use nutate_damping::{Dissipator, rayleigh_power_factor};
 //!
-//! /// A dashpot of coefficient c [N·s/m] on one coordinate x [m].
+//! /// A dashpot of coefficient c (N·s/m) on one coordinate x (m).
 //! struct Dashpot(f64);
 //! impl Dissipator for Dashpot {
 //!     fn coordinates(&self) -> Vec<String> { vec!["x".into()] }
@@ -55,7 +55,7 @@ pub trait Dissipator {
     /// generalized coordinate (N·m/rad for angles).
     fn circulatory_matrix(&self) -> DMatrix<f64>;
 
-    /// The power factor `B` (`r × 2n`, W^½ units): `|B [q; q̇]|²` is the power dissipated [W].
+    /// The power factor `B` (`r × 2n`, W^½ units): `|B [q; q̇]|²` is the power dissipated (W).
     fn power_factor(&self) -> DMatrix<f64>;
 
     /// The symmetric positive-semidefinite `2n × 2n` power form `W = BᵀB`
@@ -78,7 +78,7 @@ pub trait Dissipator {
         Ok(-(self.damping_matrix() * q_dot + self.circulatory_matrix() * q))
     }
 
-    /// The instantaneous power dissipated by the motion `(q, q̇)` [W]; never negative.
+    /// The instantaneous power dissipated by the motion `(q, q̇)` (W); never negative.
     ///
     /// # Errors
     /// [`DampingError::DimensionMismatch`] if `q` or `q̇` has the wrong length.
@@ -90,7 +90,7 @@ pub trait Dissipator {
         Ok((self.power_factor() * x).norm_squared())
     }
 
-    /// The cycle-mean power [W] of the harmonic motion `q(t) = Re(ẑ e^{iωt})`,
+    /// The cycle-mean power (W) of the harmonic motion `q(t) = Re(ẑ e^{iωt})`,
     /// `q̇ = Re(iω ẑ e^{iωt})`, i.e. `½ xᴴ W x` with `x = [ẑ; iω ẑ]`. For a lightly decaying
     /// eigenmode, pass its eigenvector and `ω = Im λ`: this is the Ė_k of the Likins energy
     /// sink (see [`crate::energy_sink`]). Equals `½ |B x|²`.

@@ -26,8 +26,8 @@ use crate::error::positive;
 use serde::{Deserialize, Serialize};
 
 /// The rigid nutation frequency of a gyrostat with a despun platform, Eq. 3:
-/// ω_N = I_s ω_s/√(I1 I2) [rad/s], with I_s ω_s the rotor's spin momentum and I1, I2 the
-/// system transverse inertias [kg·m²].
+/// ω_N = I_s ω_s/√(I1 I2) (rad/s), with I_s ω_s the rotor's spin momentum and I1, I2 the
+/// system transverse inertias (kg·m²).
 ///
 /// # Errors
 /// Non-positive inertias, non-finite spin rate.
@@ -57,14 +57,14 @@ fn geometric_mean(i1: f64, i2: f64) -> Result<f64, DampingError> {
 /// One dissipating part for the energy-sink estimate.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct EnergySink {
-    /// Cycle-mean dissipated power P_k ≥ 0 [W] at the nutation angle the estimate is made for
+    /// Cycle-mean dissipated power P_k ≥ 0 (W) at the nutation angle the estimate is made for
     /// (e.g. from [`crate::Dissipator::mean_power`]).
     pub power: f64,
-    /// Spin rate Ω_k of the part about the common axis [rad/s] (0 for a despun platform).
+    /// Spin rate Ω_k of the part about the common axis (rad/s) (0 for a despun platform).
     pub body_rate: f64,
 }
 
-/// Σ_k Ė_k/(λ − Ω_k) with Ė_k = −P_k [J/rad]: negative means the nutation decays.
+/// Σ_k Ė_k/(λ − Ω_k) with Ė_k = −P_k (J/rad): negative means the nutation decays.
 ///
 /// # Errors
 /// [`DampingError::SingularEnergySink`] if λ equals some Ω_k; invalid powers.
@@ -85,8 +85,8 @@ pub fn likins_sum(lambda: f64, sinks: &[EnergySink]) -> Result<f64, DampingError
     Ok(sum)
 }
 
-/// The energy-sink nutation decay rate σ = −Σ_k Ė_k / (h θ² (λ − Ω_k)) [1/s] (positive =
-/// decay) for angular momentum h [N·m·s] and the nutation angle θ [rad] at which the powers
+/// The energy-sink nutation decay rate σ = −Σ_k Ė_k / (h θ² (λ − Ω_k)) (1/s) (positive =
+/// decay) for angular momentum h (N·m·s) and the nutation angle θ (rad) at which the powers
 /// were evaluated.
 ///
 /// # Errors
@@ -116,7 +116,7 @@ pub enum RotorDampingRule {
 }
 
 impl RotorDampingRule {
-    /// The critical rotor spin inertia [kg·m²] for transverse inertias I1, I2.
+    /// The critical rotor spin inertia (kg·m²) for transverse inertias I1, I2.
     ///
     /// # Errors
     /// Non-positive inertias.
@@ -146,7 +146,7 @@ impl RotorDampingRule {
     }
 }
 
-/// First-order growth rate [1/s] of the nutation of a gyrostat with a despun platform caused by
+/// First-order growth rate (1/s) of the nutation of a gyrostat with a despun platform caused by
 /// the rotor fuel of Eq. 12 in weak coupling (D_f ≪ fuel inertia × |ω_N − ω_s|):
 ///
 /// σ_f = D_f [1/I_s − (I1 + I2)/(2 I1 I2)] = D_f (1/I_s − 1/I_h),  I_h = 2I1I2/(I1+I2),
@@ -154,7 +154,7 @@ impl RotorDampingRule {
 /// which for I1 = I2 = I is (D_f/I)(1/R − 1). Here I_s = h_r/ω_s is the spin momentum carried
 /// by the rotor *without* the (weakly coupled) fuel body divided by ω_s, and I1, I2 are the
 /// transverse inertias without the fuel body's own rotational inertia (its mass as a point at
-/// the tank centre is included). D_f = I_s1 c_f [N·m·s/rad]. Positive = growth.
+/// the tank centre is included). D_f = I_s1 c_f (N·m·s/rad). Positive = growth.
 ///
 /// # Errors
 /// Non-positive inertias, negative D_f.

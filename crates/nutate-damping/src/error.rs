@@ -33,7 +33,7 @@ pub enum DampingError {
     /// The pendulum arm b_d is zero (or negative): the damper angles would be inert.
     #[error("damper arm length b_d = {value} m must be positive")]
     ZeroArm {
-        /// The offending value [m].
+        /// The offending value (m).
         value: f64,
     },
     /// The damper arm is (nearly) perpendicular to the spin axis: one damper angle moves nothing.
@@ -53,7 +53,7 @@ pub enum DampingError {
         "damper cannot be tuned: nutation frequency ω_N = {nutation_frequency} rad/s (no spin?)"
     )]
     Untunable {
-        /// The nutation frequency offered for tuning [rad/s].
+        /// The nutation frequency offered for tuning (rad/s).
         nutation_frequency: f64,
     },
     /// An energy-sink estimate with the nutation frequency equal to a body's spin rate.
@@ -61,9 +61,9 @@ pub enum DampingError {
         "energy sink singular: nutation frequency λ = {lambda} rad/s equals body spin rate Ω = {body_rate} rad/s"
     )]
     SingularEnergySink {
-        /// Inertial nutation frequency λ [rad/s].
+        /// Inertial nutation frequency λ (rad/s).
         lambda: f64,
-        /// Body spin rate Ω_k [rad/s].
+        /// Body spin rate Ω_k (rad/s).
         body_rate: f64,
     },
     /// A damper coordinate is missing from the coordinate list it is scattered into.

@@ -13,8 +13,8 @@
 //! I_s1 = (2/3) π R_f⁴ (4 − c²)(1 − c²)^½,   I_s3 = (4/3) π R_f⁴ (2 + c²)(1 − c²)^½.
 //! ```
 //!
-//! c_f [N·s/m³] is the wall shear stress per unit slip velocity of an oscillating Stokes layer
-//! of frequency Ω_n: μ/δ with δ = (2μ/(ρ_f Ω_n))^½. I_s1, I_s3 [m⁴] are ∫ d² dA over the wetted
+//! c_f (N·s/m³) is the wall shear stress per unit slip velocity of an oscillating Stokes layer
+//! of frequency Ω_n: μ/δ with δ = (2μ/(ρ_f Ω_n))^½. I_s1, I_s3 (m⁴) are ∫ d² dA over the wetted
 //! spherical zone |z| ≤ R_f(1 − c²)^½ (d = distance from the axis; the inner cylinder is a free
 //! surface and carries no shear) — derived in `docs/damping.md`.
 //!
@@ -52,20 +52,20 @@ pub const DEFAULT_CALIBRATION_FACTOR: f64 = 10.0;
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct FuelConfig {
-    /// Radius R_f of the spherical cavity [m].
+    /// Radius R_f of the spherical cavity (m).
     pub cavity_radius: f64,
     /// Hollow ratio c = r_f/R_f of the axial vapour core, in [0, 1).
     pub hollow_ratio: f64,
-    /// Fuel mass density ρ_f [kg/m³].
+    /// Fuel mass density ρ_f (kg/m³).
     pub density: f64,
-    /// Fuel dynamic viscosity μ [Pa·s].
+    /// Fuel dynamic viscosity μ (Pa·s).
     pub viscosity: f64,
-    /// Ω_n, the frequency of the fuel's oscillation relative to the cavity [rad/s]; `None`
+    /// Ω_n, the frequency of the fuel's oscillation relative to the cavity (rad/s); `None`
     /// means |ω_N − ω_s| (the nutation frequency seen in rotor axes).
     pub relative_frequency: Option<f64>,
     /// Calibration factor κ_f ≥ 0 multiplying the Stokes c_f (dimensionless).
     pub calibration_factor: f64,
-    /// Centre of the cavity in rotor axes relative to the rotor mass centre [m].
+    /// Centre of the cavity in rotor axes relative to the rotor mass centre (m).
     pub tank_position: [f64; 3],
 }
 
@@ -129,15 +129,15 @@ impl FuelConfig {
         ))
     }
 
-    /// Ω_n [rad/s]: the override, or |ω_N − ω_s|.
+    /// Ω_n (rad/s): the override, or |ω_N − ω_s|.
     #[must_use]
     pub fn oscillation_frequency(&self, nutation_frequency: f64, spin_rate: f64) -> f64 {
         self.relative_frequency
             .unwrap_or((nutation_frequency - spin_rate).abs())
     }
 
-    /// The skin-friction coefficient c_f = κ_f (Ω_n ρ_f μ/2)^½ [N·s/m³] for a nutation frequency
-    /// ω_N and rotor spin rate ω_s [rad/s] (used only when Ω_n is not overridden).
+    /// The skin-friction coefficient c_f = κ_f (Ω_n ρ_f μ/2)^½ (N·s/m³) for a nutation frequency
+    /// ω_N and rotor spin rate ω_s (rad/s) (used only when Ω_n is not overridden).
     ///
     /// # Errors
     /// Invalid configuration, or non-finite ω_N, ω_s.
@@ -154,7 +154,7 @@ impl FuelConfig {
     }
 
     /// The resolved fuel damper of Eq. 12 for a configuration with nutation frequency ω_N
-    /// [rad/s] and rotor spin rate ω_s relative to the despun axes [rad/s], acting on the
+    /// (rad/s) and rotor spin rate ω_s relative to the despun axes (rad/s), acting on the
     /// transverse despun-axis tilts named `names` (ξ1, ξ2).
     ///
     /// # Errors
@@ -184,7 +184,7 @@ fn hollow_ratio(c: f64) -> Result<f64, DampingError> {
     }
 }
 
-/// The wetted-area moments (I_s1, I_s3) [m⁴] of the spherical zone of radius R_f [m] left by
+/// The wetted-area moments (I_s1, I_s3) (m⁴) of the spherical zone of radius R_f (m) left by
 /// an axial hollow of ratio c (paper, after Eq. 10):
 /// I_s1 = (2/3)πR_f⁴(4 − c²)(1 − c²)^½ about a transverse axis,
 /// I_s3 = (4/3)πR_f⁴(2 + c²)(1 − c²)^½ about the spin axis.
@@ -202,8 +202,8 @@ pub fn wetted_moments(cavity_radius: f64, hollow_ratio_c: f64) -> Result<(f64, f
     ))
 }
 
-/// The Stokes-layer wall shear per unit slip velocity, (Ω_n ρ_f μ/2)^½ [N·s/m³], for an
-/// oscillation frequency Ω_n [rad/s], density ρ_f [kg/m³] and viscosity μ [Pa·s] (κ_f = 1).
+/// The Stokes-layer wall shear per unit slip velocity, (Ω_n ρ_f μ/2)^½ (N·s/m³), for an
+/// oscillation frequency Ω_n (rad/s), density ρ_f (kg/m³) and viscosity μ (Pa·s) (κ_f = 1).
 #[must_use]
 pub fn stokes_skin_friction(oscillation_frequency: f64, density: f64, viscosity: f64) -> f64 {
     (oscillation_frequency.abs() * density * viscosity / 2.0).sqrt()
@@ -212,19 +212,19 @@ pub fn stokes_skin_friction(oscillation_frequency: f64, density: f64, viscosity:
 /// The rigid fuel body: the liquid of a spherical cavity less its axial hollow (a "napkin ring").
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct FuelBody {
-    /// Fuel mass m_f [kg].
+    /// Fuel mass m_f (kg).
     pub mass: f64,
-    /// Moment of inertia about a transverse axis through the cavity centre, I_ft [kg·m²].
+    /// Moment of inertia about a transverse axis through the cavity centre, I_ft (kg·m²).
     pub transverse_inertia: f64,
-    /// Moment of inertia about the spin axis, I_fa [kg·m²].
+    /// Moment of inertia about the spin axis, I_fa (kg·m²).
     pub axial_inertia: f64,
-    /// Cavity centre in rotor axes relative to the rotor mass centre [m].
+    /// Cavity centre in rotor axes relative to the rotor mass centre (m).
     pub position: [f64; 3],
 }
 
 impl FuelBody {
-    /// Exact mass properties of a sphere of radius R [m] less a coaxial cylinder of radius
-    /// r = cR, density ρ [kg/m³]: with h = R(1 − c²)^½ the half-height of the ring,
+    /// Exact mass properties of a sphere of radius R (m) less a coaxial cylinder of radius
+    /// r = cR, density ρ (kg/m³): with h = R(1 − c²)^½ the half-height of the ring,
     /// m = (4/3)πρh³, I_fa = m(2R² + 3r²)/5, I_ft = m(2R²/5 + r²/10) (c = 0: the solid sphere's
     /// 2mR²/5). Arguments are assumed valid (see [`FuelConfig::body`]).
     #[must_use]
@@ -248,7 +248,7 @@ pub fn skew2() -> DMatrix<f64> {
 }
 
 /// Eq. 11: the rotor-axis tilt φ = C(ψ3) ξ of a despun-axis tilt ξ = (ξ1, ξ2, ξ3), with
-/// C = [[cos ψ3, sin ψ3, 0], [−sin ψ3, cos ψ3, 0], [0, 0, 1]] and ψ3 [rad] the rotor angle.
+/// C = [[cos ψ3, sin ψ3, 0], [−sin ψ3, cos ψ3, 0], [0, 0, 1]] and ψ3 (rad) the rotor angle.
 #[must_use]
 pub fn despun_to_rotor(psi3: f64, xi: [f64; 3]) -> [f64; 3] {
     let (s, c) = psi3.sin_cos();
@@ -256,7 +256,7 @@ pub fn despun_to_rotor(psi3: f64, xi: [f64; 3]) -> [f64; 3] {
 }
 
 /// The rotor-axis relative rate φ̇ = C(ψ3)(ξ̇ + ω_s S ξ) that Eq. 11 implies for a rotor spinning
-/// at ψ̇3 = ω_s [rad/s] (third component ξ̇3) [rad/s].
+/// at ψ̇3 = ω_s (rad/s) (third component ξ̇3) (rad/s).
 #[must_use]
 pub fn rotor_relative_rate(psi3: f64, spin_rate: f64, xi: [f64; 3], xi_dot: [f64; 3]) -> [f64; 3] {
     despun_to_rotor(
@@ -284,7 +284,7 @@ pub struct FuelDamper {
 
 impl FuelDamper {
     /// A fuel damper with transverse and axial coefficients D_f = I_s1 c_f, D_f3 = I_s3 c_f
-    /// [N·m·s/rad], rotor spin rate relative to the despun axes ω_s [rad/s] and two (transverse
+    /// (N·m·s/rad), rotor spin rate relative to the despun axes ω_s (rad/s) and two (transverse
     /// only) or three coordinate names.
     ///
     /// # Errors
@@ -321,19 +321,19 @@ impl FuelDamper {
         self
     }
 
-    /// D_f = I_s1 c_f [N·m·s/rad].
+    /// D_f = I_s1 c_f (N·m·s/rad).
     #[must_use]
     pub fn transverse_damping(&self) -> f64 {
         self.transverse
     }
 
-    /// D_f3 = I_s3 c_f [N·m·s/rad].
+    /// D_f3 = I_s3 c_f (N·m·s/rad).
     #[must_use]
     pub fn axial_damping(&self) -> f64 {
         self.axial
     }
 
-    /// ω_s [rad/s], the rotor rate relative to the despun axes.
+    /// ω_s (rad/s), the rotor rate relative to the despun axes.
     #[must_use]
     pub fn spin_rate(&self) -> f64 {
         self.spin_rate

@@ -1,7 +1,7 @@
 //! Appendage structural damping: linear viscous damping ζ_i of critical per fixed-base mode.
 //!
 //! A modal coordinate η_i of modal mass m_i [kg·m² or kg, per the mode normalisation] and
-//! fixed-base natural frequency ω_i [rad/s] receives `Q_ηi = −2 ζ_i ω_i m_i η̇_i`. The paper's
+//! fixed-base natural frequency ω_i (rad/s) receives `Q_ηi = −2 ζ_i ω_i m_i η̇_i`. The paper's
 //! cases are ζ = 0 (Fig. 8) and ζ = 0.002, "0.2 % critical" (Fig. 9); it warns that the linear
 //! viscous model is not an accurate statement of array damping mechanisms.
 
@@ -51,7 +51,7 @@ impl ModalDampingConfig {
             .unwrap_or(self.damping_ratio)
     }
 
-    /// The damper for modes named `names` with modal masses and natural frequencies [rad/s].
+    /// The damper for modes named `names` with modal masses and natural frequencies (rad/s).
     ///
     /// # Errors
     /// Invalid ratios, non-positive masses or negative frequencies, unequal lengths.
@@ -77,7 +77,7 @@ pub struct ModalDamper {
 }
 
 impl ModalDamper {
-    /// From names, modal masses m_i (> 0), fixed-base frequencies ω_i [rad/s] (≥ 0) and
+    /// From names, modal masses m_i (> 0), fixed-base frequencies ω_i (rad/s) (≥ 0) and
     /// damping ratios ζ_i (≥ 0), all of one length.
     ///
     /// # Errors
@@ -115,7 +115,7 @@ impl ModalDamper {
         })
     }
 
-    /// The coefficients 2 ζ_i ω_i m_i [generalized force per modal rate].
+    /// The coefficients 2 ζ_i ω_i m_i (generalized force per modal rate).
     #[must_use]
     pub fn coefficients(&self) -> &[f64] {
         &self.coefficients

@@ -12,7 +12,7 @@
 //! Q_δi = −c_d b_d² δ̇i             (Eq. 9; the seed numbers it 6 a second time)
 //! ```
 //!
-//! c_d [N·s/m] is the dashpot coefficient on the particle's tangential speed b_d δ̇, so the
+//! c_d (N·s/m) is the dashpot coefficient on the particle's tangential speed b_d δ̇, so the
 //! torque is c_d b_d² δ̇. Cloutier's tuning (paper ref. 27) sets the damper's undamped frequency
 //! √(k_d/(m_d b_d²)) equal to the rigid nutation frequency ω_N of Eq. 3.
 
@@ -28,7 +28,7 @@ use serde::{Deserialize, Serialize};
 pub enum DamperSpring {
     /// Cloutier's tuning: k_d = m_d b_d² ω_N² with ω_N the rigid nutation frequency (Eq. 3).
     Tuned,
-    /// An explicit torsional stiffness k_d [N·m/rad].
+    /// An explicit torsional stiffness k_d (N·m/rad).
     Stiffness(f64),
 }
 
@@ -40,17 +40,17 @@ pub enum DamperSpring {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct DamperConfig {
-    /// Particle mass m_d [kg].
+    /// Particle mass m_d (kg).
     pub mass: f64,
-    /// Arm length b_d [m].
+    /// Arm length b_d (m).
     pub arm_length: f64,
-    /// Hinge position r_h in platform axes F_A [m], from the platform-frame origin.
+    /// Hinge position r_h in platform axes F_A (m), from the platform-frame origin.
     pub hinge_position: [f64; 3],
     /// Arm direction u in platform axes (normalised on use; needs a component along a3).
     pub arm_direction: [f64; 3],
-    /// Spring: `"tuned"` or `{ stiffness = k_d }` [N·m/rad].
+    /// Spring: `"tuned"` or `{ stiffness = k_d }` (N·m/rad).
     pub spring: DamperSpring,
-    /// Dashpot coefficient c_d [N·s/m] (≥ 0; 0 switches platform damping off).
+    /// Dashpot coefficient c_d (N·s/m) (≥ 0; 0 switches platform damping off).
     pub damping_coefficient: f64,
 }
 
@@ -109,8 +109,8 @@ impl DamperConfig {
         out
     }
 
-    /// The spring k_d [N·m/rad] for a configuration whose rigid nutation frequency is ω_N
-    /// [rad/s] (used only by [`DamperSpring::Tuned`]: k_d = m_d b_d² ω_N², Eq. 3 + Cloutier).
+    /// The spring k_d (N·m/rad) for a configuration whose rigid nutation frequency is ω_N
+    /// (rad/s) (used only by [`DamperSpring::Tuned`]: k_d = m_d b_d² ω_N², Eq. 3 + Cloutier).
     ///
     /// # Errors
     /// [`DampingError::Untunable`] if tuned and ω_N is zero or not finite.
@@ -127,7 +127,7 @@ impl DamperConfig {
         }
     }
 
-    /// The resolved damper for nutation frequency ω_N [rad/s], with damper angles named
+    /// The resolved damper for nutation frequency ω_N (rad/s), with damper angles named
     /// `names` (δ1, δ2).
     ///
     /// # Errors
@@ -185,17 +185,17 @@ pub struct PendulumDamper {
 }
 
 impl PendulumDamper {
-    /// m_d [kg].
+    /// m_d (kg).
     #[must_use]
     pub fn mass(&self) -> f64 {
         self.mass
     }
-    /// b_d [m].
+    /// b_d (m).
     #[must_use]
     pub fn arm_length(&self) -> f64 {
         self.arm_length
     }
-    /// Hinge position r_h in platform axes [m].
+    /// Hinge position r_h in platform axes (m).
     #[must_use]
     pub fn hinge_position(&self) -> Vector3<f64> {
         self.hinge_position
@@ -205,12 +205,12 @@ impl PendulumDamper {
     pub fn arm_direction(&self) -> Vector3<f64> {
         self.arm_direction
     }
-    /// k_d [N·m/rad].
+    /// k_d (N·m/rad).
     #[must_use]
     pub fn stiffness(&self) -> f64 {
         self.stiffness
     }
-    /// c_d [N·s/m].
+    /// c_d (N·s/m).
     #[must_use]
     pub fn damping_coefficient(&self) -> f64 {
         self.damping_coefficient
@@ -220,7 +220,7 @@ impl PendulumDamper {
     pub fn names(&self) -> &[String; 2] {
         &self.names
     }
-    /// The damper's undamped frequency on a fixed base, ω_d = √(k_d/(m_d b_d²)) [rad/s].
+    /// The damper's undamped frequency on a fixed base, ω_d = √(k_d/(m_d b_d²)) (rad/s).
     #[must_use]
     pub fn natural_frequency(&self) -> f64 {
         (self.stiffness / (self.mass * self.arm_length.powi(2))).sqrt()
@@ -230,12 +230,12 @@ impl PendulumDamper {
     pub fn damping_ratio(&self) -> f64 {
         self.damping_coefficient / (2.0 * self.mass * self.natural_frequency())
     }
-    /// The particle's nominal position r_h + b_d u in platform axes [m].
+    /// The particle's nominal position r_h + b_d u in platform axes (m).
     #[must_use]
     pub fn nominal_particle_position(&self) -> Vector3<f64> {
         self.hinge_position + self.arm_direction * self.arm_length
     }
-    /// The particle's position in platform axes at damper angles δ [rad]:
+    /// The particle's position in platform axes at damper angles δ (rad):
     /// `r_h + b_d C_DAᵀ u`, C_DA = R1(δ1) R2(δ2), generic so that a truncated series gives the
     /// second-order expansion. `R1`, `R2` are the frame rotations of `nutate-kinematics`.
     #[must_use]
@@ -245,7 +245,7 @@ impl PendulumDamper {
         let arm = c_da.transpose() * u * S::from_f64(self.arm_length);
         self.hinge_position.map(S::from_f64) + arm
     }
-    /// The spring stiffness matrix K = k_d 𝟙₂ on (δ1, δ2) [N·m/rad].
+    /// The spring stiffness matrix K = k_d 𝟙₂ on (δ1, δ2) (N·m/rad).
     #[must_use]
     pub fn stiffness_matrix(&self) -> DMatrix<f64> {
         DMatrix::identity(2, 2) * self.stiffness

@@ -25,15 +25,15 @@ const SCHUR_MAX_ITERATIONS: usize = 10_000;
 /// The two numbers that fix a tuned damper's behaviour on a symmetric gyrostat.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TunedDamperTheory {
-    /// ω_N = h/I′ [rad/s] (sign: positive for spin along +a3).
+    /// ω_N = h/I′ (rad/s) (sign: positive for spin along +a3).
     pub nutation_frequency: f64,
     /// ε = m_d L1²/I′ (dimensionless, in (0, 1)).
     pub mass_ratio: f64,
 }
 
 impl TunedDamperTheory {
-    /// From the gyrostat's transverse inertia without the damper I [kg·m²], rotor momentum h
-    /// [N·m·s], damper mass m_d [kg] and particle distance L1 [m] from the mass centre.
+    /// From the gyrostat's transverse inertia without the damper I (kg·m²), rotor momentum h
+    /// (N·m·s), damper mass m_d (kg) and particle distance L1 (m) from the mass centre.
     ///
     /// # Errors
     /// Non-positive I, m_d; zero L1; zero or non-finite h ([`DampingError::Untunable`]).
@@ -59,8 +59,8 @@ impl TunedDamperTheory {
         })
     }
 
-    /// The three roots s [1/s] of (s − iω_N)(s² + 2ζω_d s + ω_d²) − ε s³ for damper frequency
-    /// ω_d [rad/s] and damping ratio ζ; the real model's other roots are their conjugates and a
+    /// The three roots s (1/s) of (s − iω_N)(s² + 2ζω_d s + ω_d²) − ε s³ for damper frequency
+    /// ω_d (rad/s) and damping ratio ζ; the real model's other roots are their conjugates and a
     /// double zero.
     ///
     /// # Errors
@@ -93,7 +93,7 @@ impl TunedDamperTheory {
         Ok([t[(0, 0)], t[(1, 1)], t[(2, 2)]])
     }
 
-    /// The decay rate [1/s] of the slowest nutation-damper root, −max Re s.
+    /// The decay rate (1/s) of the slowest nutation-damper root, −max Re s.
     ///
     /// # Errors
     /// As [`Self::characteristic_roots`].
@@ -112,25 +112,25 @@ impl TunedDamperTheory {
         (2.0 * self.mass_ratio).sqrt()
     }
 
-    /// Small-ε best decay rate of the tuned damper, |ω_N| √(ε/2) [1/s].
+    /// Small-ε best decay rate of the tuned damper, |ω_N| √(ε/2) (1/s).
     #[must_use]
     pub fn best_decay_rate(&self) -> f64 {
         self.nutation_frequency.abs() * (0.5 * self.mass_ratio).sqrt()
     }
 
-    /// Heavy-damping (ζ ≫ √(2ε)) decay rate of the tuned damper, ε|ω_N|/(2ζ) [1/s].
+    /// Heavy-damping (ζ ≫ √(2ε)) decay rate of the tuned damper, ε|ω_N|/(2ζ) (1/s).
     #[must_use]
     pub fn heavy_damping_decay_rate(&self, damping_ratio: f64) -> f64 {
         self.mass_ratio * self.nutation_frequency.abs() / (2.0 * damping_ratio)
     }
 
-    /// Light-damping (ζ ≪ √(2ε)) decay rate of both tuned hybrid modes, ζ|ω_N|/2 [1/s].
+    /// Light-damping (ζ ≪ √(2ε)) decay rate of both tuned hybrid modes, ζ|ω_N|/2 (1/s).
     #[must_use]
     pub fn light_damping_decay_rate(&self, damping_ratio: f64) -> f64 {
         0.5 * damping_ratio * self.nutation_frequency.abs()
     }
 
-    /// First-order decay rate for a detuned or weak damper [1/s]:
+    /// First-order decay rate for a detuned or weak damper (1/s):
     /// 2εζω_d ω_N⁴ / [(ω_d² − ω_N²)² + (2ζω_d ω_N)²].
     #[must_use]
     pub fn detuned_decay_rate(&self, damper_frequency: f64, damping_ratio: f64) -> f64 {
