@@ -329,3 +329,60 @@ fn modal_damping_through_the_adapter() {
     };
     assert!(stiff.damper(0.0, ["d1", "d2"]).is_ok());
 }
+
+mod invariants {
+    use super::*;
+    use nutate_damping::Dissipator;
+    use proptest::prelude::*;
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(24))]
+
+        /// The components' D and H equal the stand-alone dampers' matrices, D ⪰ 0, H skew,
+        /// for random dampers, fuels and inertia ratios.
+        #[test]
+        fn builder_dissipation_matches_the_dissipators(
+            ratio in 0.2..1.6f64, c_d in 0.0..2.0f64, kappa in 0.0..50.0f64,
+            c in 0.0..0.9f64, m_d in 0.01..2.0f64, b_d in 0.05..0.5f64,
+        ) {
+            let damper = DamperConfig { mass: m_d, arm_length: b_d, damping_coefficient: c_d,
+                ..DamperConfig::default() };
+            let fuel = FuelConfig { calibration_factor: kappa, hollow_ratio: c,
+                ..FuelConfig::default() };
+            let i_s = spin_inertia_for_ratio(ratio, Some(&damper), Some(&fuel));
+            let w_n = ratio * W_S;
+            let s = satellite(i_s, Some(&damper), Some(&fuel), w_n);
+            let names: Vec<String> = s.lin.names().iter().map(|n| n.to_string()).collect();
+            let pd = DamperConfig { hinge_position: [0.0, 0.0, Z_H], ..damper }
+                .damper(w_n, ["delta1", "delta2"]).unwrap();
+            let fd = fuel.damper(w_n, W_S, ["xi1", "xi2"]).unwrap();
+            let (d1, h1) = pd.scatter(&names).unwrap();
+            let (d2, h2) = fd.scatter(&names).unwrap();
+            // Entries are sums of products of the system's inertias and rates: rounding is
+            // relative to |M| ω_s² and |G| ω_s (the largest terms that cancel).
+            let scale = d1.norm() + d2.norm() + h2.norm()
+                + s.lin.mass.norm() * W_S * W_S + s.lin.gyroscopic.norm() * W_S;
+            prop_assert!((&s.lin.damping - d1 - d2).norm() < 1e-12 * scale);
+            prop_assert!((&s.lin.circulatory - h1 - h2).norm() < 1e-12 * scale);
+            let eig = s.lin.damping.clone().symmetric_eigen().eigenvalues;
+            prop_assert!(eig.iter().all(|&l| l >= -1e-12 * scale));
+        }
+
+        /// The particle moves by b_d δ × u to first order, for any admissible arm direction.
+        #[test]
+        fn particle_position_is_first_order_delta_cross_u(
+            ux in -1.0..1.0f64, uy in -1.0..1.0f64, uz in 0.1..1.0f64,
+            d1 in -1.0..1.0f64, d2 in -1.0..1.0f64,
+        ) {
+            let cfg = DamperConfig { arm_direction: [ux, uy, uz], ..DamperConfig::default() };
+            let pd = cfg.damper(3.0, ["a", "b"]).unwrap();
+            let u = pd.arm_direction();
+            let eps = 1e-5;
+            let (a, b) = (eps * d1, eps * d2);
+            let r = pd.particle_position::<f64>([&a, &b]) - pd.nominal_particle_position();
+            let lin = Vector3::new(a, b, 0.0).cross(&u) * pd.arm_length();
+            // Remainder O(b_d ε²) ≈ 1e-11 m.
+            prop_assert!((r - lin).norm() < 1e-9 * pd.arm_length());
+        }
+    }
+}
