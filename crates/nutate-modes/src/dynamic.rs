@@ -193,3 +193,84 @@ pub fn mode_count(m: &ClassModel, omega: f64) -> ModeCount {
         sign: 0,
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    /// Scaled clamped–clamped determinant of the reduced boom (rows v(0), v′(0), v(1), v′(1)).
+    fn clamped_clamped(n: f64, omega_hat: f64) -> f64 {
+        let bb = BoomBasis::new(n, omega_hat);
+        let rows = [
+            bb.eval(0, 0.0),
+            bb.eval(1, 0.0),
+            bb.eval(0, 1.0),
+            bb.eval(1, 1.0),
+        ];
+        Matrix4::from_fn(|i, j| rows[i][j]).determinant() * bb.det_scale()
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(64))]
+        /// The closed-form member count J_b equals the number of sign changes of the
+        /// clamped–clamped determinant found by a dense scan (4000 points up to Ω = 3000,
+        /// i.e. about the 17th clamped–clamped frequency; cells far narrower than the
+        /// root spacing, which grows with Ω).
+        #[test]
+        fn boom_count_matches_dense_scan(n in 0.0f64..(4.0 * std::f64::consts::PI.powi(2) * 0.98)) {
+            let points = 4000;
+            let top: f64 = 3000.0;
+            let mut changes = 0;
+            let mut prev = clamped_clamped(n, top / points as f64 * 1e-3);
+            for i in 1..=points {
+                // Quadratic spacing: uniform in a ∝ √Ω, where the roots are evenly spaced.
+                let w = top * (i as f64 / points as f64).powi(2);
+                let d = clamped_clamped(n, w);
+                if d.signum() != prev.signum() {
+                    changes += 1;
+                }
+                prev = d;
+                if i % 100 == 0 {
+                    let p = Point {
+                        basis: BoomBasis::new(n, w),
+                        n,
+                        tau: 1.0,
+                        kl: 0.0,
+                        m_tip: 0.0,
+                        j_tip: 0.0,
+                    };
+                    prop_assert_eq!(boom_count(&p), changes, "n = {}, Ω = {}", n, w);
+                }
+            }
+        }
+    }
+
+    /// The 2×2 tip stiffness is symmetric (reciprocity), before the symmetrisation.
+    #[test]
+    fn tip_stiffness_is_reciprocal() {
+        let m = ClassModel::new(&crate::ArrayConfig::default(), crate::ModeClass::Bending);
+        for &w in &[0.1, 3.0, 40.0, 900.0] {
+            let p = Point::new(&m, w);
+            let bb = &p.basis;
+            let rows = [
+                bb.eval(0, 0.0),
+                bb.eval(1, 0.0),
+                bb.eval(0, 1.0),
+                bb.eval(1, 1.0),
+            ];
+            let lu = Matrix4::from_fn(|i, j| rows[i][j]).lu();
+            let cv = lu.solve(&Vector4::new(0.0, 0.0, 1.0, 0.0)).unwrap();
+            let ct = lu.solve(&Vector4::new(0.0, 0.0, 0.0, 1.0)).unwrap();
+            let d1 = bb.eval(1, 1.0);
+            let s1 = bb.eval(2, 1.0);
+            let t1 = bb.eval(3, 1.0);
+            let f_theta: f64 = (0..4).map(|j| -(t1[j] + p.n * d1[j]) * ct[j]).sum();
+            let m_v: f64 = (0..4).map(|j| s1[j] * cv[j]).sum();
+            assert!(
+                (f_theta - m_v).abs() < 1e-9 * (1.0 + m_v.abs()),
+                "{f_theta} vs {m_v}"
+            );
+        }
+    }
+}

@@ -28,9 +28,12 @@ pub mod config;
 pub mod critical;
 pub mod dynamic;
 mod error;
+pub mod fe;
 pub mod field;
 pub mod frequencies;
+mod quadrature;
 pub mod roots;
+pub mod shapes;
 
 pub use config::{ArrayConfig, ModeClass, Table1English, TipConnection};
 pub use critical::{array_critical_tension, critical_tension, euler_tension};
@@ -38,6 +41,7 @@ pub use error::ModesError;
 pub use frequencies::{
     ArrayFrequencies, array_frequencies, count_below, natural_frequencies, natural_frequencies_hz,
 };
+pub use shapes::{ModalData, ModeShape, modal_data, mode_shapes};
 
 /// Largest number of modes one call may ask for per class.
 pub const MAX_MODES: usize = 2000;

@@ -1,0 +1,124 @@
+//! Mode shapes: mass orthogonality, energy consistency, sum rules of the modal integrals.
+
+use approx::assert_relative_eq;
+use nalgebra::Vector3;
+use nutate_modes::shapes::{mass_inner_product, sum_rule_limits};
+use nutate_modes::{ArrayConfig, ModalData, ModeClass, TipConnection, mode_shapes};
+
+/// Picks one component of the modal data.
+type Component = fn(&ModalData) -> f64;
+
+/// A default-like array with a real tip piece so that every tip term is exercised.
+fn with_tip(conn: TipConnection) -> ArrayConfig {
+    ArrayConfig {
+        tip_mass: 1.2,
+        tip_roll_inertia: 0.4,
+        tip_pitch_inertia: 0.02,
+        tip_connection: conn,
+        ..ArrayConfig::default()
+    }
+}
+
+/// Distinct modes are mass-orthogonal and each has unit modal mass. Tolerance 1e-9: the
+/// frequencies are exact to 1e-12 and the shapes come from an SVD null vector, so the
+/// inner products are limited by root accuracy times the condition of the 5×5 matrix.
+#[test]
+fn modes_are_mass_orthonormal() {
+    for conn in [TipConnection::Pinned, TipConnection::MomentConnected] {
+        let a = with_tip(conn);
+        for class in ModeClass::ALL {
+            let s = mode_shapes(&a, class, 8).unwrap();
+            for i in 0..s.len() {
+                for j in 0..s.len() {
+                    let m = mass_inner_product(&s[i], &s[j]).unwrap();
+                    let expected = if i == j { 1.0 } else { 0.0 };
+                    assert!(
+                        (m - expected).abs() < 1e-9,
+                        "{class} {conn:?} ({i},{j}): {m}"
+                    );
+                }
+            }
+        }
+    }
+}
+
+/// The strain-energy stiffness of each computed shape equals ω²·M (Rayleigh quotient):
+/// an independent check that the shape solves the field equations and tip conditions.
+#[test]
+fn strain_energy_equals_omega_squared_times_modal_mass() {
+    for conn in [TipConnection::Pinned, TipConnection::MomentConnected] {
+        let a = with_tip(conn);
+        for class in ModeClass::ALL {
+            for s in mode_shapes(&a, class, 10).unwrap() {
+                let d = s.modal_data(&Vector3::zeros());
+                assert_relative_eq!(
+                    d.stiffness,
+                    s.frequency_rad_s.powi(2) * d.modal_mass,
+                    max_relative = 1e-9
+                );
+            }
+        }
+    }
+}
+
+/// Effective-mass sum rules: Σ Pᵢ²/Mᵢ → wing mass and Σ Hᵢ²/Mᵢ → wing inertia.
+/// Convergence: the blanket's share of the residual falls like 1/N (string effective masses
+/// ∝ 1/k²), the booms' like 1/√N (boom effective masses ∝ 1/k² too, but boom frequencies
+/// grow like k², so only ~√N of the first N modes are boom-like). Hence quadrupling N from
+/// 100 to 400 divides the residual by at least 2 (the boom-dominated rate; first moments
+/// converge faster still, see docs/modes.md); at N = 400 it is below 5 %.
+#[test]
+fn effective_mass_sum_rules_converge_like_one_over_n() {
+    let a = with_tip(TipConnection::MomentConnected);
+    let o = Vector3::zeros();
+    for class in ModeClass::ALL {
+        let (mass, inertia) = sum_rule_limits(&a, class);
+        let data: Vec<_> = mode_shapes(&a, class, 400)
+            .unwrap()
+            .iter()
+            .map(|s| s.modal_data(&o))
+            .collect();
+        let partial = |n: usize, f: &Component| {
+            data[..n]
+                .iter()
+                .map(|d| f(d).powi(2) / d.modal_mass)
+                .sum::<f64>()
+        };
+        let (p, h): (Component, Component) = match class {
+            ModeClass::Bending => (|d| d.momentum.z, |d| d.angular_momentum.y),
+            ModeClass::Twisting => (|d| d.momentum.norm(), |d| d.angular_momentum.x),
+            ModeClass::Lateral => (|d| d.momentum.y, |d| d.angular_momentum.z),
+        };
+        let checks = [(mass, &p, "momentum"), (inertia, &h, "angular momentum")];
+        for (limit, f, what) in checks {
+            if limit == 0.0 {
+                assert!(partial(400, f) < 1e-20, "{class} {what}");
+                continue;
+            }
+            let r100 = 1.0 - partial(100, f) / limit;
+            let r400 = 1.0 - partial(400, f) / limit;
+            assert!(r400 > 0.0 && r400 < 0.05, "{class} {what}: residual {r400}");
+            let ratio = r100 / r400;
+            eprintln!("{class} {what}: residual {r100:.3e} (100 modes) {r400:.3e} (400 modes)");
+            assert!(ratio > 1.8, "{class} {what}: {r100} / {r400}");
+        }
+    }
+}
+
+/// The angular momentum about a point o is H₀ − o × P (parallel-axis rule), and the first
+/// bending mode carries most of the wing mass (≈ 70 %: 8/π² for a pure string, more here
+/// because the booms and tip move with the blanket).
+#[test]
+fn angular_momentum_transfers_and_first_mode_dominates() {
+    let a = with_tip(TipConnection::MomentConnected);
+    let s = &mode_shapes(&a, ModeClass::Bending, 1).unwrap()[0];
+    let o = Vector3::new(0.3, -1.0, 2.0);
+    let h0 = s.angular_momentum(&Vector3::zeros());
+    let h = s.angular_momentum(&o);
+    let p = s.momentum();
+    let expected = h0 - o.cross(&p);
+    assert!((h - expected).norm() < 1e-12 * h0.norm());
+    assert!(h.x.abs() > 0.0, "an offset point picks up roll coupling");
+    let fraction = p.z.powi(2) / a.wing_mass();
+    assert!((0.6..0.9).contains(&fraction), "{fraction}");
+}
