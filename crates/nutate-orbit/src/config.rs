@@ -231,6 +231,9 @@ pub struct EstimatorConfig {
     /// EKF passes: pass k > 1 restarts from the RTS-smoothed epoch state of pass k − 1 with
     /// the same P₀ (re-centred prior). 1 is the paper's single recursive pass.
     pub ekf_passes: usize,
+    /// Start from the configured orbits perturbed by a draw from the prior (a simulation
+    /// study); false starts from the configured orbits themselves (a real nominal orbit).
+    pub perturb_guess: bool,
 }
 
 impl Default for EstimatorConfig {
@@ -251,6 +254,7 @@ impl Default for EstimatorConfig {
             weak_tolerance: 1e-5,
             integrator_rtol: 1e-12,
             ekf_passes: 1,
+            perturb_guess: true,
         }
     }
 }
