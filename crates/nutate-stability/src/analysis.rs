@@ -14,12 +14,12 @@
 //! so that undamped "purely appendage" modes and the exact neutral co-rotating fuel mode are
 //! not called unstable.
 
-use crate::eigen::{eigenpairs, Solver};
+use crate::SatelliteConfig;
+use crate::eigen::{Solver, eigenpairs};
 use crate::error::StabilityError;
 use crate::linalg::C64;
 use crate::model::{Group, MatrixModel, StateSystem};
 use crate::satellite::{DecouplingReport, Satellite};
-use crate::SatelliteConfig;
 use serde::Serialize;
 use std::collections::BTreeMap;
 
@@ -122,7 +122,11 @@ fn make_mode(sys: &StateSystem, l: C64, v: &[C64]) -> Mode {
         re: l.re,
         im: l.im,
         frequency: l.im.abs(),
-        decay_time: if l.re == 0.0 { f64::INFINITY } else { -1.0 / l.re },
+        decay_time: if l.re == 0.0 {
+            f64::INFINITY
+        } else {
+            -1.0 / l.re
+        },
         label,
         participation,
     }
@@ -133,9 +137,18 @@ fn make_mode(sys: &StateSystem, l: C64, v: &[C64]) -> Mode {
 /// # Errors
 /// [`StabilityError::NoNutationMode`] if no oscillatory mode has α̇ content.
 pub fn nutation_index(modes: &[Mode], omega_n: f64) -> Result<usize, StabilityError> {
-    let share = |m: &Mode| m.participation.get(&Group::Nutation).copied().unwrap_or(0.0);
-    let best = modes.iter().filter(|m| m.im > 0.0).map(share).fold(0.0, f64::max);
-    if !(best > 0.0) {
+    let share = |m: &Mode| {
+        m.participation
+            .get(&Group::Nutation)
+            .copied()
+            .unwrap_or(0.0)
+    };
+    let best = modes
+        .iter()
+        .filter(|m| m.im > 0.0)
+        .map(share)
+        .fold(0.0, f64::max);
+    if best.is_nan() || best <= 0.0 {
         return Err(StabilityError::NoNutationMode);
     }
     let dist = |m: &Mode| (m.frequency / omega_n).ln().abs();
@@ -154,8 +167,12 @@ pub fn verdict(modes: &[Mode], epsilon: f64) -> Verdict {
     Verdict {
         epsilon,
         max_growth_rate: modes.iter().map(|m| m.re).fold(f64::NEG_INFINITY, f64::max),
-        unstable_modes: (0..modes.len()).filter(|&i| modes[i].re > epsilon).collect(),
-        neutral_modes: (0..modes.len()).filter(|&i| modes[i].re.abs() <= epsilon).collect(),
+        unstable_modes: (0..modes.len())
+            .filter(|&i| modes[i].re > epsilon)
+            .collect(),
+        neutral_modes: (0..modes.len())
+            .filter(|&i| modes[i].re.abs() <= epsilon)
+            .collect(),
     }
 }
 

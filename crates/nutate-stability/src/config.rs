@@ -5,9 +5,11 @@
 //! Masses, lengths and coefficients are given there in the paper's English units and enter
 //! here through `nutate-units`.
 
-use crate::error::{finite, invalid, non_negative, positive, StabilityError};
+use crate::error::{StabilityError, finite, invalid, non_negative, positive};
 use nutate_units::{ft_to_m, lb_ft2_to_kg_m2, lb_per_ft_to_kg_per_m, lb_to_kg};
-use nutate_units::{lbf_s_ft2_to_pa_s, lbf_s_per_ft_to_n_s_per_m, slug_ft2_to_kg_m2, slug_ft3_to_kg_m3};
+use nutate_units::{
+    lbf_s_ft2_to_pa_s, lbf_s_per_ft_to_n_s_per_m, slug_ft2_to_kg_m2, slug_ft3_to_kg_m3,
+};
 use serde::{Deserialize, Serialize};
 
 /// The paper's spin rates [rad/s]: TACSAT I's 5.65 (54 rpm) and the paper's 7.65 and 9.65.
@@ -335,22 +337,40 @@ impl SatelliteConfig {
         if let Some(x) = r.transverse_inertia {
             chk(positive("satellite.rotor.transverse_inertia", x));
         }
-        for (i, x) in r.imbalance.iter().chain(r.products_of_inertia.iter()).enumerate() {
-            chk(finite(&format!("satellite.rotor.imbalance/products[{i}]"), *x));
+        for (i, x) in r
+            .imbalance
+            .iter()
+            .chain(r.products_of_inertia.iter())
+            .enumerate()
+        {
+            chk(finite(
+                &format!("satellite.rotor.imbalance/products[{i}]"),
+                *x,
+            ));
         }
         let p = &self.platform;
         chk(positive("satellite.platform.mass", p.mass));
         for i in 0..3 {
-            chk(finite(&format!("satellite.platform.cm_position[{i}]"), p.cm_position[i]));
+            chk(finite(
+                &format!("satellite.platform.cm_position[{i}]"),
+                p.cm_position[i],
+            ));
             for j in 0..3 {
-                chk(finite(&format!("satellite.platform.inertia[{i}][{j}]"), p.inertia[i][j]));
+                chk(finite(
+                    &format!("satellite.platform.inertia[{i}][{j}]"),
+                    p.inertia[i][j],
+                ));
             }
         }
-        if let Some(e) = crate::mass::check_inertia_tensor("satellite.platform.inertia", &p.inertia) {
+        if let Some(e) = crate::mass::check_inertia_tensor("satellite.platform.inertia", &p.inertia)
+        {
             chk(Err(e));
         }
         let m = &self.array_mount;
-        chk(non_negative("satellite.array_mount.root_radius", m.root_radius));
+        chk(non_negative(
+            "satellite.array_mount.root_radius",
+            m.root_radius,
+        ));
         chk(finite("satellite.array_mount.height", m.height));
         chk(finite("satellite.array_mount.offset[0]", m.offset[0]));
         chk(finite("satellite.array_mount.offset[1]", m.offset[1]));
@@ -359,8 +379,14 @@ impl SatelliteConfig {
         if a.enabled {
             chk(positive("satellite.arrays.length", a.length));
             chk(positive("satellite.arrays.width", a.width));
-            chk(non_negative("satellite.arrays.blanket_areal_density", a.blanket_areal_density));
-            chk(non_negative("satellite.arrays.boom_line_density", a.boom_line_density));
+            chk(non_negative(
+                "satellite.arrays.blanket_areal_density",
+                a.blanket_areal_density,
+            ));
+            chk(non_negative(
+                "satellite.arrays.boom_line_density",
+                a.boom_line_density,
+            ));
             chk(non_negative("satellite.arrays.tip_mass", a.tip_mass));
         }
         let d = &self.damper;
@@ -368,7 +394,10 @@ impl SatelliteConfig {
             chk(positive("satellite.damper.mass", d.mass));
             chk(positive("satellite.damper.arm_length", d.arm_length));
             chk(finite("satellite.damper.hinge_height", d.hinge_height));
-            chk(non_negative("satellite.damper.damping_coefficient", d.damping_coefficient));
+            chk(non_negative(
+                "satellite.damper.damping_coefficient",
+                d.damping_coefficient,
+            ));
             if let Some(k) = d.stiffness {
                 chk(non_negative("satellite.damper.stiffness", k));
             }
@@ -377,18 +406,31 @@ impl SatelliteConfig {
         if f.mode != BodyMode::Absent {
             chk(positive("satellite.fuel.cavity_radius", f.cavity_radius));
             if !(f.hollow_ratio.is_finite() && (0.0..1.0).contains(&f.hollow_ratio)) {
-                chk(Err(invalid("satellite.fuel.hollow_ratio", f.hollow_ratio, "must lie in [0, 1)")));
+                chk(Err(invalid(
+                    "satellite.fuel.hollow_ratio",
+                    f.hollow_ratio,
+                    "must lie in [0, 1)",
+                )));
             }
             chk(positive("satellite.fuel.density", f.density));
             chk(non_negative("satellite.fuel.viscosity", f.viscosity));
-            chk(non_negative("satellite.fuel.calibration_factor", f.calibration_factor));
+            chk(non_negative(
+                "satellite.fuel.calibration_factor",
+                f.calibration_factor,
+            ));
             if let Some(c) = f.skin_friction {
                 chk(non_negative("satellite.fuel.skin_friction", c));
             }
             chk(finite("satellite.fuel.centre_height", f.centre_height));
         }
-        chk(non_negative("satellite.analysis.epsilon", self.analysis.epsilon));
-        chk(positive("satellite.analysis.residual_tolerance", self.analysis.residual_tolerance));
+        chk(non_negative(
+            "satellite.analysis.epsilon",
+            self.analysis.epsilon,
+        ));
+        chk(positive(
+            "satellite.analysis.residual_tolerance",
+            self.analysis.residual_tolerance,
+        ));
         out
     }
 

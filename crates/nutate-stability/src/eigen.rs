@@ -9,7 +9,7 @@
 //! `benches/stability.rs`, reported in `docs/stability.md`).
 
 use crate::error::StabilityError;
-use crate::linalg::{normalize, relative_residual, ComplexLu, C64};
+use crate::linalg::{C64, ComplexLu, normalize, relative_residual};
 use nalgebra::DMatrix;
 use serde::{Deserialize, Serialize};
 
@@ -45,7 +45,9 @@ pub fn schur_eigenvalues(a: &DMatrix<f64>) -> Option<Vec<C64>> {
     let n = a.nrows();
     let schur = a.clone().try_schur(f64::EPSILON, 60 * n.max(10))?;
     let v: Vec<C64> = schur.complex_eigenvalues().iter().copied().collect();
-    v.iter().all(|z| z.re.is_finite() && z.im.is_finite()).then_some(v)
+    v.iter()
+        .all(|z| z.re.is_finite() && z.im.is_finite())
+        .then_some(v)
 }
 
 /// Eigenvalues by faer.
@@ -79,7 +81,9 @@ fn inverse_iteration(a: &DMatrix<f64>, lambda: C64) -> Result<Vec<C64>, Stabilit
     // the vector is O(offset/gap), removed by the second step.
     let offset = 1e-10 * (a.norm() + lambda.norm()).max(1.0);
     let lu = ComplexLu::shifted(a, lambda + C64::new(offset, offset));
-    let mut v: Vec<C64> = (0..n).map(|i| C64::new(1.0 + 0.1 * i as f64, 0.3 - 0.05 * i as f64)).collect();
+    let mut v: Vec<C64> = (0..n)
+        .map(|i| C64::new(1.0 + 0.1 * i as f64, 0.3 - 0.05 * i as f64))
+        .collect();
     for _ in 0..2 {
         lu.solve(&mut v);
         normalize(&mut v)?;
@@ -88,7 +92,8 @@ fn inverse_iteration(a: &DMatrix<f64>, lambda: C64) -> Result<Vec<C64>, Stabilit
 }
 
 fn nalgebra_pairs(a: &DMatrix<f64>) -> Result<Eigenpairs, StabilityError> {
-    let values = schur_eigenvalues(a).ok_or_else(|| StabilityError::Eigen("nalgebra try_schur gave up".into()))?;
+    let values = schur_eigenvalues(a)
+        .ok_or_else(|| StabilityError::Eigen("nalgebra try_schur gave up".into()))?;
     let mut vectors = Vec::with_capacity(values.len());
     let mut max_residual: f64 = 0.0;
     for &l in &values {
@@ -136,9 +141,15 @@ fn faer_pairs(a: &DMatrix<f64>) -> Result<Eigenpairs, StabilityError> {
 /// # Errors
 /// [`StabilityError::Eigen`] if the solver fails or a residual exceeds the tolerance (after
 /// the faer fallback under [`Solver::Auto`]).
-pub fn eigenpairs(a: &DMatrix<f64>, solver: Solver, tolerance: f64) -> Result<Eigenpairs, StabilityError> {
+pub fn eigenpairs(
+    a: &DMatrix<f64>,
+    solver: Solver,
+    tolerance: f64,
+) -> Result<Eigenpairs, StabilityError> {
     if a.iter().any(|x| !x.is_finite()) {
-        return Err(StabilityError::Eigen("state matrix has non-finite entries".into()));
+        return Err(StabilityError::Eigen(
+            "state matrix has non-finite entries".into(),
+        ));
     }
     let checked = |p: Eigenpairs| {
         if p.max_residual <= tolerance {
@@ -187,7 +198,9 @@ mod tests {
         let a = DMatrix::from_row_slice(
             4,
             4,
-            &[0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, -2.0, 0.0, 0.0, -3.0, 0.0, -5.0, 3.0, 0.0],
+            &[
+                0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, -2.0, 0.0, 0.0, -3.0, 0.0, -5.0, 3.0, 0.0,
+            ],
         );
         let mut x = eigenpairs(&a, Solver::Nalgebra, 1e-12).unwrap().values;
         let mut y = eigenpairs(&a, Solver::Faer, 1e-12).unwrap().values;
@@ -196,7 +209,10 @@ mod tests {
         y.sort_by_key(key);
         for (p, q) in x.iter().zip(&y) {
             assert!((p - q).norm() < 1e-12);
-            assert!(p.re.abs() < 1e-12, "conservative gyroscopic: purely imaginary");
+            assert!(
+                p.re.abs() < 1e-12,
+                "conservative gyroscopic: purely imaginary"
+            );
         }
     }
 }

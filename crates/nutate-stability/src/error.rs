@@ -33,7 +33,9 @@ pub enum StabilityError {
     },
     /// Spin and transverse variables are coupled (the paper's mass balancing is violated),
     /// so the transverse equations cannot be analysed alone.
-    #[error("spin and transverse variables are coupled: {term} = {value:e} (balance the platform/array mount, paper's decoupling conditions)")]
+    #[error(
+        "spin and transverse variables are coupled: {term} = {value:e} (balance the platform/array mount, paper's decoupling conditions)"
+    )]
     NotDecoupled {
         /// The largest coupling entry, as `matrix[row, column]`.
         term: String,

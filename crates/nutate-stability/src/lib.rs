@@ -14,15 +14,19 @@
 //! ```
 
 pub mod analysis;
+pub mod boundary;
 pub mod config;
 pub mod eigen;
 mod error;
 pub mod linalg;
 pub mod mass;
 pub mod model;
+pub mod path;
 pub mod reference;
 pub mod roots;
 pub mod satellite;
+pub mod sweep;
+pub mod track;
 
 pub use analysis::{analyze, analyze_model, EigenReport, Mode, Verdict};
 pub use config::{BodyMode, FuelBodyModel, SatelliteConfig};

@@ -33,7 +33,11 @@ impl ComplexLu {
         let mut perm: Vec<usize> = (0..n).collect();
         for k in 0..n {
             let p = (k..n)
-                .max_by(|&x, &y| lu[x * n + k].norm_sqr().total_cmp(&lu[y * n + k].norm_sqr()))
+                .max_by(|&x, &y| {
+                    lu[x * n + k]
+                        .norm_sqr()
+                        .total_cmp(&lu[y * n + k].norm_sqr())
+                })
                 .unwrap_or(k);
             if p != k {
                 for j in 0..n {
@@ -168,7 +172,11 @@ mod tests {
         let b = vec![C64::new(1.0, 2.0), C64::new(-0.5, 0.1), C64::new(0.0, 3.0)];
         let mut x = b.clone();
         lu.solve(&mut x);
-        let ax: Vec<C64> = mat_vec(&a, &x).iter().zip(&x).map(|(p, q)| p - shift * q).collect();
+        let ax: Vec<C64> = mat_vec(&a, &x)
+            .iter()
+            .zip(&x)
+            .map(|(p, q)| p - shift * q)
+            .collect();
         for (p, q) in ax.iter().zip(&b) {
             assert!((p - q).norm() < 1e-13);
         }
@@ -178,7 +186,8 @@ mod tests {
         for j in 0..3 {
             let s: C64 = (0..3)
                 .map(|i| {
-                    let aij = C64::new(a[(i, j)], 0.0) - if i == j { shift } else { C64::new(0.0, 0.0) };
+                    let aij =
+                        C64::new(a[(i, j)], 0.0) - if i == j { shift } else { C64::new(0.0, 0.0) };
                     aij.conj() * y[i]
                 })
                 .sum();

@@ -1,6 +1,6 @@
 //! Rigid-body mass properties: parts, standard solids and the parallel-axis theorem.
 
-use crate::error::{invalid, StabilityError};
+use crate::error::{StabilityError, invalid};
 use nalgebra::{Matrix3, Vector3};
 
 /// A rigid part: mass [kg], mass-centre position [m] and inertia tensor about its own mass
@@ -44,7 +44,11 @@ pub fn parallel_axis(mass: f64, d: &Vector3<f64>) -> Matrix3<f64> {
 pub fn mass_centre(parts: &[Part]) -> (f64, Vector3<f64>) {
     let m: f64 = parts.iter().map(|p| p.mass).sum();
     let first: Vector3<f64> = parts.iter().map(|p| p.mass * p.position).sum();
-    if m > 0.0 { (m, first / m) } else { (0.0, Vector3::zeros()) }
+    if m > 0.0 {
+        (m, first / m)
+    } else {
+        (0.0, Vector3::zeros())
+    }
 }
 
 /// Inertia of a set of parts about `point` [kg·m²].
@@ -96,13 +100,13 @@ pub fn check_inertia_tensor(field: &str, j: &[[f64; 3]; 3]) -> Option<StabilityE
     let m = Matrix3::from_fn(|r, c| j[r][c]);
     let asym = (m - m.transpose()).abs().max();
     let scale = m.abs().max().max(f64::MIN_POSITIVE);
-    if !(asym <= 1e-12 * scale) {
+    if asym.is_nan() || asym > 1e-12 * scale {
         return Some(invalid(field, asym, "inertia tensor must be symmetric"));
     }
     let eig = m.symmetric_eigen().eigenvalues;
     let (a, b, c) = (eig[0], eig[1], eig[2]);
     let min = a.min(b).min(c);
-    if !(min > 0.0) {
+    if min.is_nan() || min <= 0.0 {
         return Some(invalid(field, min, "principal inertias must be > 0"));
     }
     // A real mass distribution satisfies I_i ≤ I_j + I_k for its principal moments.

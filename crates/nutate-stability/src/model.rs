@@ -114,7 +114,13 @@ impl MatrixModel {
         ];
         pairs
             .iter()
-            .map(|(a, b)| if a.shape() == b.shape() { (*a - *b).abs().max() } else { f64::INFINITY })
+            .map(|(a, b)| {
+                if a.shape() == b.shape() {
+                    (*a - *b).abs().max()
+                } else {
+                    f64::INFINITY
+                }
+            })
             .fold(0.0, f64::max)
     }
 
@@ -126,7 +132,12 @@ impl MatrixModel {
     /// [`StabilityError::SingularMass`] if M is not positive definite.
     pub fn reduce(&self) -> Result<StateSystem, StabilityError> {
         let n = self.dof();
-        let scale = self.stiffness.abs().max().max(self.circulatory.abs().max()).max(1e-300);
+        let scale = self
+            .stiffness
+            .abs()
+            .max()
+            .max(self.circulatory.abs().max())
+            .max(1e-300);
         let mut retained = Vec::with_capacity(n);
         for j in 0..n {
             if self.groups[j] == Group::Nutation {
@@ -144,9 +155,13 @@ impl MatrixModel {
                 retained.push(j);
             }
         }
-        let chol = self.mass.clone().cholesky().ok_or_else(|| StabilityError::SingularMass {
-            pivot: self.mass.clone().symmetric_eigen().eigenvalues.min(),
-        })?;
+        let chol = self
+            .mass
+            .clone()
+            .cholesky()
+            .ok_or_else(|| StabilityError::SingularMass {
+                pivot: self.mass.clone().symmetric_eigen().eigenvalues.min(),
+            })?;
         let c = &self.gyroscopic + &self.damping;
         let k = &self.stiffness + &self.circulatory;
         let k_r = DMatrix::from_fn(n, retained.len(), |i, j| k[(i, retained[j])]);

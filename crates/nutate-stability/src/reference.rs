@@ -87,7 +87,13 @@ pub fn rigid_model(sat: &Satellite) -> Result<MatrixModel, StabilityError> {
         let (md, bd, l1) = (d.mass, d.arm_length, d.particle_lever);
         add_block(&mut m.mass, 0, j, md * l1 * bd, false);
         add_block(&mut m.mass, j, 0, md * l1 * bd, false);
-        add_block(&mut m.mass, j, j, md * bd * bd * (1.0 - md / sat.total_mass), false);
+        add_block(
+            &mut m.mass,
+            j,
+            j,
+            md * bd * bd * (1.0 - md / sat.total_mass),
+            false,
+        );
         add_block(&mut m.damping, j, j, d.damping_coefficient * bd * bd, false);
         add_block(&mut m.stiffness, j, j, d.stiffness, false);
     }

@@ -7,7 +7,14 @@ use crate::error::StabilityError;
 /// # Errors
 /// [`StabilityError::NoBracket`] if f(a) and f(b) have the same sign;
 /// [`StabilityError::NoConvergence`] after `max_iter` iterations; any error of `f`.
-pub fn brent<F>(mut f: F, a: f64, b: f64, xtol: f64, max_iter: usize, what: &str) -> Result<f64, StabilityError>
+pub fn brent<F>(
+    mut f: F,
+    a: f64,
+    b: f64,
+    xtol: f64,
+    max_iter: usize,
+    what: &str,
+) -> Result<f64, StabilityError>
 where
     F: FnMut(f64) -> Result<f64, StabilityError>,
 {
@@ -52,7 +59,10 @@ where
             // Inverse quadratic interpolation (secant when a == c).
             let s = fb / fa;
             let (mut p, mut q);
-            if a == c {
+            // a and c coincide exactly after a bisection step: the secant case.
+            #[allow(clippy::float_cmp)]
+            let secant = a == c;
+            if secant {
                 p = 2.0 * m * s;
                 q = 1.0 - s;
             } else {
@@ -95,7 +105,15 @@ mod tests {
     #[test]
     fn finds_the_clamped_free_beam_root() {
         // 1 + cos x cosh x = 0 has its first root at 1.8751040687119611664 (Blevins).
-        let r = brent(|x| Ok(1.0 + x.cos() * x.cosh()), 1.0, 3.0, 1e-15, 100, "beam").unwrap();
+        let r = brent(
+            |x| Ok(1.0 + x.cos() * x.cosh()),
+            1.0,
+            3.0,
+            1e-15,
+            100,
+            "beam",
+        )
+        .unwrap();
         assert!((r - 1.875_104_068_711_961).abs() < 1e-14);
     }
 

@@ -12,7 +12,7 @@
 //! (h_r + I_f ω_s = ω_s (I + I_f) ⇔ h_r = ω_s I).
 
 use crate::config::{BodyMode, FuelBodyModel, SatelliteConfig};
-use crate::error::{invalid, StabilityError};
+use crate::error::{StabilityError, invalid};
 use crate::mass::{self, Part};
 use crate::roots::brent;
 use nalgebra::{Matrix2, Matrix3, Vector3};
@@ -118,7 +118,10 @@ struct Assembly {
 fn rotor_inertias(cfg: &SatelliteConfig, radius: f64) -> (f64, f64) {
     let r = &cfg.rotor;
     let (t, a) = mass::cylinder(r.mass, radius, r.height);
-    (r.transverse_inertia.unwrap_or(t), r.spin_inertia.unwrap_or(a))
+    (
+        r.transverse_inertia.unwrap_or(t),
+        r.spin_inertia.unwrap_or(a),
+    )
 }
 
 /// Fuel mass and (I_ft, I_fa) of the configured fuel body.
@@ -146,7 +149,10 @@ pub fn wetted_moments(cavity_radius: f64, hollow_ratio: f64) -> (f64, f64) {
     let c2 = hollow_ratio * hollow_ratio;
     let k = (1.0 - c2).sqrt();
     let r4 = cavity_radius.powi(4);
-    (2.0 / 3.0 * PI * r4 * (4.0 - c2) * k, 4.0 / 3.0 * PI * r4 * (2.0 + c2) * k)
+    (
+        2.0 / 3.0 * PI * r4 * (4.0 - c2) * k,
+        4.0 / 3.0 * PI * r4 * (2.0 + c2) * k,
+    )
 }
 
 fn wing_parts(cfg: &SatelliteConfig, sign: f64) -> Vec<Part> {
@@ -165,7 +171,11 @@ fn wing_parts(cfg: &SatelliteConfig, sign: f64) -> Vec<Part> {
     }];
     let n = a.boom_count;
     for k in 0..n {
-        let z = if n == 1 { 0.0 } else { b * (f64::from(k) / f64::from(n - 1) - 0.5) };
+        let z = if n == 1 {
+            0.0
+        } else {
+            b * (f64::from(k) / f64::from(n - 1) - 0.5)
+        };
         let m = a.boom_line_density * l;
         local.push(Part {
             mass: m,
@@ -207,12 +217,18 @@ fn assemble(cfg: &SatelliteConfig, radius: f64) -> Assembly {
     }
     if cfg.damper.mode != BodyMode::Absent {
         let d = &cfg.damper;
-        parts.push(Part::point(d.mass, Vector3::new(0.0, 0.0, d.hinge_height + d.arm_length)));
+        parts.push(Part::point(
+            d.mass,
+            Vector3::new(0.0, 0.0, d.hinge_height + d.arm_length),
+        ));
     }
     let mut fuel = None;
     if cfg.fuel.mode != BodyMode::Absent {
         let (m, it, ia) = fuel_body(cfg);
-        parts.push(Part::point(m, Vector3::new(0.0, 0.0, cfg.fuel.centre_height)));
+        parts.push(Part::point(
+            m,
+            Vector3::new(0.0, 0.0, cfg.fuel.centre_height),
+        ));
         fuel = Some((m, it, ia));
     }
     Assembly {
@@ -223,7 +239,10 @@ fn assemble(cfg: &SatelliteConfig, radius: f64) -> Assembly {
 }
 
 /// Inertia ratio, ω_N-free part: (R, whole inertia, carrier inertia, cm, mass) at a radius.
-fn ratio_at(cfg: &SatelliteConfig, radius: f64) -> (f64, Matrix3<f64>, Matrix3<f64>, Vector3<f64>, f64) {
+fn ratio_at(
+    cfg: &SatelliteConfig,
+    radius: f64,
+) -> (f64, Matrix3<f64>, Matrix3<f64>, Vector3<f64>, f64) {
     let asm = assemble(cfg, radius);
     let (m, cm) = mass::mass_centre(&asm.parts);
     let carrier = mass::inertia_about(&asm.parts, &cm);
@@ -261,7 +280,9 @@ impl Satellite {
         let omega_n = ratio * w;
         let damper = (cfg.damper.mode != BodyMode::Absent).then(|| {
             let d = &cfg.damper;
-            let k = d.stiffness.unwrap_or(d.mass * d.arm_length * d.arm_length * omega_n * omega_n);
+            let k = d
+                .stiffness
+                .unwrap_or(d.mass * d.arm_length * d.arm_length * omega_n * omega_n);
             Damper {
                 mode: d.mode,
                 mass: d.mass,
@@ -331,7 +352,10 @@ fn solve_radius(cfg: &SatelliteConfig, target: f64) -> Result<f64, StabilityErro
         ));
     }
     let (lo, hi) = (1e-4 * cfg.rotor.height, 1e3 * cfg.rotor.height);
-    let (rlo, rhi) = (inertia_ratio_at_radius(cfg, lo), inertia_ratio_at_radius(cfg, hi));
+    let (rlo, rhi) = (
+        inertia_ratio_at_radius(cfg, lo),
+        inertia_ratio_at_radius(cfg, hi),
+    );
     if !(target > rlo && target < rhi) {
         return Err(invalid(
             "satellite.rotor.inertia_ratio",
@@ -351,7 +375,10 @@ fn solve_radius(cfg: &SatelliteConfig, target: f64) -> Result<f64, StabilityErro
 
 fn check_equilibrium(cfg: &SatelliteConfig) -> Result<(), StabilityError> {
     let r = &cfg.rotor;
-    let names = ["satellite.rotor.imbalance[0]", "satellite.rotor.imbalance[1]"];
+    let names = [
+        "satellite.rotor.imbalance[0]",
+        "satellite.rotor.imbalance[1]",
+    ];
     for (n, v) in names.iter().zip(r.imbalance) {
         if v != 0.0 {
             return Err(StabilityError::NotEquilibrium {
@@ -361,13 +388,17 @@ fn check_equilibrium(cfg: &SatelliteConfig) -> Result<(), StabilityError> {
             });
         }
     }
-    let names = ["satellite.rotor.products_of_inertia[0]", "satellite.rotor.products_of_inertia[1]"];
+    let names = [
+        "satellite.rotor.products_of_inertia[0]",
+        "satellite.rotor.products_of_inertia[1]",
+    ];
     for (n, v) in names.iter().zip(r.products_of_inertia) {
         if v != 0.0 {
             return Err(StabilityError::NotEquilibrium {
                 term: (*n).to_string(),
                 value: v,
-                reason: "a rotor spin axis that is not principal needs a rotating torque ω_s² J_i3".into(),
+                reason: "a rotor spin axis that is not principal needs a rotating torque ω_s² J_i3"
+                    .into(),
             });
         }
     }

@@ -1,0 +1,87 @@
+//! Continuous tracking of eigenvalues along a parameter path by two-sided Rayleigh-quotient
+//! iteration: each step factorizes (A − μ𝟙) once, solves for the right and (by the adjoint
+//! solve of the same factors) the left vector, and updates μ = wᴴAv/wᴴv, which converges
+//! cubically-like for a simple eigenvalue. A full eigendecomposition is needed only to start.
+
+use crate::error::StabilityError;
+use crate::linalg::{C64, ComplexLu, dot_h, mat_vec, normalize, relative_residual};
+use nalgebra::DMatrix;
+
+/// A tracked eigen-triple: eigenvalue, right and left vectors (unit 2-norm).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Tracked {
+    /// Eigenvalue [1/s].
+    pub lambda: C64,
+    /// Right vector.
+    pub right: Vec<C64>,
+    /// Left vector (wᴴ A = λ wᴴ).
+    pub left: Vec<C64>,
+    /// Factorizations used by the last refinement.
+    pub factorizations: usize,
+}
+
+/// Refines an eigen-triple of `a` from a nearby estimate (the triple of a neighbouring
+/// parameter value), to |Δμ| ≤ 1e-13 (|μ| + 1) and residual ≤ `tolerance`.
+///
+/// # Errors
+/// [`StabilityError::NoConvergence`] after 40 steps; [`StabilityError::Eigen`] for a residual
+/// above `tolerance`.
+pub fn refine(
+    a: &DMatrix<f64>,
+    start: &Tracked,
+    tolerance: f64,
+) -> Result<Tracked, StabilityError> {
+    let mut mu = start.lambda;
+    let mut v = start.right.clone();
+    let mut w = start.left.clone();
+    for it in 1..=40 {
+        let lu = ComplexLu::shifted(a, mu);
+        lu.solve(&mut v);
+        normalize(&mut v)?;
+        lu.solve_adjoint(&mut w);
+        normalize(&mut w)?;
+        let den = dot_h(&w, &v);
+        let next = if den.norm() > 1e-8 {
+            dot_h(&w, &mat_vec(a, &v)) / den
+        } else {
+            // Nearly defective: fall back on the one-sided quotient.
+            dot_h(&v, &mat_vec(a, &v))
+        };
+        let step = (next - mu).norm();
+        mu = next;
+        if step <= 1e-13 * (mu.norm() + 1.0) {
+            let res = relative_residual(a, mu, &v);
+            if res > tolerance {
+                return Err(StabilityError::Eigen(format!("tracked residual {res:e}")));
+            }
+            return Ok(Tracked {
+                lambda: mu,
+                right: v,
+                left: w,
+                factorizations: it,
+            });
+        }
+    }
+    Err(StabilityError::NoConvergence {
+        what: "Rayleigh-quotient eigenvalue tracking".into(),
+        iterations: 40,
+    })
+}
+
+/// A left eigenvector for a converged right pair, by one adjoint inverse-iteration step.
+///
+/// # Errors
+/// [`StabilityError::Eigen`] if the vector cannot be normalized.
+pub fn left_vector(a: &DMatrix<f64>, lambda: C64) -> Result<Vec<C64>, StabilityError> {
+    let n = a.nrows();
+    let offset = 1e-10 * (a.norm() + lambda.norm()).max(1.0);
+    let lu = ComplexLu::shifted(a, lambda + C64::new(offset, offset));
+    let mut w: Vec<C64> = (0..n)
+        .map(|i| C64::new(0.7 - 0.03 * i as f64, 0.2 + 0.1 * i as f64))
+        .collect();
+    for _ in 0..2 {
+        lu.solve_adjoint(&mut w);
+        normalize(&mut w)?;
+    }
+    Ok(w)
+}
