@@ -48,13 +48,19 @@ fn check_file(path: &Path) {
             let doc = roxmltree::Document::parse(std::str::from_utf8(&bytes).unwrap())
                 .unwrap_or_else(|e| panic!("{} is not XML: {e}", path.display()));
             assert_eq!(doc.root_element().tag_name().name(), "svg");
-            // The axes are labelled: at least one text element carries a unit in brackets.
-            assert!(
-                doc.descendants()
-                    .any(|n| n.text().is_some_and(|t| t.contains('['))),
-                "{}: no axis title with a unit",
-                path.display()
-            );
+            // The axes are labelled as the plot's JSON says.
+            let json: Value =
+                serde_json::from_slice(&std::fs::read(path.with_extension("json")).unwrap())
+                    .unwrap();
+            let texts: Vec<&str> = doc.descendants().filter_map(|n| n.text()).collect();
+            for axis in ["x", "y"] {
+                let label = json[axis]["label"].as_str().unwrap();
+                assert!(
+                    texts.iter().any(|t| t.contains(label)),
+                    "{}: no axis title {label:?}",
+                    path.display()
+                );
+            }
         }
         "csv" => {
             let mut r = csv::Reader::from_reader(bytes.as_slice());
@@ -126,7 +132,8 @@ fn quick_run_on_the_default_writes_every_promised_file() {
             }
             "computed" => {
                 let files = p["files"].as_array().unwrap();
-                assert!(!files.is_empty(), "{id} computed but wrote nothing");
+                // `model` checks claims without a figure; every other part draws one.
+                assert_eq!(files.is_empty(), id == "model", "{id}: files {files:?}");
                 for f in files {
                     let name = f.as_str().unwrap();
                     check_file(&out.join(name));

@@ -10,7 +10,7 @@
 pub enum Section {
     /// The abstract of the first paper.
     Abstract,
-    /// The discussion of a figure or equation.
+    /// The body of the paper: introduction, equations and figure discussions.
     Figures,
     /// The conclusions of the first paper.
     Conclusions,
@@ -23,7 +23,7 @@ impl Section {
     pub fn heading(self) -> &'static str {
         match self {
             Self::Abstract => "Abstract (paper 1)",
-            Self::Figures => "Figures and equations (paper 1)",
+            Self::Figures => "Body of the paper: introduction, equations, figures (paper 1)",
             Self::Conclusions => "Conclusions (paper 1)",
             Self::OdAbstract => "Abstract (paper 2, range-only orbit determination)",
         }
@@ -128,6 +128,13 @@ pub const CLAIMS: &[Claim] = &[
          a boom with pinned/pinned end constraints.",
         "fig3",
         "euler-load",
+    ),
+    claim(
+        Figures,
+        "Introduction (after Likins)",
+        "If damping occurs only in the platform, the motion is always stable.",
+        "model",
+        "platform-only",
     ),
     claim(
         Figures,

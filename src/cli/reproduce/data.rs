@@ -46,6 +46,7 @@ mod tests {
             title: "t".into(),
             x: Axis::linear("R", ""),
             y: Axis::log("c_d", "N s/m"),
+            y_range: None,
             series: vec![Series::new(
                 "ω_s = 5.65 rad/s",
                 Style::Line,

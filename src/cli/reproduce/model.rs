@@ -101,6 +101,9 @@ pub struct Plot {
     pub x: Axis,
     /// Ordinate.
     pub y: Axis,
+    /// Fixed ordinate range `[lo, hi]` (points outside are clipped; the data files keep
+    /// them); fitted to the data when `None`.
+    pub y_range: Option<[f64; 2]>,
     /// The series, in legend order.
     pub series: Vec<Series>,
 }

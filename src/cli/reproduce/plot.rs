@@ -8,6 +8,7 @@
 use super::model::{Plot, Series, Style};
 use anyhow::{Context, anyhow};
 use plotters::coord::Shift;
+use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 use std::ops::Range;
 use std::path::Path;
@@ -163,13 +164,32 @@ fn label_count(r: &Range<f64>, log: bool) -> usize {
     }
 }
 
+/// The marker of the `i`-th series at `p`: filled circle, cross or hollow triangle in turn,
+/// so that coinciding points of different series stay visible.
+fn marker<C, DB: DrawingBackend>(i: usize, p: C, color: RGBColor) -> DynElement<'static, DB, C>
+where
+    C: Clone + 'static,
+{
+    match i % 3 {
+        0 => Circle::new(p, 3, color.filled()).into_dyn(),
+        1 => Cross::new(p, 5, color.stroke_width(2)).into_dyn(),
+        _ => TriangleMarker::new(p, 6, color.stroke_width(1)).into_dyn(),
+    }
+}
+
 /// Draws `plot` on any plotters backend.
 fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, plot: &Plot) -> anyhow::Result<()> {
     let (lx, ly) = (plot.x.log, plot.y.log);
     let all: Vec<Vec<Vec<(f64, f64)>>> = plot.series.iter().map(|s| runs(s, lx, ly)).collect();
     let points = || all.iter().flatten().flatten();
     let xr = range(points().map(|p| p.0), lx);
-    let yr = range(points().map(|p| p.1), ly);
+    let yr = match plot.y_range {
+        Some([lo, hi]) => match (to_axis(lo, ly), to_axis(hi, ly)) {
+            (Some(lo), Some(hi)) if hi > lo => lo..hi,
+            _ => range(points().map(|p| p.1), ly),
+        },
+        None => range(points().map(|p| p.1), ly),
+    };
 
     root.fill(&WHITE).map_err(plot_err)?;
     let mut chart = ChartBuilder::on(root)
@@ -226,7 +246,7 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, plot: &Plot) -> anyho
                     ))
                     .map_err(plot_err)?,
                 Style::Points => chart
-                    .draw_series(piece.iter().map(|&p| Circle::new(p, 3, color.filled())))
+                    .draw_series(piece.iter().map(|&p| marker(i, p, color)))
                     .map_err(plot_err)?,
             };
             if j == 0 && !series.label.is_empty() {
@@ -234,9 +254,18 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, plot: &Plot) -> anyho
                 let style = series.style;
                 anno.label(series.label.as_str())
                     .legend(move |(x, y)| match style {
-                        Style::Points => Circle::new((x + 10, y), 4, color.filled()).into_dyn(),
-                        _ => PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
-                            .into_dyn(),
+                        Style::Points => marker(i, (x + 10, y), color),
+                        Style::Dashed => DashedPathElement::new(
+                            vec![(x, y), (x + 20, y)],
+                            6,
+                            3,
+                            color.stroke_width(2),
+                        )
+                        .into_dyn(),
+                        Style::Line => {
+                            PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
+                                .into_dyn()
+                        }
                     });
             }
         }
@@ -270,6 +299,7 @@ mod tests {
             } else {
                 Axis::linear("c_d", "N s/m")
             },
+            y_range: None,
             series: vec![
                 Series::new(
                     "a",
