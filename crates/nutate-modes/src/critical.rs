@@ -7,18 +7,6 @@ use crate::config::{ArrayConfig, ModeClass};
 use crate::dynamic::{Point, tip_stiffness};
 use crate::error::ModesError;
 
-/// Smallest eigenvalue sign proxy of the static tip stiffness at tension `p` (N/m): the
-/// determinant for a 2×2 K (its first pivot stays positive below the first buckling load),
-/// K_VV for a scalar K. `None` at a boom pole.
-fn static_stiffness_det(a: &ArrayConfig, class: ModeClass, p: f64) -> Option<f64> {
-    let mut arr = a.clone();
-    arr.tension_per_width = p;
-    let m = ClassModel::new(&arr, class);
-    let pt = Point::new(&m, 0.0);
-    let (k, rot) = tip_stiffness(&m, &pt)?;
-    Some(if rot { k[0] * k[2] - k[1] * k[1] } else { k[0] })
-}
-
 /// Tension per width (N/m) at which one boom reaches its clamped–clamped buckling load
 /// 4π²EI/L²: the end of the range where the Wittrick–Williams boom count is valid.
 #[must_use]
@@ -34,8 +22,9 @@ pub fn euler_tension(a: &ArrayConfig) -> f64 {
 }
 
 /// Critical tension per width of a class, N/m (the array's parameters other than the
-/// tension must be valid). Found by scanning the static tip stiffness and bisecting its
-/// determinant to 1e-14 relative; capped at [`boom_clamped_buckling_tension`].
+/// tension must be valid): the smallest tension at which the static tip stiffness stops
+/// being positive definite, found by a 256-step scan and bisection to 1e-14 relative;
+/// capped at [`boom_clamped_buckling_tension`].
 ///
 /// # Errors
 /// [`ModesError::InvalidParameter`] for invalid geometry, densities or stiffness.
@@ -49,7 +38,11 @@ pub fn critical_tension(a: &ArrayConfig, class: ModeClass) -> Result<f64, ModesE
         return Err(e);
     }
     let cap = boom_clamped_buckling_tension(a);
-    let positive = |p: f64| static_stiffness_det(a, class, p).is_some_and(|d| d > 0.0);
+    let positive = |p: f64| {
+        let mut arr = a.clone();
+        arr.tension_per_width = p;
+        statically_stable(&arr, class)
+    };
     let steps = 256;
     let mut lo = 0.0;
     for i in 1..steps {
@@ -89,21 +82,37 @@ pub fn array_critical_tension(a: &ArrayConfig) -> Result<(ModeClass, f64), Modes
     Ok(best)
 }
 
-/// `Ok` if the tension is below the critical tension of `class`.
+/// `true` when the static tip stiffness of `class` at the array's own tension is positive
+/// definite: no natural frequency of the class is zero or imaginary. The stable tensions
+/// form the interval (0, P_crit) (tested), so this is one evaluation instead of a scan.
+#[must_use]
+pub fn statically_stable(a: &ArrayConfig, class: ModeClass) -> bool {
+    if a.tension_per_width >= boom_clamped_buckling_tension(a) {
+        return false;
+    }
+    let m = ClassModel::new(a, class);
+    let pt = Point::new(&m, 0.0);
+    match tip_stiffness(&m, &pt) {
+        Some((k, true)) => k[0] > 0.0 && k[0] * k[2] - k[1] * k[1] > 0.0,
+        Some((k, false)) => k[0] > 0.0,
+        None => false,
+    }
+}
+
+/// `Ok` if the tension is below the critical tension of `class` (the array's other
+/// parameters must be valid). The critical tension is computed only for the error message.
 pub(crate) fn check_class_below_critical(
     a: &ArrayConfig,
     class: ModeClass,
 ) -> Result<(), ModesError> {
-    let p = critical_tension(a, class)?;
-    if a.tension_per_width < p {
-        Ok(())
-    } else {
-        Err(ModesError::TensionAboveCritical {
-            tension: a.tension_per_width,
-            critical: p,
-            class: class.name().into(),
-        })
+    if statically_stable(a, class) {
+        return Ok(());
     }
+    Err(ModesError::TensionAboveCritical {
+        tension: a.tension_per_width,
+        critical: critical_tension(a, class)?,
+        class: class.name().into(),
+    })
 }
 
 /// `Ok` if the tension is below the critical tension of every class.

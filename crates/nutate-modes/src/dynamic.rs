@@ -17,7 +17,7 @@
 
 use crate::class::{BOOMS, ClassModel, TipRotation};
 use crate::field::BoomBasis;
-use nalgebra::{Matrix4, Matrix5, Vector4};
+use nalgebra::{Matrix5, Vector4};
 
 /// Dimensionless quantities of a class at one frequency.
 #[derive(Debug, Clone, Copy)]
@@ -46,13 +46,10 @@ impl Point {
 
 /// The 5×5 characteristic matrix (rows as in the module docs, columns c₁..c₄, A).
 pub(crate) fn characteristic_matrix(m: &ClassModel, p: &Point) -> Matrix5<f64> {
-    let bb = &p.basis;
-    let v0 = bb.eval(0, 0.0);
-    let d0 = bb.eval(1, 0.0);
-    let v1 = bb.eval(0, 1.0);
-    let d1 = bb.eval(1, 1.0);
-    let s1 = bb.eval(2, 1.0);
-    let t1 = bb.eval(3, 1.0);
+    let root = p.basis.derivatives(0.0);
+    let tip = p.basis.derivatives(1.0);
+    let (v0, d0) = (root[0], root[1]);
+    let [v1, d1, s1, t1] = tip;
     let (sk, ck) = p.kl.sin_cos();
     let mut c = Matrix5::zeros();
     for j in 0..4 {
@@ -77,7 +74,9 @@ pub(crate) fn characteristic_matrix(m: &ClassModel, p: &Point) -> Matrix5<f64> {
 #[must_use]
 pub fn characteristic(m: &ClassModel, omega: f64) -> f64 {
     let p = Point::new(m, omega);
-    characteristic_matrix(m, &p).determinant() * p.basis.det_scale()
+    let c = characteristic_matrix(m, &p);
+    crate::small::det::<5>(std::array::from_fn(|i| std::array::from_fn(|j| c[(i, j)])))
+        * p.basis.det_scale()
 }
 
 /// Tip dynamic stiffness of the reduced problem, dimensionless (congruent to the physical
@@ -85,20 +84,14 @@ pub fn characteristic(m: &ClassModel, omega: f64) -> f64 {
 /// `rotational = false` when the tip slope is clamped. `None` at a boom pole (ω is then a
 /// clamped–clamped boom frequency).
 pub(crate) fn tip_stiffness(m: &ClassModel, p: &Point) -> Option<([f64; 3], bool)> {
-    let bb = &p.basis;
-    let rows = [
-        bb.eval(0, 0.0),
-        bb.eval(1, 0.0),
-        bb.eval(0, 1.0),
-        bb.eval(1, 1.0),
-    ];
-    let d = Matrix4::from_fn(|i, j| rows[i][j]);
-    let lu = d.lu();
-    let cv = lu.solve(&Vector4::new(0.0, 0.0, 1.0, 0.0))?;
-    let ct = lu.solve(&Vector4::new(0.0, 0.0, 0.0, 1.0))?;
-    let d1 = bb.eval(1, 1.0);
-    let s1 = bb.eval(2, 1.0);
-    let t1 = bb.eval(3, 1.0);
+    let root = p.basis.derivatives(0.0);
+    let [v1, d1, s1, t1] = p.basis.derivatives(1.0);
+    let x = crate::small::solve(
+        [root[0], root[1], v1, d1],
+        [[0.0, 0.0], [0.0, 0.0], [1.0, 0.0], [0.0, 1.0]],
+    )?;
+    let cv = Vector4::new(x[0][0], x[1][0], x[2][0], x[3][0]);
+    let ct = Vector4::new(x[0][1], x[1][1], x[2][1], x[3][1]);
     let force = |c: &Vector4<f64>| (0..4).map(|j| -(t1[j] + p.n * d1[j]) * c[j]).sum::<f64>();
     let moment = |c: &Vector4<f64>| (0..4).map(|j| s1[j] * c[j]).sum::<f64>();
     let kvv = BOOMS * force(&cv) + p.tau * string_cot(p.kl) - p.m_tip;
@@ -197,6 +190,7 @@ pub fn mode_count(m: &ClassModel, omega: f64) -> ModeCount {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use nalgebra::Matrix4;
     use proptest::prelude::*;
 
     /// Scaled clamped–clamped determinant of the reduced boom (rows v(0), v′(0), v(1), v′(1)).

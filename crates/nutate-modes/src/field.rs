@@ -52,6 +52,41 @@ impl BoomBasis {
         }
     }
 
+    /// Derivatives 0..=3 of the four basis functions at ξ (`out[k][j]` = d^k φ_j/dξ^k),
+    /// evaluating each transcendental function once.
+    #[must_use]
+    pub fn derivatives(&self, xi: f64) -> [[f64; 4]; 4] {
+        let (a, b) = (self.a, self.b);
+        let (s, c) = (a * xi).sin_cos();
+        let trig = [
+            [c, s],
+            [-a * s, a * c],
+            [-a * a * c, -a * a * s],
+            [a * a * a * s, -a * a * a * c],
+        ];
+        let hyp = if self.hyperbolic {
+            let ch = (b * xi).cosh();
+            let sh = (b * xi).sinh();
+            let shb = if b > 0.0 { sh / b } else { xi };
+            [
+                [ch, shb],
+                [b * sh, ch],
+                [b * b * ch, b * sh],
+                [b * b * b * sh, b * b * ch],
+            ]
+        } else {
+            let e3 = (-b * xi).exp();
+            let e4 = (-b * (1.0 - xi)).exp();
+            [
+                [e3, e4],
+                [-b * e3, b * e4],
+                [b * b * e3, b * b * e4],
+                [-b * b * b * e3, b * b * b * e4],
+            ]
+        };
+        std::array::from_fn(|k| [trig[k][0], trig[k][1], hyp[k][0], hyp[k][1]])
+    }
+
     /// The k-th ξ-derivative (k = 0..=3) of the four basis functions at ξ.
     #[must_use]
     pub fn eval(&self, k: usize, xi: f64) -> [f64; 4] {
@@ -101,6 +136,21 @@ mod tests {
             let scale = w * w + n * bb.a * bb.a + 1e-300;
             assert!(ra.abs() < 1e-12 * scale, "{ra}");
             assert!(rb.abs() < 1e-12 * scale, "{rb}");
+        }
+    }
+
+    /// The batched derivatives equal the one-at-a-time ones.
+    #[test]
+    fn batched_derivatives_agree() {
+        for &(n, w) in &[(2.0, 0.3), (2.0, 30.0)] {
+            let bb = BoomBasis::new(n, w);
+            let all = bb.derivatives(0.7);
+            for k in 0..4 {
+                let one = bb.eval(k, 0.7);
+                for j in 0..4 {
+                    assert!((all[k][j] - one[j]).abs() <= 1e-14 * (1.0 + one[j].abs()));
+                }
+            }
         }
     }
 

@@ -34,6 +34,8 @@ pub mod frequencies;
 mod quadrature;
 pub mod roots;
 pub mod shapes;
+mod small;
+pub mod sweep;
 
 pub use config::{ArrayConfig, ModeClass, Table1English, TipConnection};
 pub use critical::{array_critical_tension, critical_tension, euler_tension};
@@ -42,6 +44,7 @@ pub use frequencies::{
     ArrayFrequencies, array_frequencies, count_below, natural_frequencies, natural_frequencies_hz,
 };
 pub use shapes::{ModalData, ModeShape, modal_data, mode_shapes};
+pub use sweep::{SweepPoint, tension_sweep};
 
 /// Largest number of modes one call may ask for per class.
 pub const MAX_MODES: usize = 2000;
