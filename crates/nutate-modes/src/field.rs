@@ -139,6 +139,33 @@ mod tests {
         }
     }
 
+    /// The two bases give the same scaled determinant (so χ is continuous where the basis
+    /// switches): any 4×4 matrix of boundary values, here rows v(0), v′(0), v″(1), v‴(1) at
+    /// b = 0.3, 1 and 4, agrees to 1e-12 relative.
+    #[test]
+    fn bases_give_the_same_scaled_determinant() {
+        for &(n, w) in &[(2.0, 0.5), (1.0, 1.4), (5.0, 25.0)] {
+            let base = BoomBasis::new(n, w);
+            let det = |hyperbolic: bool| {
+                let bb = BoomBasis { hyperbolic, ..base };
+                let r = [
+                    bb.eval(0, 0.0),
+                    bb.eval(1, 0.0),
+                    bb.eval(2, 1.0),
+                    bb.eval(3, 1.0),
+                ];
+                let m = nalgebra::Matrix4::from_fn(|i, j| r[i][j]);
+                m.determinant() * bb.det_scale()
+            };
+            let (h, e) = (det(true), det(false));
+            assert!(
+                (h - e).abs() <= 1e-12 * h.abs().max(e.abs()),
+                "b = {}: {h} vs {e}",
+                base.b
+            );
+        }
+    }
+
     /// The batched derivatives equal the one-at-a-time ones.
     #[test]
     fn batched_derivatives_agree() {
