@@ -1,0 +1,306 @@
+//! The flexible solar array in the satellite model, in hybrid coordinates (Likins; the paper's
+//! Eqs. 5–7): discrete attitude, damper and fuel coordinates for the rigid parts and
+//! fixed-base modal coordinates ε (bending), μ (twisting), ν (lateral) for the two wings, with
+//! the continuum mode shapes and modal integrals of `nutate-modes`.
+//!
+//! Pipeline: [`ArrayModes::new`] computes one wing's modes (once per array);
+//! [`FlexibleModel::build`] places both wings on the resolved satellite (mount geometry,
+//! mass-centre correction), checks the balance conditions that decouple the spin variables,
+//! and appends the transverse-subsystem modal coordinates to the rigid model of
+//! [`crate::reference`] ([`couple::couple_modes`]); [`analyze_flexible`] runs the eigen-analysis
+//! of [`crate::analysis`]. [`boundary`] finds c_d and R boundaries; [`figures`] returns the
+//! Fig. 6, 8, 9 and 10 (flexible) data series. See `docs/flexible.md`.
+//!
+//! ```
+//! use nutate_stability::flexible::{analyze_flexible, ArrayPreset, FlexibleConfig, ModeCounts};
+//! use nutate_stability::SatelliteConfig;
+//! let cfg = SatelliteConfig::default();
+//! let flex = FlexibleConfig::new(ArrayPreset::High, ModeCounts::new(1, 1, 1), 0.0);
+//! let report = analyze_flexible(&cfg, &flex).unwrap();
+//! // The nutation mode is still identified; the undamped purely-appendage modes are neutral.
+//! assert!(report.nutation().frequency > 0.0);
+//! assert!(report.verdict.max_growth_rate < 1e-3);
+//! ```
+
+pub mod boundary;
+pub mod config;
+pub mod couple;
+pub mod figures;
+pub mod wing;
+
+pub use config::{ArrayPreset, FlexibleConfig, ModeCounts};
+pub use couple::{MassMover, couple_modes};
+pub use wing::{SatelliteMode, Symmetry, satellite_modes, wing_modes};
+
+use crate::SatelliteConfig;
+use crate::analysis::{EigenReport, analyze_model};
+use crate::eigen::Solver;
+use crate::error::StabilityError;
+use crate::model::MatrixModel;
+use crate::satellite::Satellite;
+use nalgebra::Vector3;
+use nutate_damping::ModalDampingConfig;
+use nutate_modes::ArrayConfig;
+use nutate_modes::shapes::ModalData;
+use serde::Serialize;
+
+/// One wing's fixed-base modes (wing axes, about the root), computed once per array.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ArrayModes {
+    /// The array (with the mode counts used).
+    pub array: ArrayConfig,
+    /// Mode counts (n_bend, n_twist, n_lat).
+    pub counts: ModeCounts,
+    /// The modes, bending then twisting then lateral.
+    pub wing: Vec<ModalData>,
+}
+
+impl ArrayModes {
+    /// The modes of the array a flexible configuration names.
+    ///
+    /// # Errors
+    /// Invalid section or `nutate-modes` failures.
+    pub fn new(flex: &FlexibleConfig) -> Result<Self, StabilityError> {
+        if let Some(e) = flex.validate().into_iter().next() {
+            return Err(e);
+        }
+        let array = flex.array_config()?;
+        let c = flex.modes;
+        let wing = wing_modes(&array, [c.bending, c.twisting, c.lateral])?;
+        Ok(Self {
+            array,
+            counts: c,
+            wing,
+        })
+    }
+
+    /// The lowest fixed-base frequency of the retained modes [rad/s].
+    #[must_use]
+    pub fn lowest_frequency(&self) -> f64 {
+        self.wing
+            .iter()
+            .map(|m| m.frequency_rad_s)
+            .fold(f64::INFINITY, f64::min)
+    }
+}
+
+/// The satellite configuration with the rigid wing replaced by the modes array's geometry and
+/// densities, so that the rigid and flexible models carry the same wing.
+#[must_use]
+pub fn synced_config(cfg: &SatelliteConfig, array: &ArrayConfig) -> SatelliteConfig {
+    let mut c = cfg.clone();
+    let w = &mut c.arrays;
+    w.enabled = true;
+    w.length = array.length;
+    w.width = array.width;
+    w.blanket_areal_density = array.blanket_areal_density;
+    w.boom_line_density = array.boom_line_density;
+    w.boom_count = 2;
+    w.tip_mass = array.tip_mass;
+    c
+}
+
+/// How the satellite modes split under the balance conditions.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ModalDecoupling {
+    /// Modes coupled to the transverse (nutation) variables α1, α2 or to other transverse
+    /// coordinates through the mass-centre correction: in the model.
+    pub transverse: Vec<String>,
+    /// Modes coupled to neither subsystem (purely appendage motion): in the model, neutral
+    /// when undamped.
+    pub uncoupled: Vec<String>,
+    /// Modes coupled only to the spin axis α3 (e.g. antisymmetric bending): they belong to the
+    /// spin subsystem and are left out of the transverse model.
+    pub spin: Vec<String>,
+}
+
+/// A flexible satellite: the resolved rigid data and the hybrid-coordinate model.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FlexibleModel {
+    /// The resolved satellite (rigid wing geometry synced to the array).
+    pub satellite: Satellite,
+    /// The transverse model: rigid coordinates then the modal coordinates.
+    pub model: MatrixModel,
+    /// The modal coordinates in the model, in order.
+    pub modes: Vec<SatelliteMode>,
+    /// The split of all modes by the balance conditions.
+    pub decoupling: ModalDecoupling,
+}
+
+/// Relative threshold below which a coupling coefficient counts as zero.
+const COUPLING_TOL: f64 = 1e-12;
+
+impl FlexibleModel {
+    /// Builds the hybrid-coordinate model of a satellite resolved from `cfg` (rigid wings
+    /// synced with [`synced_config`]; `cfg.array_mount` gives the mount geometry) with the
+    /// wing modes `modes` and modal damping ratio ζ.
+    ///
+    /// # Errors
+    /// [`StabilityError::NotDecoupled`] if a mode couples both to the spin axis and to the
+    /// transverse variables (unbalanced mount or cant); rigid-model failures.
+    pub fn build(
+        cfg: &SatelliteConfig,
+        sat: &Satellite,
+        modes: &ArrayModes,
+        damping_ratio: f64,
+    ) -> Result<Self, StabilityError> {
+        let rigid = crate::reference::rigid_model(sat)?;
+        let cm = Vector3::from(sat.mass_centre);
+        let mount = &cfg.array_mount;
+        let all = satellite_modes(&modes.wing, mount, &cm);
+        let movers = damper_movers(sat, &rigid);
+        let (decoupling, keep) = split(&all, &movers, sat)?;
+        let kept: Vec<SatelliteMode> = all
+            .into_iter()
+            .zip(&keep)
+            .filter(|(_, k)| **k)
+            .map(|(m, _)| m)
+            .collect();
+        let names: Vec<&str> = kept.iter().map(|m| m.name.as_str()).collect();
+        let masses: Vec<f64> = kept.iter().map(|m| m.modal_mass).collect();
+        let freqs: Vec<f64> = kept.iter().map(|m| m.frequency).collect();
+        let damping = ModalDampingConfig {
+            damping_ratio,
+            per_mode: Vec::new(),
+        }
+        .damper(&names, &masses, &freqs)
+        .map_err(|e| StabilityError::Assembly(format!("modal damping: {e}")))?;
+        let attitude = [index(&rigid, "alpha1")?, index(&rigid, "alpha2")?];
+        let model = couple_modes(
+            &rigid,
+            attitude,
+            &kept,
+            damping.coefficients(),
+            sat.total_mass,
+            &movers,
+        )?;
+        Ok(Self {
+            satellite: sat.clone(),
+            model,
+            modes: kept,
+            decoupling,
+        })
+    }
+}
+
+fn index(m: &MatrixModel, name: &str) -> Result<usize, StabilityError> {
+    m.index(name)
+        .ok_or_else(|| StabilityError::Assembly(format!("rigid model has no coordinate {name}")))
+}
+
+/// The damper particle's first-moment rates: it sits at L1 e3 + b_d (δ2, −δ1, 0).
+fn damper_movers(sat: &Satellite, rigid: &MatrixModel) -> Vec<MassMover> {
+    let Some(d) = sat.damper.as_ref() else {
+        return Vec::new();
+    };
+    let mut out = Vec::new();
+    let s = d.mass * d.arm_length;
+    if let Some(i) = rigid.index("delta1") {
+        out.push(MassMover {
+            coordinate: i,
+            first_moment_rate: Vector3::new(0.0, -s, 0.0),
+        });
+    }
+    if let Some(i) = rigid.index("delta2") {
+        out.push(MassMover {
+            coordinate: i,
+            first_moment_rate: Vector3::new(s, 0.0, 0.0),
+        });
+    }
+    out
+}
+
+/// Classifies modes (transverse / uncoupled / spin) and checks the balance conditions.
+fn split(
+    all: &[SatelliteMode],
+    movers: &[MassMover],
+    sat: &Satellite,
+) -> Result<(ModalDecoupling, Vec<bool>), StabilityError> {
+    let scale_h = all
+        .iter()
+        .map(|m| m.angular_momentum.amax())
+        .fold(0.0, f64::max)
+        .max(1e-300);
+    let scale_p = all
+        .iter()
+        .map(|m| m.momentum.amax())
+        .fold(0.0, f64::max)
+        .max(1e-300);
+    let spin = |m: &SatelliteMode| m.angular_momentum.z.abs() > COUPLING_TOL * scale_h;
+    let moves_cm = |m: &SatelliteMode| m.momentum.amax() > COUPLING_TOL * scale_p;
+    let transverse = |m: &SatelliteMode| {
+        let h = m.angular_momentum.x.abs().max(m.angular_momentum.y.abs()) > COUPLING_TOL * scale_h;
+        let mover = movers.iter().any(|mv| {
+            mv.first_moment_rate.dot(&m.momentum).abs()
+                > COUPLING_TOL * scale_p * mv.first_moment_rate.amax()
+        });
+        h || mover
+    };
+    let mut d = ModalDecoupling {
+        transverse: Vec::new(),
+        uncoupled: Vec::new(),
+        spin: Vec::new(),
+    };
+    let mut keep = Vec::with_capacity(all.len());
+    for m in all {
+        let (s, t) = (spin(m), transverse(m));
+        if s && t {
+            return Err(StabilityError::NotDecoupled {
+                term: format!("M[alpha3,{}] with transverse coupling", m.name),
+                value: m.angular_momentum.z,
+            });
+        }
+        if s {
+            // A spin-subsystem mode must not share mass-centre motion with a transverse one.
+            if moves_cm(m)
+                && all.iter().any(|o| {
+                    transverse(o)
+                        && o.momentum.dot(&m.momentum).abs() > COUPLING_TOL * scale_p * scale_p
+                })
+            {
+                return Err(StabilityError::NotDecoupled {
+                    term: format!("P[{}]·P[transverse] / m", m.name),
+                    value: m.momentum.amax() / sat.total_mass,
+                });
+            }
+            d.spin.push(m.name.clone());
+            keep.push(false);
+        } else if t {
+            d.transverse.push(m.name.clone());
+            keep.push(true);
+        } else {
+            d.uncoupled.push(m.name.clone());
+            keep.push(true);
+        }
+    }
+    Ok((d, keep))
+}
+
+/// Resolves a configuration with a flexible array: the synced satellite and its model.
+///
+/// # Errors
+/// Configuration, modes or model failures.
+pub fn flexible_model(
+    cfg: &SatelliteConfig,
+    flex: &FlexibleConfig,
+) -> Result<FlexibleModel, StabilityError> {
+    let modes = ArrayModes::new(flex)?;
+    let synced = synced_config(cfg, &modes.array);
+    let sat = Satellite::new(&synced)?;
+    FlexibleModel::build(&synced, &sat, &modes, flex.damping_ratio)
+}
+
+/// Eigen-analysis with the flexible array (the rigid analysis when `flex.enabled` is false).
+///
+/// # Errors
+/// Configuration, modes, model, reduction or eigen failures.
+pub fn analyze_flexible(
+    cfg: &SatelliteConfig,
+    flex: &FlexibleConfig,
+) -> Result<EigenReport, StabilityError> {
+    if !flex.enabled {
+        return crate::analysis::analyze(cfg);
+    }
+    let fm = flexible_model(cfg, flex)?;
+    analyze_model(&fm.satellite, &fm.model, cfg, Solver::Auto)
+}

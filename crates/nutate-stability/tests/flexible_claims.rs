@@ -1,0 +1,248 @@
+//! The paper's flexible-array claims (Figs. 6, 8, 9, 10 and the conclusions) as tests of the
+//! hybrid-coordinate model, with the default (TACSAT-I-class) satellite.
+
+use nutate_stability::flexible::boundary::{Evaluator, ScanOptions, cd_boundaries};
+use nutate_stability::flexible::figures::{Fig10Options, fig10, performance_point};
+use nutate_stability::flexible::{
+    ArrayModes, ArrayPreset, FlexibleConfig, ModeCounts, analyze_flexible,
+};
+use nutate_stability::{Group, SatelliteConfig};
+use std::f64::consts::TAU;
+
+fn evaluator(preset: ArrayPreset, counts: ModeCounts, zeta: f64) -> Evaluator {
+    let m = ArrayModes::new(&FlexibleConfig::new(preset, counts, zeta)).unwrap();
+    Evaluator::flexible(&SatelliteConfig::default(), m, zeta)
+}
+
+fn rel(a: f64, b: f64) -> f64 {
+    (a / b - 1.0).abs()
+}
+
+/// A custom array: the low array with tension and boom stiffness × `s` (every bending and
+/// twisting frequency × √s, `nutate-modes` scaling law).
+fn stiffened(s: f64) -> Evaluator {
+    let mut a = nutate_modes::ArrayConfig::default();
+    a.tension_per_width *= s;
+    a.boom_bending_stiffness *= s;
+    let mut f = FlexibleConfig::new(ArrayPreset::Custom, ModeCounts::new(1, 1, 1), 0.0);
+    f.custom = Some(a);
+    Evaluator::flexible(
+        &SatelliteConfig::default(),
+        ArrayModes::new(&f).unwrap(),
+        0.0,
+    )
+}
+
+/// (a) Nutation frequency well below the lowest array frequency. Quasi-statically a mode adds
+/// (H²/m_η)(ω_N/ω_n)²/(1 − (ω_N/ω_n)²) to the inertia, so the flexible–rigid difference must
+/// vanish as the array is stiffened: checked over stiffness × 4, 16, 64 (f_1 =
+/// 1.03, 2.05, 4.10 Hz). At the high array (f_N/f_1 = 0.26) the upper c_d boundary and the
+/// nutation frequency agree within 1 %, but −Re(N) differs by 1.3 % and the lower c_d boundary
+/// by 7 %: the damper is tuned to the *rigid* ω_N (Eq. 3), and the decay rate (and the
+/// lightly-damped lower boundary, where damper and fuel nearly balance) is far more sensitive to
+/// the detuning than the frequency (docs/flexible.md). At f_N/f_1 = 0.066 all are within 1 %.
+#[test]
+fn far_from_resonance_flexible_approaches_rigid() {
+    let (w, r) = (5.65, 0.30);
+    let opts = ScanOptions::default();
+    let mut scaled = Vec::new();
+    for s in [4.0, 16.0, 64.0] {
+        let flex = stiffened(s);
+        let f1 = flex.modes.as_ref().unwrap().lowest_frequency() / TAU;
+        let rigid = flex.rigid_twin();
+        let (pf, pr) = (
+            performance_point(&flex, r, w).unwrap(),
+            performance_point(&rigid, r, w).unwrap(),
+        );
+        let ratio = pf.eq3_frequency_hz / f1;
+        let e = rel(pf.minus_re_n, pr.minus_re_n);
+        let ef = rel(pf.nutation_frequency_hz, pr.nutation_frequency_hz);
+        println!(
+            "(a) stiffness ×{s}: f_N/f_1 = {ratio:.3}, −Re(N) {:.5e} vs rigid {:.5e} ({:.3} %), frequency {:.4} %",
+            pf.minus_re_n,
+            pr.minus_re_n,
+            100.0 * e,
+            100.0 * ef
+        );
+        assert!(ratio < 0.3 && ef < 0.01);
+        let (bf, br) = (
+            cd_boundaries(&flex, r, w, &opts).unwrap(),
+            cd_boundaries(&rigid, r, w, &opts).unwrap(),
+        );
+        let (el, eu) = (
+            rel(bf.lower.unwrap(), br.lower.unwrap()),
+            rel(bf.upper.unwrap(), br.upper.unwrap()),
+        );
+        println!(
+            "    c_d band flexible [{:.5e}, {:.5e}] rigid [{:.5e}, {:.5e}] ({:.3} %, {:.3} %)",
+            bf.lower.unwrap(),
+            bf.upper.unwrap(),
+            br.lower.unwrap(),
+            br.upper.unwrap(),
+            100.0 * el,
+            100.0 * eu
+        );
+        assert!(eu < 0.01);
+        if s > 60.0 {
+            assert!(e < 0.01 && el < 0.02);
+        }
+        scaled.push(e);
+    }
+    // Each ×4 of stiffness (×2 of f_1) at least halves the difference (measured: ×2.8, ×2.4;
+    // slower than the quasi-static (f_N/f_1)² law, see docs/flexible.md).
+    for k in 1..scaled.len() {
+        assert!(scaled[k] < 0.5 * scaled[k - 1], "{scaled:?}");
+    }
+}
+
+/// (b) Fig. 6: with f_N within 25 % of the lowest low-array frequency the lower c_d boundary
+/// moves by more than a factor 2; Fig. 8: with 0 % array damping −Re(N) of the (2,2,1) model
+/// drops to under half the rigid value, the deepest drop at f_N within 5 % of an array
+/// frequency (bending 0.513, twisting 0.542 Hz).
+#[test]
+fn near_resonance_boundaries_move_and_performance_drops() {
+    let low = evaluator(ArrayPreset::Low, ModeCounts::new(1, 1, 1), 0.0);
+    let rigid = low.rigid_twin();
+    let opts = ScanOptions::default();
+    let b = cd_boundaries(&low, 0.35, 9.65, &opts).unwrap();
+    let r = cd_boundaries(&rigid, 0.35, 9.65, &opts).unwrap();
+    println!(
+        "(b) Fig. 6 ω_s 9.65 R 0.35 f_N {:.3} Hz: lower c_d {:.4e} vs rigid {:.4e}; upper {:.4e} vs {:.4e}",
+        b.nutation_frequency_hz,
+        b.lower.unwrap(),
+        r.lower.unwrap(),
+        b.upper.unwrap(),
+        r.upper.unwrap()
+    );
+    assert!((b.nutation_frequency_hz / 0.513 - 1.0).abs() < 0.25);
+    assert!(b.lower.unwrap() > 2.0 * r.lower.unwrap());
+
+    let f8 = evaluator(ArrayPreset::Low, ModeCounts::new(2, 2, 1), 0.0);
+    let f9 = evaluator(ArrayPreset::Low, ModeCounts::new(2, 2, 1), 0.002);
+    let rigid = f8.rigid_twin();
+    let w = 7.65;
+    let mut worst = (f64::INFINITY, 0.0, 0.0);
+    for i in 0..=30 {
+        let r = 0.30 + 0.005 * f64::from(i);
+        let (p, q) = (
+            performance_point(&f8, r, w).unwrap(),
+            performance_point(&rigid, r, w).unwrap(),
+        );
+        let ratio = p.minus_re_n / q.minus_re_n;
+        if ratio < worst.0 {
+            worst = (ratio, r, p.nutation_frequency_hz);
+        }
+    }
+    let (ratio, r_min, f_min) = worst;
+    let p9 = performance_point(&f9, r_min, w).unwrap();
+    let q = performance_point(&rigid, r_min, w).unwrap();
+    println!(
+        "(b) Fig. 8 deepest drop at R {r_min:.3}, f_N {f_min:.4} Hz: −Re(N) flexible/rigid = {ratio:.3}; Fig. 9 (ζ 0.2 %) there: {:.3}",
+        p9.minus_re_n / q.minus_re_n
+    );
+    assert!(ratio < 0.5);
+    assert!(
+        [0.513, 0.542]
+            .iter()
+            .any(|f| (f_min / f - 1.0).abs() < 0.05)
+    );
+    // (c) 0.2 % array damping masks the drop: within 15 % of rigid at the same point.
+    assert!(p9.minus_re_n / q.minus_re_n > 0.85);
+}
+
+/// (c) Where the array damping alone keeps the satellite stable: at ω_s = 9.65 rad/s and
+/// R ≥ 0.41 the undamped array has a weakly growing mode (an array mode below ω_s that the
+/// rotor fuel sees as a backward whirl, physics notes §2.5), which 0.2 % damping removes.
+#[test]
+fn array_damping_alone_keeps_some_regions_stable() {
+    let f8 = evaluator(ArrayPreset::Low, ModeCounts::new(2, 2, 1), 0.0);
+    let f9 = evaluator(ArrayPreset::Low, ModeCounts::new(2, 2, 1), 0.002);
+    for &r in &[0.45, 0.6, 0.9] {
+        let (p, q) = (
+            performance_point(&f8, r, 9.65).unwrap(),
+            performance_point(&f9, r, 9.65).unwrap(),
+        );
+        println!(
+            "(c) ω_s 9.65 R {r}: max Re ζ=0 {:.3e}, ζ=0.2 % {:.3e}",
+            p.max_growth_rate, q.max_growth_rate
+        );
+        // 1e-9 s⁻¹ is five orders above the rounding level of neutral modes (~1e-14).
+        assert!(p.max_growth_rate > 1e-9 && !p.stable);
+        assert!(q.max_growth_rate < 1e-12 && q.stable);
+    }
+}
+
+/// (e) Convergence in the number of modes: the c_d band at a near-resonant and a far point for
+/// (1,1,1), (2,2,1), (3,3,2). The second and third modes lie near 1.0–1.6 Hz, far above these
+/// nutation frequencies, so they should move the boundaries by little: under 10 % near
+/// resonance, under 1 % away from it.
+#[test]
+fn boundaries_converge_in_the_number_of_modes() {
+    let opts = ScanOptions::default();
+    for &(w, r, tol) in &[(7.65, 0.42, 0.10), (7.65, 0.30, 0.01)] {
+        let bands: Vec<_> = [
+            ModeCounts::new(1, 1, 1),
+            ModeCounts::new(2, 2, 1),
+            ModeCounts::new(3, 3, 2),
+        ]
+        .iter()
+        .map(|c| cd_boundaries(&evaluator(ArrayPreset::Low, *c, 0.0), r, w, &opts).unwrap())
+        .collect();
+        for (c, b) in ["(1,1,1)", "(2,2,1)", "(3,3,2)"].iter().zip(&bands) {
+            println!(
+                "(e) ω_s {w} R {r} {c}: [{:.6e}, {:.6e}]",
+                b.lower.unwrap(),
+                b.upper.unwrap()
+            );
+        }
+        let last = &bands[2];
+        for b in &bands[..2] {
+            assert!(rel(b.lower.unwrap(), last.lower.unwrap()) < tol);
+            assert!(rel(b.upper.unwrap(), last.upper.unwrap()) < tol);
+        }
+    }
+}
+
+/// (f) Undamped purely-appendage modes (counter-rotating twisting, symmetric lateral) are
+/// recognized: all-appendage participation, |Re λ| at rounding level, counted neutral by the
+/// ε device and not unstable.
+#[test]
+fn undamped_appendage_modes_are_neutral_not_unstable() {
+    let flex = FlexibleConfig::new(ArrayPreset::Low, ModeCounts::new(2, 2, 1), 0.0);
+    let rep = analyze_flexible(&SatelliteConfig::default(), &flex).unwrap();
+    let pure: Vec<usize> = (0..rep.modes.len())
+        .filter(|&k| {
+            rep.modes[k]
+                .participation
+                .get(&Group::Appendage)
+                .copied()
+                .unwrap_or(0.0)
+                > 1.0 - 1e-12
+        })
+        .collect();
+    // mu1_anti, mu2_anti, nu1_sym: three conjugate pairs.
+    assert_eq!(pure.len(), 6, "{:?}", rep.modes);
+    for k in pure {
+        assert!(rep.modes[k].re.abs() < 1e-11, "{:?}", rep.modes[k]);
+        assert!(rep.verdict.neutral_modes.contains(&k));
+        assert!(!rep.verdict.unstable_modes.contains(&k));
+    }
+    assert!(rep.verdict.is_stable());
+}
+
+/// (d) Fig. 10: high array, (1,1,1), damping in the rotor only. The model's R*(ω_s) stays within
+/// 2 % of the rigid R_rigid — it does not confirm the paper's R* ≥ 1 = R_rigid (the rigid
+/// boundary itself is below 1 for this asymmetric platform, physics notes §4.2).
+#[test]
+fn fig10_flexible_boundary_stays_near_the_rigid_one() {
+    let opts = Fig10Options {
+        spin_rates: vec![5.65, 7.65, 9.65],
+        ..Fig10Options::default()
+    };
+    let pts = fig10(&SatelliteConfig::fig10_rigid(), &opts).unwrap();
+    for p in &pts {
+        let (r, f) = (p.rigid.unwrap(), p.flexible.unwrap());
+        println!("(d) ω_s {}: R_rigid {r:.5}, R* {f:.5}", p.spin_rate);
+        assert!(r < 1.0 && rel(f, r) < 0.02);
+    }
+}

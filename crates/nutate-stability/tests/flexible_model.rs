@@ -1,0 +1,317 @@
+//! The hybrid-coordinate coupling against closed forms (one mode on a gyrostat, physics notes
+//! §4.7) and against an independent second method (the nutate-lagrange modal appendage with
+//! the system mass-centre correction), and the wing-combination decoupling.
+
+use approx::assert_relative_eq;
+use nalgebra::{Complex, DMatrix, Matrix3, Vector3};
+use nutate_lagrange::components::{ModalAppendage, ModalData as LagData, ModeData, RigidBody};
+use nutate_lagrange::{Angle, Axis, EulerSequence, FrameDef, Offset, System};
+use nutate_modes::ModeClass;
+use nutate_stability::flexible::wing::{wing_frame, wing_modes};
+use nutate_stability::flexible::{
+    ArrayPreset, FlexibleConfig, ModeCounts, SatelliteMode, Symmetry, couple_modes, flexible_model,
+    satellite_modes,
+};
+use nutate_stability::{Group, MatrixModel, SatelliteConfig};
+
+fn gyrostat(i1: f64, i2: f64, h: f64) -> MatrixModel {
+    let mut m = MatrixModel::zeros(
+        vec!["alpha1".into(), "alpha2".into()],
+        vec![Group::Nutation; 2],
+    );
+    m.mass[(0, 0)] = i1;
+    m.mass[(1, 1)] = i2;
+    m.gyroscopic[(0, 1)] = h;
+    m.gyroscopic[(1, 0)] = -h;
+    m
+}
+
+fn mode(h: [f64; 3], p: [f64; 3], m: f64, w: f64) -> SatelliteMode {
+    SatelliteMode {
+        name: "q".into(),
+        class: ModeClass::Twisting,
+        index: 1,
+        symmetry: Symmetry::Symmetric,
+        frequency: w,
+        modal_mass: m,
+        modal_stiffness: m * w * w,
+        momentum: Vector3::from(p),
+        angular_momentum: Vector3::from(h),
+    }
+}
+
+fn eigenvalues(m: &MatrixModel) -> Vec<Complex<f64>> {
+    let sys = m.reduce().unwrap();
+    sys.a.complex_eigenvalues().iter().copied().collect()
+}
+
+/// §4.7: (I1 mη − H²) λ² − mη(I1 ωn² + h²/I2) λ + mη ωn² h²/I2 = 0, λ = −s², for several
+/// couplings including the avoided crossing ω_N = ωn; and the h = 0 free–free frequency
+/// ωn/√(1 − H²/(I1 mη)).
+#[test]
+fn one_mode_on_a_gyrostat_matches_the_closed_form() {
+    let (i1, i2, m) = (704.5, 1416.3, 1.0);
+    for &(h, hc, wn) in &[
+        (449.3 * 7.65, 2.39, 3.41),
+        (1000.0, 1.0, 1.2),
+        (3437.0, 20.0, 3.436 * 1.0),
+    ] {
+        let model = couple_modes(
+            &gyrostat(i1, i2, h),
+            [0, 1],
+            &[mode([hc, 0.0, 0.0], [0.0; 3], m, wn)],
+            &[0.0],
+            700.0,
+            &[],
+        )
+        .unwrap();
+        let a = i1 * m - hc * hc;
+        let b = -m * (i1 * wn * wn + h * h / i2);
+        let c = m * wn * wn * h * h / i2;
+        let disc = (b * b - 4.0 * a * c).sqrt();
+        let ev = eigenvalues(&model);
+        for lam in [(-b + disc) / (2.0 * a), (-b - disc) / (2.0 * a)] {
+            let s = lam.sqrt();
+            // Eigenvalues of a 5×5 real matrix: relative accuracy ~1e-12 (conditioning O(1)).
+            let best = ev
+                .iter()
+                .map(|e| (e.im.abs() - s).abs() + e.re.abs())
+                .fold(f64::INFINITY, f64::min);
+            assert!(best < 1e-9 * s, "{ev:?} lacks ±i{s}");
+        }
+    }
+    // h = 0: free–free frequency; α2 decouples (zero-frequency rigid rate).
+    let (hc, wn) = (5.0, 2.0);
+    let model = couple_modes(
+        &gyrostat(i1, i2, 0.0),
+        [0, 1],
+        &[mode([hc, 0.0, 0.0], [0.0; 3], m, wn)],
+        &[0.0],
+        700.0,
+        &[],
+    )
+    .unwrap();
+    let ff = wn / (1.0 - hc * hc / (i1 * m)).sqrt();
+    let ev = eigenvalues(&model);
+    assert!(
+        ev.iter().any(|e| (e.im.abs() - ff).abs() < 1e-10 * ff),
+        "{ev:?} lacks {ff}"
+    );
+}
+
+/// The mass-centre correction on its own: a free mode with momentum P on a body of mass m has
+/// modal mass mη − |P|²/m, so its frequency rises to ωn/√(1 − |P|²/(m mη)).
+#[test]
+fn momentum_coefficient_stiffens_a_free_translation_mode() {
+    let (wn, p, mtot) = (3.0, [0.0, 4.69, 0.0], 712.0);
+    let model = couple_modes(
+        &gyrostat(700.0, 1400.0, 0.0),
+        [0, 1],
+        &[mode([0.0; 3], p, 1.0, wn)],
+        &[0.0],
+        mtot,
+        &[],
+    )
+    .unwrap();
+    let expect = wn / (1.0 - 4.69f64.powi(2) / mtot).sqrt();
+    let ev = eigenvalues(&model);
+    assert!(
+        ev.iter()
+            .any(|e| (e.im.abs() - expect).abs() < 1e-12 * expect),
+        "{ev:?}"
+    );
+}
+
+/// Which combinations couple to what, by the symmetry of the continuum modes placed on the
+/// balanced mount (no cant, no offset): symmetric bending and twisting → α1, antisymmetric
+/// lateral → α2, antisymmetric bending → spin axis only, counter-rotating twisting and
+/// symmetric lateral → nothing.
+#[test]
+fn wing_combinations_couple_as_the_symmetry_says() {
+    let cfg = SatelliteConfig::default();
+    let flex = FlexibleConfig::new(ArrayPreset::Low, ModeCounts::new(2, 2, 1), 0.0);
+    let fm = flexible_model(&cfg, &flex).unwrap();
+    let d = &fm.decoupling;
+    fn set(v: &[String]) -> Vec<&str> {
+        v.iter().map(String::as_str).collect()
+    }
+    assert_eq!(
+        set(&d.transverse),
+        ["eps1_sym", "eps2_sym", "mu1_sym", "mu2_sym", "nu1_anti"]
+    );
+    assert_eq!(set(&d.uncoupled), ["mu1_anti", "mu2_anti", "nu1_sym"]);
+    assert_eq!(set(&d.spin), ["eps1_anti", "eps2_anti"]);
+    for m in &fm.modes {
+        let (h, p) = (m.angular_momentum, m.momentum);
+        let scale = 1e-12 * (1.0 + h.amax() + p.amax());
+        match (m.class, m.symmetry) {
+            (ModeClass::Bending, Symmetry::Symmetric) => {
+                // Out of plane (a2) and about a1 through the mount height above the mass centre:
+                // H1 = −(z_mount − z_cm) P2 exactly, since each wing's own ∫ r×φ has no a1 part.
+                let lever = cfg.array_mount.height - fm.satellite.mass_centre[2];
+                assert_relative_eq!(h.x, -lever * p.y, max_relative = 1e-12);
+                assert!(
+                    h.y.abs() < scale
+                        && h.z.abs() < scale
+                        && p.x.abs() < scale
+                        && p.z.abs() < scale
+                );
+            }
+            (ModeClass::Twisting, Symmetry::Symmetric) => {
+                assert!(h.x.abs() > 0.01 && p.amax() < scale)
+            }
+            (ModeClass::Lateral, Symmetry::Antisymmetric) => {
+                assert!(h.y.abs() > 1.0 && p.amax() < scale)
+            }
+            _ => assert!(
+                h.x.abs() < scale && h.y.abs() < scale,
+                "{} couples: {h:?}",
+                m.name
+            ),
+        }
+    }
+    // Canting the array plane couples antisymmetric bending to α1 and α3 at once: the balance
+    // conditions fail and the model says so.
+    let mut canted = cfg.clone();
+    canted.array_mount.cant_angle = 0.05;
+    assert!(matches!(
+        flexible_model(&canted, &flex),
+        Err(nutate_stability::StabilityError::NotDecoupled { .. })
+    ));
+}
+
+/// The placement, the combination transform and Eq. 7's mass-centre correction against an
+/// independent assembly: a platform body and two `nutate_lagrange` modal appendages on wing
+/// frames at the roots, linearized about the system mass centre by the Lagrange machinery.
+#[test]
+fn coupling_matches_the_lagrange_appendage_second_method() {
+    let array = FlexibleConfig::new(ArrayPreset::Low, ModeCounts::new(2, 1, 1), 0.0)
+        .array_config()
+        .unwrap();
+    let wing = wing_modes(&array, [2, 1, 1]).unwrap();
+    let mut mount = SatelliteConfig::default().array_mount;
+    mount.height = 0.7;
+    let (m0, c0, j0) = (
+        600.0,
+        Vector3::new(0.0, 0.0, 0.3),
+        Matrix3::from_diagonal(&Vector3::new(800.0, 1200.0, 500.0)),
+    );
+    let mw = array.wing_mass();
+    let half = array.length / 2.0;
+    let mut sys = System::new();
+    let a3 = sys.add_coordinate("alpha3", "spin").unwrap();
+    let a2 = sys.add_coordinate("alpha2", "nutation").unwrap();
+    let a1 = sys.add_coordinate("alpha1", "nutation").unwrap();
+    let p = sys
+        .add_frame(FrameDef::new("platform", None).euler(
+            EulerSequence::S321,
+            [
+                Angle::Coordinate(a3),
+                Angle::Coordinate(a2),
+                Angle::Coordinate(a1),
+            ],
+        ))
+        .unwrap();
+    sys.add(RigidBody::new("platform", p, m0, c0, j0).unwrap());
+    let mut cm = m0 * c0;
+    for (tag, positive) in [("a", true), ("b", false)] {
+        let (root, c) = wing_frame(&mount, positive);
+        cm += mw * (root + c * Vector3::new(half, 0.0, 0.0));
+        // Wing axes: a: R1(+π/2); b: R3(π) then R1(+π/2) (child axes turned by +angle).
+        let mut def = FrameDef::new(&format!("wing_{tag}"), Some(p))
+            .at(Offset::fixed(root.x, root.y, root.z));
+        if !positive {
+            def = def.rotate(Axis::Three, Angle::Fixed(std::f64::consts::PI));
+        }
+        def = def.rotate(Axis::One, Angle::Fixed(std::f64::consts::FRAC_PI_2));
+        let f = sys.add_frame(def).unwrap();
+        let data = LagData {
+            mass: mw,
+            first_moment: [mw * half, 0.0, 0.0],
+            inertia: [
+                [1.0, 0.0, 0.0],
+                [0.0, mw * half * half, 0.0],
+                [0.0, 0.0, mw * half * half],
+            ],
+            modes: wing
+                .iter()
+                .map(|m| ModeData {
+                    name: format!("{}{}", m.class.name(), m.index),
+                    modal_mass: m.modal_mass,
+                    modal_stiffness: m.modal_mass * m.frequency_rad_s.powi(2),
+                    momentum: m.momentum.into(),
+                    angular_momentum: m.angular_momentum.into(),
+                })
+                .collect(),
+        };
+        let app =
+            ModalAppendage::new(&mut sys, &format!("wing_{tag}"), "appendage", f, data).unwrap();
+        sys.add(app);
+    }
+    sys.about_mass_centre(true);
+    let lin = sys.linearize().unwrap();
+    let cm = cm / (m0 + 2.0 * mw);
+    let modes = satellite_modes(&wing, &mount, &cm);
+    let mine = couple_modes(
+        &gyrostat(1.0, 1.0, 0.0),
+        [0, 1],
+        &modes,
+        &vec![0.0; modes.len()],
+        m0 + 2.0 * mw,
+        &[],
+    )
+    .unwrap();
+    // Per-wing Lagrange coordinates → combinations: η_a = (η_s + η_n)/√2, η_b = s_c(η_s − η_n)/√2.
+    let nm = modes.len();
+    let idx = |name: &str| lin.index(name).unwrap();
+    let rows: Vec<usize> = [idx("alpha1"), idx("alpha2")]
+        .into_iter()
+        .chain(wing.iter().flat_map(|m| {
+            let n = format!("{}{}", m.class.name(), m.index);
+            [idx(&format!("wing_a.{n}")), idx(&format!("wing_b.{n}"))]
+        }))
+        .collect();
+    let mut t = DMatrix::zeros(rows.len(), 2 + nm);
+    t[(0, 0)] = 1.0;
+    t[(1, 1)] = 1.0;
+    let r = std::f64::consts::FRAC_1_SQRT_2;
+    for (k, m) in wing.iter().enumerate() {
+        let s = nutate_stability::flexible::wing::mirror_sign(m.class);
+        let (ra, rb, cs, cn) = (2 + 2 * k, 3 + 2 * k, 2 + 2 * k, 3 + 2 * k);
+        t[(ra, cs)] = r;
+        t[(ra, cn)] = r;
+        t[(rb, cs)] = s * r;
+        t[(rb, cn)] = -s * r;
+    }
+    let sub = DMatrix::from_fn(rows.len(), rows.len(), |i, j| lin.mass[(rows[i], rows[j])]);
+    let transformed = t.transpose() * sub * &t;
+    // Compare everything but the rigid αα block (which the gyrostat stand-in does not carry).
+    for i in 0..2 + nm {
+        for j in 0..2 + nm {
+            if i < 2 && j < 2 {
+                continue;
+            }
+            let (a, b) = (transformed[(i, j)], mine.mass[(i, j)]);
+            // Both exact to rounding: entries O(1–30) kg·m, so 1e-10 absolute is ample.
+            assert!(
+                (a - b).abs() < 1e-10,
+                "M[{}, {}]: lagrange {a} vs flexible {b}",
+                mine.names[i],
+                mine.names[j]
+            );
+        }
+    }
+    // And the α3 row: the antisymmetric bending's spin coupling, H3.
+    let a3i = idx("alpha3");
+    for (k, m) in modes.iter().enumerate() {
+        let col: f64 = (0..rows.len())
+            .map(|i| lin.mass[(a3i, rows[i])] * t[(i, 2 + k)])
+            .sum();
+        assert!(
+            (col - m.angular_momentum.z).abs() < 1e-10,
+            "{}: {col} vs {}",
+            m.name,
+            m.angular_momentum.z
+        );
+    }
+}
