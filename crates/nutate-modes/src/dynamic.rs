@@ -12,7 +12,7 @@
 //! Writing the blanket as A sin κLξ instead of V sin κLξ / sin κL is what removes the poles
 //! at the fixed–fixed string frequencies: every entry is bounded and the determinant
 //! [`characteristic`] is an entire function of ω whose zeros are exactly the natural
-//! frequencies. The tip dynamic stiffness [`tip_stiffness`] (which does have poles) is used
+//! frequencies. The tip dynamic stiffness (`tip_stiffness`, which does have poles) is used
 //! only for its sign count in the Wittrick–Williams count [`mode_count`].
 
 use crate::class::{BOOMS, ClassModel, TipRotation};

@@ -382,11 +382,11 @@ pub fn modal_data(
         .collect())
 }
 
-/// Rigid-body limits of the sum rules Σ Pᵢ²/Mᵢ and Σ Hᵢ²/Mᵢ of a class (about the root):
-/// `(mass, inertia)` = (wing mass, 0) bending z-translation… returned as
-/// `(translational mass in kg, rotational inertia in kg·m²)`: bending (wing mass, pitch
-/// inertia about the root y axis), twisting (0, roll inertia about x), lateral (wing mass,
-/// yaw inertia about the root z axis).
+/// Rigid-body limits of the sum rules Σ Pᵢ²/Mᵢ and Σ Hᵢ²/Mᵢ of a class, about the root:
+/// `(translational mass in kg, rotational inertia in kg·m²)`. Bending: (wing mass, pitch
+/// inertia about the root y axis, with J_y only for a moment-connected tip); twisting:
+/// (0, roll inertia about x); lateral: (wing mass, yaw inertia about the root z axis, tip
+/// piece as a point mass since its yaw is held).
 #[must_use]
 pub fn sum_rule_limits(a: &ArrayConfig, class: ModeClass) -> (f64, f64) {
     let l = a.length;

@@ -102,3 +102,38 @@ proptest! {
         prop_assert_eq!(statically_stable(&a, class), frac < 1.0);
     }
 }
+
+fn wild() -> impl Strategy<Value = f64> {
+    prop_oneof![
+        -10.0f64..1e4,
+        Just(0.0),
+        Just(f64::NAN),
+        Just(f64::INFINITY),
+        Just(-f64::INFINITY),
+        1e-9f64..1e-6,
+    ]
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(128))]
+    /// Arbitrary (often invalid) input never panics and never yields NaN: either a typed
+    /// error or finite, positive, ascending frequencies.
+    #[test]
+    fn arbitrary_input_gives_error_or_finite_frequencies(
+        l in wild(), w in wild(), ei in wild(), p in wild(), mt in wild(), n in 0usize..6, c in 0usize..3,
+    ) {
+        let a = ArrayConfig {
+            length: l,
+            width: w,
+            boom_bending_stiffness: ei,
+            tension_per_width: p,
+            tip_mass: mt,
+            ..ArrayConfig::default()
+        };
+        if let Ok(f) = natural_frequencies_hz(&a, ModeClass::ALL[c], n) {
+            prop_assert_eq!(f.len(), n);
+            prop_assert!(f.iter().all(|x| x.is_finite() && *x > 0.0));
+            prop_assert!(f.windows(2).all(|x| x[0] <= x[1]));
+        }
+    }
+}
