@@ -122,3 +122,40 @@ fn angular_momentum_transfers_and_first_mode_dominates() {
     let fraction = p.z.powi(2) / a.wing_mass();
     assert!((0.6..0.9).contains(&fraction), "{fraction}");
 }
+
+/// Closed form of the modal integrals in the low-tension limit, where the booms hold the tip
+/// and the blanket is a fixed–fixed string u = sin(kπx/L): the k-th bending mode (k odd) has
+/// effective mass P²/M = 8σWL/(k²π²) and zero for k even; twisting has H_x²/M =
+/// 8/(k²π²)·σLW³/12. Booms move by O(P W L²/EI) = 1e-6 here, so 1e-4 is a safe tolerance.
+#[test]
+fn low_tension_modal_integrals_match_the_string() {
+    let mut a = ArrayConfig::table1();
+    a.tension_per_width = 1e-6 * nutate_modes::euler_tension(&a);
+    let blanket = a.blanket_areal_density * a.width * a.length;
+    let o = Vector3::zeros();
+    let b = mode_shapes(&a, ModeClass::Bending, 4).unwrap();
+    let t = mode_shapes(&a, ModeClass::Twisting, 4).unwrap();
+    for k in 1..=4 {
+        let odd = if k % 2 == 1 { 1.0 } else { 0.0 };
+        let share = odd * 8.0 / (k as f64 * std::f64::consts::PI).powi(2);
+        let d = b[k - 1].modal_data(&o);
+        assert!(
+            (d.momentum.z.powi(2) / d.modal_mass - share * blanket).abs() < 1e-4 * blanket,
+            "bending {k}"
+        );
+        let d = t[k - 1].modal_data(&o);
+        let roll = blanket * a.width * a.width / 12.0;
+        assert!(
+            (d.angular_momentum.x.powi(2) / d.modal_mass - share * roll).abs() < 1e-4 * roll,
+            "twisting {k}"
+        );
+        // Shape: blanket ∝ sin(kπx/L) at the quarter point relative to its maximum.
+        let x = 0.5 * a.length / k as f64;
+        let peak = b[k - 1].blanket_deflection(x).abs();
+        let quarter = b[k - 1].blanket_deflection(0.5 * x).abs();
+        assert!(
+            (quarter / peak - std::f64::consts::FRAC_1_SQRT_2).abs() < 1e-4,
+            "shape {k}"
+        );
+    }
+}
