@@ -177,6 +177,41 @@ where
     }
 }
 
+/// The plot corner with the fewest data points under a legend-sized box (40 % × 35 % of the
+/// axes), so that the legend hides as little as possible.
+fn legend_corner(
+    all: &[Vec<Vec<(f64, f64)>>],
+    xr: &Range<f64>,
+    yr: &Range<f64>,
+) -> SeriesLabelPosition {
+    let fx = |x: f64| (x - xr.start) / (xr.end - xr.start);
+    let fy = |y: f64| (y - yr.start) / (yr.end - yr.start);
+    let corners = [
+        (SeriesLabelPosition::UpperRight, true, true),
+        (SeriesLabelPosition::UpperLeft, false, true),
+        (SeriesLabelPosition::LowerRight, true, false),
+        (SeriesLabelPosition::LowerLeft, false, false),
+    ];
+    let count = |right: bool, upper: bool| {
+        all.iter()
+            .flatten()
+            .flatten()
+            .filter(|&&(x, y)| {
+                let (u, v) = (fx(x), fy(y));
+                (if right { u > 0.6 } else { u < 0.4 }) && (if upper { v > 0.65 } else { v < 0.35 })
+            })
+            .count()
+    };
+    let mut best = (SeriesLabelPosition::UpperRight, usize::MAX);
+    for (pos, right, upper) in corners {
+        let n = count(right, upper);
+        if n < best.1 {
+            best = (pos, n);
+        }
+    }
+    best.0
+}
+
 /// Draws `plot` on any plotters backend.
 fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, plot: &Plot) -> anyhow::Result<()> {
     let (lx, ly) = (plot.x.log, plot.y.log);
@@ -276,7 +311,7 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, plot: &Plot) -> anyho
             .label_font((FAMILY, 15))
             .background_style(WHITE.mix(0.85))
             .border_style(BLACK)
-            .position(SeriesLabelPosition::UpperRight)
+            .position(legend_corner(&all, &xr, &yr))
             .draw()
             .map_err(plot_err)?;
     }

@@ -8,26 +8,12 @@ use super::Ctx;
 use crate::cli::reproduce::model::{
     Axis, FigureData, Finding, Outcome, Plot, Series, Style, Verdict,
 };
-use nutate_stability::{BodyMode, EigenReport, SatelliteConfig, StabilityError, analyze};
-use rayon::prelude::*;
+use nutate_stability::boundary::BoundaryOptions;
+use nutate_stability::sweep::{self, linspace};
+use nutate_stability::{BodyMode, SatelliteConfig, analyze};
 
 /// The inertia-ratio range of Figs. 5 and 7: rotor radius 3–9 ft in the reference set.
 const RATIO_RANGE: (f64, f64) = (0.2, 1.1);
-
-/// `cfg` at inertia ratio `r` and spin rate `w`.
-fn at(cfg: &SatelliteConfig, r: f64, w: f64) -> SatelliteConfig {
-    let mut c = cfg.clone();
-    c.rotor.inertia_ratio = Some(r);
-    c.spin_rate = w;
-    c
-}
-
-/// `n` evenly spaced values over `range`.
-fn grid(range: (f64, f64), n: usize) -> Vec<f64> {
-    (0..n)
-        .map(|i| range.0 + (range.1 - range.0) * i as f64 / (n.max(2) - 1) as f64)
-        .collect()
-}
 
 /// Eq. 3, the spin/transverse decoupling and platform-only damping.
 pub fn model_checks(ctx: &Ctx) -> anyhow::Result<Outcome> {
@@ -94,25 +80,18 @@ pub fn model_checks(ctx: &Ctx) -> anyhow::Result<Outcome> {
 fn platform_only(cfg: &SatelliteConfig) -> anyhow::Result<Finding> {
     let mut base = cfg.clone();
     base.fuel.mode = BodyMode::Locked;
-    let ratios = grid((0.25, 1.5), 6);
-    let factors = [1e-2, 1e-1, 1.0, 1e1, 1e2];
+    let ratios = linspace(0.25, 1.5, 6);
     let cd0 = cfg.damper.damping_coefficient;
-    let mut points = Vec::new();
-    for &r in &ratios {
-        for &w in &cfg.spin_rates {
-            points.extend(factors.iter().map(|&k| (r, w, k)));
-        }
-    }
-    let growth: Vec<(f64, bool)> = points
-        .par_iter()
-        .map(|&(r, w, k)| {
-            let mut c = at(&base, r, w);
-            c.damper.damping_coefficient = k * cd0;
-            analyze(&c).map(|rep| (rep.verdict.max_growth_rate, rep.verdict.is_stable()))
-        })
-        .collect::<Result<_, StabilityError>>()?;
-    let unstable = growth.iter().filter(|g| !g.1).count();
-    let worst = growth.iter().map(|g| g.0).fold(f64::NEG_INFINITY, f64::max);
+    let cds: Vec<f64> = [1e-2, 1e-1, 1.0, 1e1, 1e2]
+        .iter()
+        .map(|k| k * cd0)
+        .collect();
+    let points = sweep::grid(&base, &ratios, &cfg.spin_rates, &cds, &sweep::no_progress)?;
+    let unstable = points.iter().filter(|p| !p.stable).count();
+    let worst = points
+        .iter()
+        .map(|p| p.max_growth_rate)
+        .fold(f64::NEG_INFINITY, f64::max);
     Ok(Finding {
         claim: "platform-only",
         computed: format!(
@@ -120,7 +99,7 @@ fn platform_only(cfg: &SatelliteConfig) -> anyhow::Result<Finding> {
              largest Re λ {worst:.2e} 1/s",
             points.len()
         ),
-        verdict: if unstable == 0 {
+        verdict: if unstable == 0 && !points.is_empty() {
             Verdict::Agrees
         } else {
             Verdict::Disagrees
@@ -129,69 +108,204 @@ fn platform_only(cfg: &SatelliteConfig) -> anyhow::Result<Finding> {
     })
 }
 
+/// A progress callback for the library's sweeps, driving `bar`.
+pub(super) fn tick(bar: &indicatif::ProgressBar) -> impl Fn(usize, usize) + Sync + '_ {
+    move |done, total| {
+        bar.set_length(total as u64);
+        bar.set_position(done as u64);
+    }
+}
+
 /// Fig. 5: the c_d band [c_d1(R), c_d2(R)] for each spin rate.
-pub fn fig5(_ctx: &Ctx) -> anyhow::Result<Outcome> {
-    Ok(Outcome::Missing(
-        "nutate-stability: c_d stability boundaries against inertia ratio".into(),
-    ))
+pub fn fig5(ctx: &Ctx) -> anyhow::Result<Outcome> {
+    let cfg = &ctx.cfg.satellite;
+    let ratios = linspace(RATIO_RANGE.0, RATIO_RANGE.1, ctx.points(46, 10));
+    let opts = BoundaryOptions::default();
+    let bar = ctx.progress.bar(1, "fig5 c_d bands");
+    let series = sweep::fig5(cfg, &ratios, &cfg.spin_rates, &opts, &tick(&bar))?;
+    bar.finish_and_clear();
+    let mut lines = Vec::new();
+    for (i, s) in series.iter().enumerate() {
+        let x: Vec<f64> = s.points.iter().map(|p| p.band.inertia_ratio).collect();
+        let lo = s
+            .points
+            .iter()
+            .map(|p| p.lower_lb_s_per_ft.unwrap_or(f64::NAN))
+            .collect();
+        let hi = s
+            .points
+            .iter()
+            .map(|p| p.upper_lb_s_per_ft.unwrap_or(f64::NAN))
+            .collect();
+        let w = s.spin_rate;
+        lines.push(
+            Series::new(format!("ω_s = {w}: lower c_d1"), Style::Line, x.clone(), lo).color(i),
+        );
+        lines.push(Series::new(format!("ω_s = {w}: upper c_d2"), Style::Dashed, x, hi).color(i));
+    }
+    let cd = nutate_units::n_s_per_m_to_lbf_s_per_ft(cfg.damper.damping_coefficient);
+    lines.push(
+        Series::new(
+            format!("configured c_d = {cd:.3} lb-s/ft"),
+            Style::Dashed,
+            vec![RATIO_RANGE.0, RATIO_RANGE.1],
+            vec![cd, cd],
+        )
+        .color(7),
+    );
+    let plot = Plot {
+        id: "fig5".into(),
+        title: "Fig. 5: c_d stability boundaries, rigid array, Re(N) > 0".into(),
+        x: Axis::linear("inertia ratio R = I_s/√(I₁I₂)", ""),
+        y: Axis::log("damper coefficient c_d", "lb-s/ft"),
+        y_range: None,
+        series: lines,
+    };
+    let mut data = FigureData {
+        plots: vec![plot],
+        ..FigureData::default()
+    };
+    data.findings.extend(band_findings(&series));
+    data.notes.push(format!(
+        "c_d searched over [{:.0e}, {:.0e}] lb-s/ft (outside: open / unbounded); boundaries \
+         by root finding on the tracked nutation eigenvalue to {:.0e} relative.",
+        nutate_units::n_s_per_m_to_lbf_s_per_ft(opts.cd_min),
+        nutate_units::n_s_per_m_to_lbf_s_per_ft(opts.cd_max),
+        opts.cd_rel_tol
+    ));
+    Ok(Outcome::Computed(data))
 }
 
-/// −Re(N) over an R grid for one configuration, with gaps where the analysis fails.
-pub(super) fn decay_rates(
-    cfg: &SatelliteConfig,
-    ratios: &[f64],
-    w: f64,
-    bar: &indicatif::ProgressBar,
-) -> (Vec<f64>, Vec<String>) {
-    let results: Vec<Result<EigenReport, StabilityError>> = ratios
-        .par_iter()
-        .map(|&r| {
-            let rep = analyze(&at(cfg, r, w));
-            bar.inc(1);
-            rep
+/// The Fig. 5 claims: a finite band below R = 1 that widens towards 1, a lowest R, and no
+/// upper limit above 1.
+///
+/// Grid points within 1e-6 of R = 1 belong to neither side: there the rotor-relative
+/// nutation frequency vanishes, the fuel does nothing and the band is unbounded both ways.
+fn band_findings(series: &[sweep::Fig5Series]) -> Vec<Finding> {
+    const AT_ONE: f64 = 1e-6;
+    let below: Vec<&sweep::Fig5Point> = series
+        .iter()
+        .flat_map(|s| &s.points)
+        .filter(|p| p.band.inertia_ratio < 1.0 - AT_ONE && p.band.stable_somewhere)
+        .collect();
+    let finite = below
+        .iter()
+        .filter(|p| p.band.lower.is_some() && p.band.upper.is_some())
+        .count();
+    let mut widening = (0, 0);
+    for s in series {
+        let widths: Vec<f64> = s
+            .points
+            .iter()
+            .filter(|p| p.band.inertia_ratio < 1.0 - AT_ONE)
+            .filter_map(|p| Some((p.band.upper? / p.band.lower?).ln()))
+            .collect();
+        for w in widths.windows(2) {
+            widening.1 += 1;
+            widening.0 += usize::from(w[1] > w[0]);
+        }
+    }
+    let above: Vec<&sweep::Fig5Point> = series
+        .iter()
+        .flat_map(|s| &s.points)
+        .filter(|p| p.band.inertia_ratio > 1.0 + AT_ONE)
+        .collect();
+    let open_above = above
+        .iter()
+        .filter(|p| p.band.stable_somewhere && p.band.upper.is_none())
+        .count();
+    let lowest: Vec<String> = series
+        .iter()
+        .map(|s| match s.lowest_ratio {
+            Some(r) => format!("R = {r:.4} at ω_s = {}", s.spin_rate),
+            None => format!("none in range at ω_s = {}", s.spin_rate),
         })
         .collect();
-    let mut errors = Vec::new();
-    let y = results
-        .into_iter()
-        .zip(ratios)
-        .map(|(rep, r)| match rep {
-            Ok(rep) => -rep.nutation().re,
-            Err(e) => {
-                errors.push(format!("R = {r:.3}, ω_s = {w}: {e}"));
-                f64::NAN
-            }
-        })
-        .collect();
-    (y, errors)
+    let all_lowest = series.iter().all(|s| s.lowest_ratio.is_some());
+    let ratio = |a: usize, b: usize| format!("{a} of {b}");
+    vec![
+        Finding {
+            claim: "cd-band",
+            computed: format!(
+                "finite band (both c_d1 and c_d2) at {} stabilizable grid points with R < 1",
+                ratio(finite, below.len())
+            ),
+            verdict: if finite == below.len() && finite > 0 {
+                Verdict::Agrees
+            } else {
+                Verdict::Partly
+            },
+            why: "c_d limits found by root finding on the nutation growth rate at each (R, ω_s)"
+                .into(),
+        },
+        Finding {
+            claim: "cd-band-widens",
+            computed: format!(
+                "ln(c_d2/c_d1) grows with R in {} grid steps below R = 1",
+                ratio(widening.0, widening.1)
+            ),
+            verdict: if widening.0 == widening.1 && widening.1 > 0 {
+                Verdict::Agrees
+            } else {
+                Verdict::Partly
+            },
+            why: "band width on a log scale compared between neighbouring R".into(),
+        },
+        Finding {
+            claim: "lowest-ratio",
+            computed: format!("lowest stabilizable inertia ratio: {}", lowest.join(", ")),
+            verdict: if all_lowest {
+                Verdict::Agrees
+            } else {
+                Verdict::Partly
+            },
+            why: "Brent on R of the most stabilizing growth rate min over c_d of Re(N)".into(),
+        },
+        Finding {
+            claim: "above-one",
+            computed: format!(
+                "no upper c_d limit at {} grid points with R > 1",
+                ratio(open_above, above.len())
+            ),
+            verdict: if open_above == above.len() && !above.is_empty() {
+                Verdict::Agrees
+            } else {
+                Verdict::Partly
+            },
+            why: format!(
+                "above R = 1 the band is open up to the search limit (all R > 1 points stable: {})",
+                above.iter().all(|p| p.band.stable_somewhere)
+            ),
+        },
+    ]
 }
 
-/// Fig. 7: −Re(N) of the nutation mode against R for each spin rate at the configured c_d.
+/// Fig. 7: −Re(N) of the nutation mode against R for each spin rate at the configured c_d
+/// (each spin rate one eigenvalue path tracked in R by the library).
 pub fn fig7(ctx: &Ctx) -> anyhow::Result<Outcome> {
     let cfg = &ctx.cfg.satellite;
-    let ratios = grid(RATIO_RANGE, ctx.points(91, 19));
-    let bar = ctx.progress.bar(
-        (ratios.len() * cfg.spin_rates.len()) as u64,
-        "fig7 −Re(N) vs R",
-    );
-    let mut series = Vec::new();
-    let mut curves = Vec::new();
-    let mut errors = Vec::new();
-    for (i, &w) in cfg.spin_rates.iter().enumerate() {
-        let (y, e) = decay_rates(cfg, &ratios, w, &bar);
-        errors.extend(e);
-        series.push(
+    let ratios = linspace(RATIO_RANGE.0, RATIO_RANGE.1, ctx.points(91, 19));
+    let bar = ctx.progress.bar(1, "fig7 −Re(N) vs R");
+    let paths = sweep::fig7(cfg, &ratios, &cfg.spin_rates, &tick(&bar))?;
+    bar.finish_and_clear();
+    let curves: Vec<Vec<f64>> = paths
+        .iter()
+        .map(|p| p.iter().map(|q| q.decay_rate).collect())
+        .collect();
+    let series = curves
+        .iter()
+        .zip(&cfg.spin_rates)
+        .enumerate()
+        .map(|(i, (y, w))| {
             Series::new(
                 format!("ω_s = {w} rad/s"),
                 Style::Line,
                 ratios.clone(),
                 y.clone(),
             )
-            .color(i),
-        );
-        curves.push(y);
-    }
-    bar.finish_and_clear();
+            .color(i)
+        })
+        .collect();
     let cd_lbf = nutate_units::n_s_per_m_to_lbf_s_per_ft(cfg.damper.damping_coefficient);
     let plot = Plot {
         id: "fig7".into(),
@@ -207,13 +321,6 @@ pub fn fig7(ctx: &Ctx) -> anyhow::Result<Outcome> {
     };
     data.findings
         .push(performance_trend(&cfg.spin_rates, &ratios, &curves));
-    if !errors.is_empty() {
-        data.notes.push(format!(
-            "{} grid points failed (gaps in the plot); first: {}",
-            errors.len(),
-            errors[0]
-        ));
-    }
     Ok(Outcome::Computed(data))
 }
 
@@ -274,9 +381,129 @@ fn performance_trend(spins: &[f64], ratios: &[f64], curves: &[Vec<f64>]) -> Find
     }
 }
 
-/// Fig. 10: the inertia-ratio boundary with damping only in the rotor, rigid and flexible.
-pub fn fig10(_ctx: &Ctx) -> anyhow::Result<Outcome> {
-    Ok(Outcome::Missing(
-        "nutate-stability: inertia-ratio boundary with rotor damping only".into(),
-    ))
+/// Fig. 10: the inertia-ratio boundary with damping only in the rotor (the damper locked:
+/// "damping efficiency reduced to zero"), rigid; the flexible curve is added by
+/// [`super::flexible::fig10_flexible`] when that capability exists.
+pub fn fig10(ctx: &Ctx) -> anyhow::Result<Outcome> {
+    let mut cfg = ctx.cfg.satellite.clone();
+    cfg.damper.mode = BodyMode::Locked;
+    let (lo, hi) = cfg
+        .spin_rates
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &w| {
+            (a.min(w), b.max(w))
+        });
+    let spins = linspace(0.5 * lo, 1.5 * hi, ctx.points(21, 5));
+    let bar = ctx.progress.bar(1, "fig10 R boundary");
+    let points = sweep::fig10_rigid(&cfg, &spins, &BoundaryOptions::default(), &tick(&bar))?;
+    bar.finish_and_clear();
+    let get = |f: fn(&sweep::Fig10Point) -> Option<f64>| -> Vec<f64> {
+        points.iter().map(|p| f(p).unwrap_or(f64::NAN)).collect()
+    };
+    let mut series = vec![
+        Series::new(
+            "rigid, Re(N) > 0",
+            Style::Line,
+            spins.clone(),
+            get(|p| p.boundary),
+        )
+        .color(0),
+        Series::new(
+            "rigid, Re(N) > 10⁻⁶",
+            Style::Points,
+            spins.clone(),
+            get(|p| p.boundary_eps),
+        )
+        .color(0),
+        Series::new(
+            "harmonic-mean rule 2√(I₁I₂)/(I₁+I₂)",
+            Style::Dashed,
+            spins.clone(),
+            get(|p| p.harmonic_rule),
+        )
+        .color(2),
+        Series::new(
+            "energy-sink rule (I₁+I₂)/(2√(I₁I₂)), Eq. 1",
+            Style::Dashed,
+            spins.clone(),
+            get(|p| p.energy_sink_rule),
+        )
+        .color(3),
+        Series::new(
+            "geometric-mean rule R = 1, Eq. 2",
+            Style::Dashed,
+            spins.clone(),
+            vec![1.0; spins.len()],
+        )
+        .color(7),
+    ];
+    let mut data = FigureData::default();
+    data.findings.push(rigid_boundary_finding(&points));
+    let flexible = super::flexible::fig10_flexible(ctx, &spins, &points)?;
+    series.extend(flexible.plots.into_iter().flat_map(|p| p.series));
+    data.findings.extend(flexible.findings);
+    data.notes.extend(flexible.notes);
+    data.plots.push(Plot {
+        id: "fig10".into(),
+        title: "Fig. 10: inertia-ratio stability boundary, damping in the rotor only".into(),
+        x: Axis::linear("rotor spin rate ω_s", "rad/s"),
+        y: Axis::linear("boundary inertia ratio R", ""),
+        y_range: None,
+        series,
+    });
+    Ok(Outcome::Computed(data))
+}
+
+/// The paper: R = 1 for the rigid system. The model's boundary set beside the three rules.
+fn rigid_boundary_finding(points: &[sweep::Fig10Point]) -> Finding {
+    let found: Vec<&sweep::Fig10Point> = points.iter().filter(|p| p.boundary.is_some()).collect();
+    let dev = |f: fn(&sweep::Fig10Point) -> Option<f64>| {
+        found
+            .iter()
+            .filter_map(|p| Some((p.boundary? - f(p)?).abs()))
+            .fold(0.0_f64, f64::max)
+    };
+    let (lo, hi) = found
+        .iter()
+        .filter_map(|p| p.boundary)
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), r| {
+            (a.min(r), b.max(r))
+        });
+    let from_one = dev(|_| Some(1.0));
+    let from_harmonic = dev(|p| p.harmonic_rule);
+    let from_sink = dev(|p| p.energy_sink_rule);
+    // 1e-3: boundaries are solved to 1e-10; a larger gap is a model difference.
+    let verdict = if found.is_empty() {
+        Verdict::NotComputed
+    } else if from_one < 1e-3 {
+        Verdict::Agrees
+    } else {
+        Verdict::Disagrees
+    };
+    let closest = if from_harmonic <= from_sink.min(from_one) {
+        "the harmonic-mean rule"
+    } else if from_sink <= from_one {
+        "the energy-sink rule (Eq. 1)"
+    } else {
+        "R = 1 (Eq. 2)"
+    };
+    Finding {
+        claim: "rigid-ratio-boundary",
+        computed: format!(
+            "boundary R between {lo:.4} and {hi:.4} over {} spin rates; largest distance from \
+             R = 1: {from_one:.4}, from the harmonic-mean rule: {from_harmonic:.2e}, from the \
+             energy-sink rule: {from_sink:.4}",
+            found.len()
+        ),
+        verdict,
+        why: if verdict == Verdict::Disagrees {
+            format!(
+                "root finding in R with the damper locked and the fuel damping active; the \
+                 computed boundary follows {closest}, not Eq. 2's R = 1, for this asymmetric \
+                 platform (I₁ ≠ I₂); for I₁ = I₂ all three rules coincide"
+            )
+        } else {
+            format!("root finding in R with the damper locked; the boundary follows {closest}")
+        },
+    }
 }
