@@ -223,6 +223,9 @@ pub fn analyze_model(
 /// # Errors
 /// Configuration, equilibrium, decoupling, reduction or eigen-solver failures.
 pub fn analyze(cfg: &SatelliteConfig) -> Result<EigenReport, StabilityError> {
+    if cfg.flexible.enabled {
+        return crate::flexible::analyze_flexible(cfg, &cfg.flexible);
+    }
     let sat = Satellite::new(cfg)?;
     let model = crate::reference::rigid_model(&sat)?;
     analyze_model(&sat, &model, cfg, Solver::Auto)

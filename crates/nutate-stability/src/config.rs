@@ -284,6 +284,8 @@ pub struct SatelliteConfig {
     pub fuel: FuelConfig,
     /// Numerical settings.
     pub analysis: AnalysisConfig,
+    /// The flexible array (hybrid coordinates); disabled by default.
+    pub flexible: crate::flexible::FlexibleConfig,
 }
 
 impl Default for SatelliteConfig {
@@ -298,6 +300,7 @@ impl Default for SatelliteConfig {
             damper: DamperConfig::default(),
             fuel: FuelConfig::default(),
             analysis: AnalysisConfig::default(),
+            flexible: crate::flexible::FlexibleConfig::default(),
         }
     }
 }

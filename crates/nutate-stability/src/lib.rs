@@ -17,6 +17,7 @@ pub mod analysis;
 pub mod boundary;
 pub mod config;
 pub mod eigen;
+pub mod flexible;
 mod error;
 pub mod linalg;
 pub mod mass;
