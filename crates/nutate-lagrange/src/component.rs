@@ -252,10 +252,11 @@ impl Contribution {
     pub fn add_virtual_work(&mut self, force: &[Series], through: &[Series]) {
         let dof = self.forces.len();
         for (f, x) in force.iter().zip(through) {
-            for j in 0..dof {
+            for j in 0..dof.min(x.nvars()) {
+                // Skip coordinates the displacement does not depend on (value or gradient).
                 let d = x.partial(j);
                 if d.max_abs_coefficient() != 0.0 {
-                    self.forces[j] += f * &d;
+                    self.forces[j].add_product(f, &d, 1.0);
                 }
             }
         }

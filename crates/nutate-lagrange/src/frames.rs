@@ -186,17 +186,24 @@ impl FrameState {
     /// `p = o + C_FNᵀ r`, `ṗ = ȯ + C_FNᵀ (ṙ + ω × r)`.
     #[must_use]
     pub fn point(&self, r: &Vector3<Jet>) -> Vector3<Jet> {
-        let rv = r.map(|j| j.value);
-        let mut local_rate = r.map(|j| j.rate);
-        local_rate += self.angular_velocity.cross(&rv);
-        let ct = self.dcm.transpose();
-        let pos = &ct * &rv;
-        let vel = &ct * &local_rate;
+        let w = &self.angular_velocity;
+        // Local velocity ṙ + ω × r (frame axes), accumulated without temporaries.
+        let mut local: [Series; 3] = core::array::from_fn(|k| r[k].rate.clone());
+        for k in 0..3 {
+            let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+            local[k].add_product(&w[i], &r[j].value, 1.0);
+            local[k].add_product(&w[j], &r[i].value, -1.0);
+        }
         Vector3::from_fn(|k, _| {
-            Jet::new(
-                &self.origin[k].value + &pos[k],
-                &self.origin[k].rate + &vel[k],
-            )
+            let mut pos = self.origin[k].value.clone();
+            let mut vel = self.origin[k].rate.clone();
+            for i in 0..3 {
+                // (Cᵀ)_{k i} = C_{i k}
+                let c = &self.dcm[(i, k)];
+                pos.add_product(c, &r[i].value, 1.0);
+                vel.add_product(c, &local[i], 1.0);
+            }
+            Jet::new(pos, vel)
         })
     }
 
@@ -216,8 +223,8 @@ impl FrameState {
         let mut omega = self.angular_velocity.clone();
         for (axis, angle) in rotations {
             let r = frame_rotation(*axis, &angle.value);
-            dcm = &r * &dcm;
-            omega = &r * &omega;
+            dcm = sparse_product(&r, &dcm);
+            omega = sparse_product(&r, &omega);
             omega[axis.index()] += &angle.rate;
         }
         Self {
@@ -237,6 +244,21 @@ impl FrameState {
                 .iter()
                 .all(|j| j.value.is_finite() && j.rate.is_finite())
     }
+}
+
+/// `r · m` skipping the constant zeros and ones of `r` (an elementary rotation has five of
+/// them), which makes the frame chain several times cheaper than a dense product of series.
+fn sparse_product<const C: usize>(
+    r: &Matrix3<Series>,
+    m: &nalgebra::SMatrix<Series, 3, C>,
+) -> nalgebra::SMatrix<Series, 3, C> {
+    nalgebra::SMatrix::<Series, 3, C>::from_fn(|i, j| {
+        let mut acc = Series::constant(0.0);
+        for k in 0..3 {
+            acc.add_product(&r[(i, k)], &m[(k, j)], 1.0);
+        }
+        acc
+    })
 }
 
 /// Evaluates an angle in a context.

@@ -28,10 +28,11 @@ use nutate_kinematics::Real;
 #[derive(Clone, Debug, Default)]
 pub struct Series {
     c: f64,
-    /// Linear coefficients gᵢ; empty for a constant.
-    g: Vec<f64>,
-    /// Quadratic coefficients hᵢⱼ (i ≤ j), packed row by row; empty for a constant.
-    h: Vec<f64>,
+    /// Number of variables with storage (0 for a constant).
+    n: usize,
+    /// Linear coefficients gᵢ (first `n` entries) followed by the quadratic coefficients hᵢⱼ
+    /// (i ≤ j) packed row by row; empty for a constant. One allocation per series.
+    d: Vec<f64>,
 }
 
 /// Index of `(i, j)`, `i ≤ j`, in the packed upper triangle of an `n × n` matrix.
@@ -47,8 +48,8 @@ impl Series {
     pub const fn constant(c: f64) -> Self {
         Self {
             c,
-            g: Vec::new(),
-            h: Vec::new(),
+            n: 0,
+            d: Vec::new(),
         }
     }
 
@@ -63,7 +64,7 @@ impl Series {
         }
         let mut s = Self::zeros(nvars);
         s.c = value;
-        s.g[index] = 1.0;
+        s.d[index] = 1.0;
         s
     }
 
@@ -71,15 +72,25 @@ impl Series {
     fn zeros(nvars: usize) -> Self {
         Self {
             c: 0.0,
-            g: vec![0.0; nvars],
-            h: vec![0.0; nvars * (nvars + 1) / 2],
+            n: nvars,
+            d: vec![0.0; nvars + nvars * (nvars + 1) / 2],
         }
+    }
+
+    #[inline]
+    fn g(&self) -> &[f64] {
+        &self.d[..self.n]
+    }
+
+    #[inline]
+    fn h(&self) -> &[f64] {
+        &self.d[self.n..]
     }
 
     /// Number of variables with storage (0 for a constant).
     #[must_use]
     pub fn nvars(&self) -> usize {
-        self.g.len()
+        self.n
     }
 
     /// The constant term f(0).
@@ -91,52 +102,50 @@ impl Series {
     /// The first derivative ∂f/∂xᵢ at the nominal point (0 beyond the storage).
     #[must_use]
     pub fn gradient(&self, i: usize) -> f64 {
-        self.g.get(i).copied().unwrap_or(0.0)
+        if i < self.n { self.d[i] } else { 0.0 }
     }
 
     /// The second derivative ∂²f/∂xᵢ∂xⱼ at the nominal point (symmetric in i, j; 0 beyond the
     /// storage). Note the factor 2 on the diagonal relative to the stored coefficient.
     #[must_use]
     pub fn hessian(&self, i: usize, j: usize) -> f64 {
-        let n = self.nvars();
+        let n = self.n;
         if i >= n || j >= n {
             return 0.0;
         }
         let (a, b) = if i <= j { (i, j) } else { (j, i) };
-        let v = self.h[packed(n, a, b)];
+        let v = self.d[n + packed(n, a, b)];
         if a == b { 2.0 * v } else { v }
     }
 
     /// Whether every coefficient is finite.
     #[must_use]
     pub fn is_finite(&self) -> bool {
-        self.c.is_finite() && self.g.iter().chain(&self.h).all(|v| v.is_finite())
+        self.c.is_finite() && self.d.iter().all(|v| v.is_finite())
     }
 
     /// The largest absolute coefficient (constant, linear or quadratic).
     #[must_use]
     pub fn max_abs_coefficient(&self) -> f64 {
-        self.g
-            .iter()
-            .chain(&self.h)
-            .fold(self.c.abs(), |m, v| m.max(v.abs()))
+        self.d.iter().fold(self.c.abs(), |m, v| m.max(v.abs()))
     }
 
     /// The value at the perturbation `x` (missing trailing variables are zero), exact for the
     /// stored polynomial.
     #[must_use]
     pub fn eval(&self, x: &[f64]) -> f64 {
-        let n = self.nvars();
+        let n = self.n;
         let xi = |i: usize| x.get(i).copied().unwrap_or(0.0);
+        let (g, h) = (self.g(), self.h());
         let mut v = self.c;
         for i in 0..n {
             let x_i = xi(i);
             if x_i == 0.0 {
                 continue;
             }
-            v += self.g[i] * x_i;
+            v += g[i] * x_i;
             for j in i..n {
-                v += self.h[packed(n, i, j)] * x_i * xi(j);
+                v += h[packed(n, i, j)] * x_i * xi(j);
             }
         }
         v
@@ -146,16 +155,17 @@ impl Series {
     /// cubic terms of `f` are not stored.
     #[must_use]
     pub fn partial(&self, i: usize) -> Self {
-        let n = self.nvars();
+        let n = self.n;
         if i >= n {
             return Self::constant(0.0);
         }
         let mut d = Self::zeros(n);
-        d.c = self.g[i];
+        d.c = self.d[i];
+        let h = self.h();
         for j in 0..n {
             let (a, b) = if i <= j { (i, j) } else { (j, i) };
-            let coef = self.h[packed(n, a, b)];
-            d.g[j] = if i == j { 2.0 * coef } else { coef };
+            let coef = h[packed(n, a, b)];
+            d.d[j] = if i == j { 2.0 * coef } else { coef };
         }
         d
     }
@@ -169,23 +179,21 @@ impl Series {
     }
 
     /// Storage brought to `n` variables (zero-padded); a no-op if already that size.
-    fn widened(mut self, n: usize) -> Self {
-        let m = self.nvars();
+    fn widened(self, n: usize) -> Self {
+        let m = self.n;
         if m >= n {
-            return self;
-        }
-        if m == 0 {
-            let c = self.c;
-            self = Self::zeros(n);
-            self.c = c;
             return self;
         }
         let mut out = Self::zeros(n);
         out.c = self.c;
-        out.g[..m].copy_from_slice(&self.g);
+        if m == 0 {
+            return out;
+        }
+        out.d[..m].copy_from_slice(self.g());
+        let h = self.h();
         for i in 0..m {
             for j in i..m {
-                out.h[packed(n, i, j)] = self.h[packed(m, i, j)];
+                out.d[n + packed(n, i, j)] = h[packed(m, i, j)];
             }
         }
         out
@@ -195,21 +203,17 @@ impl Series {
     /// `f0 + f1·δ + ½ f2·δ²` with `δ = self − value`.
     #[must_use]
     pub fn compose(&self, f0: f64, f1: f64, f2: f64) -> Self {
-        let n = self.nvars();
-        let mut out = Self::zeros(n);
+        if self.n == 0 {
+            return Self::constant(f0);
+        }
+        let mut out = self.clone();
+        out.scale_in_place(f1);
         out.c = f0;
-        if n == 0 {
-            return out;
-        }
-        for k in 0..out.h.len() {
-            out.h[k] = f1 * self.h[k];
-        }
-        for i in 0..n {
-            out.g[i] = f1 * self.g[i];
-        }
         let half = 0.5 * f2;
         if half != 0.0 {
-            add_outer(&mut out.h, n, &self.g, &self.g, half);
+            let n = self.n;
+            let (_, h) = out.d.split_at_mut(n);
+            add_outer(h, n, self.g(), self.g(), half);
         }
         out
     }
@@ -224,6 +228,9 @@ impl Series {
     /// `self * k` for a plain number.
     #[must_use]
     pub fn scale(&self, k: f64) -> Self {
+        if k == 0.0 {
+            return Self::constant(0.0);
+        }
         let mut s = self.clone();
         s.scale_in_place(k);
         s
@@ -231,100 +238,134 @@ impl Series {
 
     fn scale_in_place(&mut self, k: f64) {
         self.c *= k;
-        self.g
-            .iter_mut()
-            .chain(self.h.iter_mut())
-            .for_each(|v| *v *= k);
+        self.d.iter_mut().for_each(|v| *v *= k);
     }
 
     /// `self += k·other`.
     pub fn add_scaled(&mut self, other: &Self, k: f64) {
-        let n = self.nvars().max(other.nvars());
-        if self.nvars() < n {
+        self.c += k * other.c;
+        let m = other.n;
+        if m == 0 || k == 0.0 {
+            return;
+        }
+        if self.n == 0 {
+            let c = self.c;
+            *self = other.scale(k);
+            self.c = c;
+            return;
+        }
+        let n = self.n.max(m);
+        if self.n < n {
             *self = core::mem::take(self).widened(n);
         }
-        self.c += k * other.c;
-        let m = other.nvars();
         if m == n {
-            for (a, b) in self.g.iter_mut().zip(&other.g) {
-                *a += k * b;
-            }
-            for (a, b) in self.h.iter_mut().zip(&other.h) {
+            for (a, b) in self.d.iter_mut().zip(&other.d) {
                 *a += k * b;
             }
         } else {
+            let (g, h) = (other.g(), other.h());
             for i in 0..m {
-                self.g[i] += k * other.g[i];
+                self.d[i] += k * g[i];
                 for j in i..m {
-                    self.h[packed(n, i, j)] += k * other.h[packed(m, i, j)];
+                    self.d[n + packed(n, i, j)] += k * h[packed(m, i, j)];
                 }
             }
         }
     }
 
+    /// `self += k·a·b` without allocating a temporary (the fused form of `self += a * b * k`).
+    pub fn add_product(&mut self, a: &Self, b: &Self, k: f64) {
+        if a.n == 0 || b.n == 0 || a.n != b.n {
+            if a.n == 0 {
+                self.add_scaled(b, k * a.c);
+            } else if b.n == 0 {
+                self.add_scaled(a, k * b.c);
+            } else {
+                self.add_scaled(&a.mul_ref(b), k);
+            }
+            return;
+        }
+        let n = a.n;
+        if self.n < n {
+            *self = core::mem::take(self).widened(n);
+        } else if self.n > n {
+            self.add_scaled(&a.mul_ref(b), k);
+            return;
+        }
+        let (ka0, kb0) = (k * a.c, k * b.c);
+        self.c += ka0 * b.c;
+        for ((s, x), y) in self.d.iter_mut().zip(&a.d).zip(&b.d) {
+            *s += ka0 * y + kb0 * x;
+        }
+        let (_, h) = self.d.split_at_mut(n);
+        add_outer(h, n, a.g(), b.g(), k);
+    }
+
     fn mul_ref(&self, other: &Self) -> Self {
-        if other.nvars() == 0 {
+        if other.n == 0 {
             return self.scale(other.c);
         }
-        if self.nvars() == 0 {
+        if self.n == 0 {
             return other.scale(self.c);
         }
-        let n = self.nvars().max(other.nvars());
-        if self.nvars() != other.nvars() {
+        if self.n != other.n {
+            let n = self.n.max(other.n);
             let a = self.clone().widened(n);
             let b = other.clone().widened(n);
             return a.mul_ref(&b);
         }
+        let n = self.n;
         let (a0, b0) = (self.c, other.c);
-        let mut out = Self::zeros(n);
-        out.c = a0 * b0;
-        for i in 0..n {
-            out.g[i] = a0 * other.g[i] + b0 * self.g[i];
-        }
-        for k in 0..out.h.len() {
-            out.h[k] = a0 * other.h[k] + b0 * self.h[k];
-        }
-        add_outer(&mut out.h, n, &self.g, &other.g, 1.0);
+        let mut out = Self {
+            c: a0 * b0,
+            n,
+            d: self
+                .d
+                .iter()
+                .zip(&other.d)
+                .map(|(a, b)| a0 * b + b0 * a)
+                .collect(),
+        };
+        let (_, h) = out.d.split_at_mut(n);
+        add_outer(h, n, self.g(), other.g(), 1.0);
         out
     }
 }
 
-/// `h += k · sym(a bᵀ)` in packed form, i.e. adds the coefficients of `k (a·x)(b·x)`.
-/// Loops only over the non-zero entries: kinematic gradients are sparse.
+/// `h += k · sym(a bᵀ)` in packed form, i.e. adds the coefficients of `k (a·x)(b·x)`:
+/// `hᵢⱼ += k(aᵢbⱼ + aⱼbᵢ)` for i < j and `hᵢᵢ += k aᵢbᵢ`. Kinematic gradients are sparse, so
+/// only the indices where `a` or `b` is non-zero are visited.
 fn add_outer(h: &mut [f64], n: usize, a: &[f64], b: &[f64], k: f64) {
-    let mut nz_b: [usize; 64] = [0; 64];
-    let nb = b.iter().filter(|v| **v != 0.0).count();
-    if nb == 0 {
-        return;
+    let mut idx = [0usize; 64];
+    let mut m = 0;
+    for i in 0..n {
+        if a[i] != 0.0 || b[i] != 0.0 {
+            if m == idx.len() {
+                return add_outer_dense(h, n, a, b, k);
+            }
+            idx[m] = i;
+            m += 1;
+        }
     }
-    if nb <= nz_b.len() {
-        let mut m = 0;
-        for (j, v) in b.iter().enumerate() {
-            if *v != 0.0 {
-                nz_b[m] = j;
-                m += 1;
-            }
+    let idx = &idx[..m];
+    for (p, &i) in idx.iter().enumerate() {
+        let (ai, bi) = (k * a[i], k * b[i]);
+        let base = packed(n, i, i);
+        h[base] += ai * b[i];
+        for &j in &idx[p + 1..] {
+            h[base + (j - i)] += ai * b[j] + bi * a[j];
         }
-        for (i, ai) in a.iter().enumerate() {
-            if *ai == 0.0 {
-                continue;
-            }
-            let kai = k * ai;
-            for &j in &nz_b[..m] {
-                let (p, q) = if i <= j { (i, j) } else { (j, i) };
-                h[packed(n, p, q)] += kai * b[j];
-            }
-        }
-    } else {
-        for (i, ai) in a.iter().enumerate() {
-            if *ai == 0.0 {
-                continue;
-            }
-            let kai = k * ai;
-            for (j, bj) in b.iter().enumerate() {
-                let (p, q) = if i <= j { (i, j) } else { (j, i) };
-                h[packed(n, p, q)] += kai * bj;
-            }
+    }
+}
+
+fn add_outer_dense(h: &mut [f64], n: usize, a: &[f64], b: &[f64], k: f64) {
+    for i in 0..n {
+        let (ai, bi) = (k * a[i], k * b[i]);
+        let base = packed(n, i, i);
+        h[base] += ai * b[i];
+        let row = &mut h[base + 1..base + (n - i)];
+        for ((hv, aj), bj) in row.iter_mut().zip(&a[i + 1..]).zip(&b[i + 1..]) {
+            *hv += ai * bj + bi * aj;
         }
     }
 }
@@ -332,10 +373,13 @@ fn add_outer(h: &mut [f64], n: usize, a: &[f64], b: &[f64], k: f64) {
 impl PartialEq for Series {
     /// Equal as polynomials (missing storage counts as zero coefficients).
     fn eq(&self, other: &Self) -> bool {
-        let n = self.nvars().max(other.nvars());
+        if self.n == other.n {
+            return self.c == other.c && self.d == other.d;
+        }
+        let n = self.n.max(other.n);
         let a = self.clone().widened(n);
         let b = other.clone().widened(n);
-        a.c == b.c && a.g == b.g && a.h == b.h
+        a.c == b.c && a.d == b.d
     }
 }
 
@@ -473,7 +517,7 @@ impl Zero for Series {
         Self::constant(0.0)
     }
     fn is_zero(&self) -> bool {
-        self.c == 0.0 && self.g.iter().chain(&self.h).all(|v| *v == 0.0)
+        self.c == 0.0 && self.d.iter().all(|v| *v == 0.0)
     }
 }
 impl One for Series {

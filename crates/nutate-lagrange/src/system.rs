@@ -74,7 +74,7 @@ impl core::fmt::Debug for System {
 
 impl System {
     /// An empty system: no coordinates, inertial reference, no gravity, expansion at t = 0
-    /// with three extra time samples for the time-independence check.
+    /// with two extra time samples for the time-independence check.
     #[must_use]
     pub fn new() -> Self {
         Self {
@@ -84,7 +84,7 @@ impl System {
             gravity: None,
             about_mass_centre: false,
             reference_time: 0.0,
-            time_samples: 3,
+            time_samples: 2,
             check_tolerance: CHECK_TOLERANCE,
         }
     }
@@ -195,7 +195,8 @@ impl System {
     }
 
     /// Number of extra times at which the expansion is repeated to verify that the
-    /// linearized coefficients do not depend on time (default 3; 0 disables the check).
+    /// linearized coefficients do not depend on time (default 2, at most 4; 0 disables the
+    /// check — the explicit-time terms are always included).
     pub fn set_time_samples(&mut self, n: usize) -> &mut Self {
         self.time_samples = n;
         self
@@ -230,14 +231,9 @@ impl System {
                 .iter()
                 .map(|(axis, a)| Ok((*axis, angle_jet(a, &ctx)?)))
                 .collect::<Result<Vec<_>, LagrangeError>>()?;
-            let state = parent.child(&offset, &rotations);
-            if !state.is_finite() {
-                return Err(LagrangeError::SingularExpansion {
-                    component: format!("frame {}", def.name),
-                    what: "orientation or velocity".into(),
-                });
-            }
-            states.push(state);
+            // Finiteness is checked lazily (see `expand`): scanning every frame costs more than
+            // the rare error it would name earlier.
+            states.push(parent.child(&offset, &rotations));
         }
         Ok(states)
     }
@@ -262,6 +258,13 @@ impl System {
             let mut part = Contribution::new(dof);
             c.contribute(&ctx, &mut part)?;
             if let Some(what) = part.first_non_finite() {
+                // Name the first singular frame if there is one: it is the cause.
+                if let Some(k) = states.iter().position(|f| !f.is_finite()) {
+                    return Err(LagrangeError::SingularExpansion {
+                        component: format!("frame {}", names[k]),
+                        what: "orientation or velocity".into(),
+                    });
+                }
                 return Err(LagrangeError::SingularExpansion {
                     component: c.name().into(),
                     what: what.into(),
@@ -270,10 +273,11 @@ impl System {
             total.absorb(&part);
         }
         if self.about_mass_centre && total.mass > 0.0 {
-            let p = &total.mass_moment;
-            let p2 = &(&(&p[0].rate * &p[0].rate) + &(&p[1].rate * &p[1].rate))
-                + &(&p[2].rate * &p[2].rate);
-            total.kinetic.add_scaled(&p2, -0.5 / total.mass);
+            let k = -0.5 / total.mass;
+            for j in 0..3 {
+                let p = total.mass_moment[j].rate.clone();
+                total.kinetic.add_product(&p, &p, k);
+            }
         }
         if let Some(g) = self.gravity {
             for k in 0..3 {
@@ -337,9 +341,6 @@ impl System {
     fn coefficients_at(&self, t: f64) -> Result<(Raw, bool), LagrangeError> {
         let e0 = self.expand(t)?;
         let mut raw = extract(&self.registry, &e0);
-        if self.time_samples == 0 {
-            return Ok((raw, false));
-        }
         let h = self.time_step();
         let plus = self.expand(t + h)?;
         let minus = self.expand(t - h)?;
@@ -367,7 +368,9 @@ impl System {
         let scale = p0.0.amax().max(p0.1.amax()).max(p0.2.amax());
         let floor = 1e3 * f64::EPSILON * scale / h;
         let clean = |mut d: DMatrix<f64>| {
-            d.iter_mut().filter(|v| v.abs() <= floor).for_each(|v| *v = 0.0);
+            d.iter_mut()
+                .filter(|v| v.abs() <= floor)
+                .for_each(|v| *v = 0.0);
             d
         };
         let m_dot = clean(rich(&p1.0, &m1.0, &p2.0, &m2.0));

@@ -135,9 +135,10 @@ fn vec3(a: [f64; 3]) -> Vector3<f64> {
 }
 
 fn dot(a: &Vector3<Series>, b: &Vector3<Series>) -> Series {
-    let mut s = &a[0] * &b[0];
-    s += &a[1] * &b[1];
-    s += &a[2] * &b[2];
+    let mut s = Series::constant(0.0);
+    for k in 0..3 {
+        s.add_product(&a[k], &b[k], 1.0);
+    }
     s
 }
 

@@ -50,9 +50,10 @@ pub fn validate_inertia(component: &str, inertia: &Matrix3<f64>) -> Result<(), L
 
 /// Squared norm of a series vector.
 pub(crate) fn norm2(v: &Vector3<Series>) -> Series {
-    let mut s = &v[0] * &v[0];
-    s += &v[1] * &v[1];
-    s += &v[2] * &v[2];
+    let mut s = Series::constant(0.0);
+    for x in v.iter() {
+        s.add_product(x, x, 1.0);
+    }
     s
 }
 
@@ -68,7 +69,7 @@ pub(crate) fn rotational_energy(inertia: &Matrix3<f64>, omega: &Vector3<Series>)
         for j in i..3 {
             let k = inertia[(i, j)] * if i == j { 0.5 } else { 1.0 };
             if k != 0.0 {
-                t.add_scaled(&(&omega[i] * &omega[j]), k);
+                t.add_product(&omega[i], &omega[j], k);
             }
         }
     }
