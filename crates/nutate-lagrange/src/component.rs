@@ -2,59 +2,7 @@
 //! coordinates, time and frames from, and the [`Contribution`] it writes its energies and
 //! forces into.
 //!
-//! # Writing a component
-//!
-//! A component is any `Send + Sync` type that implements [`Component::contribute`]. It holds
-//! the [`CoordId`]s and [`FrameId`](crate::FrameId)s it needs (obtained from the
-//! [`System`](crate::System) when the model is assembled, e.g. in the component's
-//! constructor, which may also declare new coordinates) and physical parameters in SI units.
-//! In `contribute` it:
-//!
-//! 1. reads coordinates as [`Jet`]s (`ctx.coordinate(id)`: value q₀ + δq and rate δq̇),
-//!    frames (`ctx.frame(id)`: orientation, angular velocity, origin position and velocity)
-//!    and the time (`ctx.time_jet()`), and computes positions, velocities and angular
-//!    velocities with ordinary arithmetic on [`Series`]/[`Jet`] — including the generic
-//!    rotation code of `nutate_kinematics`;
-//! 2. adds its kinetic energy T, potential energy U and Rayleigh dissipation function R
-//!    (J, J and W) with [`Contribution::add_kinetic`], [`add_potential`](Contribution::add_potential),
-//!    [`add_dissipation`](Contribution::add_dissipation) — the generalized force of R is
-//!    `Q = −∂R/∂q̇`;
-//! 3. adds non-conservative generalized forces that do not come from a Rayleigh function
-//!    (circulatory terms, follower forces) either per coordinate with
-//!    [`Contribution::add_force`] (a series in δq, δq̇: `Q_j = f_j − Σ D_jk q̇_k − Σ H_jk q_k`,
-//!    only its constant and linear parts are used) or as the virtual work of a force through a
-//!    displacement with [`Contribution::add_virtual_work`];
-//! 4. reports its mass and first moment of mass with [`Contribution::add_mass`] so that the
-//!    system can refer the kinetic energy to the system mass centre (Eq. 7's
-//!    −(1/2m)|Σ m ρ̇|² terms) and apply uniform gravity.
-//!
-//! Everything must be exact through second order in (δq, δq̇); series arithmetic guarantees
-//! that as long as nothing is approximated by hand. The nominal motion has δq = δq̇ = 0; steady
-//! nominal rates enter only through prescribed motion (spinning angles or explicit time).
-//!
-//! ```
-//! use nutate_lagrange::{Component, Context, Contribution, CoordId, LagrangeError, System};
-//!
-//! /// A torsional spring U = ½ k (q − q_free)² (k in N m/rad).
-//! struct Torsion { q: CoordId, k: f64, q_free: f64 }
-//!
-//! impl Component for Torsion {
-//!     fn name(&self) -> &str { "torsion" }
-//!     fn contribute(&self, ctx: &Context<'_>, out: &mut Contribution) -> Result<(), LagrangeError> {
-//!         let stretch = ctx.coordinate(self.q)?.value - self.q_free;
-//!         out.add_potential((&stretch * &stretch).scale(0.5 * self.k));
-//!         Ok(())
-//!     }
-//! }
-//!
-//! let mut sys = System::new();
-//! let q = sys.add_coordinate("theta", "demo").unwrap();
-//! sys.add(nutate_lagrange::components::CoordinateInertia::new(q, 2.0).unwrap());
-//! sys.add(Torsion { q, k: 8.0, q_free: 0.0 });
-//! let lin = sys.linearize().unwrap();
-//! assert!((lin.stiffness[(0, 0)] - 8.0).abs() < 1e-12);
-//! assert!((lin.mass[(0, 0)] - 2.0).abs() < 1e-12);
-//! ```
+//! See [`Component`] for how to write a component.
 
 use crate::coords::{CoordId, CoordinateRegistry};
 use crate::error::LagrangeError;
@@ -311,8 +259,61 @@ impl Contribution {
     }
 }
 
-/// A part of a model: contributes energies, dissipation and generalized forces. See the
-/// [module documentation](self) for how to write one.
+/// A part of a model: contributes energies, dissipation and generalized forces.
+///
+/// # Writing a component
+///
+/// A component is any `Send + Sync` type that implements [`Component::contribute`]. It holds
+/// the [`CoordId`]s and [`FrameId`](crate::FrameId)s it needs (obtained from the
+/// [`System`](crate::System) when the model is assembled, e.g. in the component's
+/// constructor, which may also declare new coordinates) and physical parameters in SI units.
+/// In `contribute` it:
+///
+/// 1. reads coordinates as [`Jet`]s (`ctx.coordinate(id)`: value q₀ + δq and rate δq̇),
+///    frames (`ctx.frame(id)`: orientation, angular velocity, origin position and velocity)
+///    and the time (`ctx.time_jet()`), and computes positions, velocities and angular
+///    velocities with ordinary arithmetic on [`Series`]/[`Jet`] — including the generic
+///    rotation code of `nutate_kinematics`;
+/// 2. adds its kinetic energy T, potential energy U and Rayleigh dissipation function R
+///    (J, J and W) with [`Contribution::add_kinetic`], [`add_potential`](Contribution::add_potential),
+///    [`add_dissipation`](Contribution::add_dissipation) — the generalized force of R is
+///    `Q = −∂R/∂q̇`;
+/// 3. adds non-conservative generalized forces that do not come from a Rayleigh function
+///    (circulatory terms, follower forces) either per coordinate with
+///    [`Contribution::add_force`] (a series in δq, δq̇: `Q_j = f_j − Σ D_jk q̇_k − Σ H_jk q_k`,
+///    only its constant and linear parts are used) or as the virtual work of a force through a
+///    displacement with [`Contribution::add_virtual_work`];
+/// 4. reports its mass and first moment of mass with [`Contribution::add_mass`] so that the
+///    system can refer the kinetic energy to the system mass centre (Eq. 7's
+///    −(1/2m)|Σ m ρ̇|² terms) and apply uniform gravity.
+///
+/// Everything must be exact through second order in (δq, δq̇); series arithmetic guarantees
+/// that as long as nothing is approximated by hand. The nominal motion has δq = δq̇ = 0; steady
+/// nominal rates enter only through prescribed motion (spinning angles or explicit time).
+///
+/// ```
+/// use nutate_lagrange::{Component, Context, Contribution, CoordId, LagrangeError, System};
+///
+/// /// A torsional spring U = ½ k (q − q_free)² (k in N m/rad).
+/// struct Torsion { q: CoordId, k: f64, q_free: f64 }
+///
+/// impl Component for Torsion {
+///     fn name(&self) -> &str { "torsion" }
+///     fn contribute(&self, ctx: &Context<'_>, out: &mut Contribution) -> Result<(), LagrangeError> {
+///         let stretch = ctx.coordinate(self.q)?.value - self.q_free;
+///         out.add_potential((&stretch * &stretch).scale(0.5 * self.k));
+///         Ok(())
+///     }
+/// }
+///
+/// let mut sys = System::new();
+/// let q = sys.add_coordinate("theta", "demo").unwrap();
+/// sys.add(nutate_lagrange::components::CoordinateInertia::new(q, 2.0).unwrap());
+/// sys.add(Torsion { q, k: 8.0, q_free: 0.0 });
+/// let lin = sys.linearize().unwrap();
+/// assert!((lin.stiffness[(0, 0)] - 8.0).abs() < 1e-12);
+/// assert!((lin.mass[(0, 0)] - 2.0).abs() < 1e-12);
+/// ```
 pub trait Component: Send + Sync {
     /// A short name used in error messages and listings.
     fn name(&self) -> &str;
