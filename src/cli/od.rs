@@ -119,21 +119,37 @@ pub fn run(args: &Args, g: &Global) -> anyhow::Result<()> {
                 UnitsArg::Si => Units::Si,
                 UnitsArg::Paper => Units::Paper,
             };
-            let is_json = out.as_ref().is_some_and(|p| p.extension().is_some_and(|e| e == "json"));
-            let text = if is_json { nutate_orbit::io::to_json(&sim.observations)? } else { nutate_orbit::io::to_csv(&sim.observations, units) };
+            let is_json = out
+                .as_ref()
+                .is_some_and(|p| p.extension().is_some_and(|e| e == "json"));
+            let text = if is_json {
+                nutate_orbit::io::to_json(&sim.observations)?
+            } else {
+                nutate_orbit::io::to_csv(&sim.observations, units)
+            };
             match out {
                 Some(p) => {
                     std::fs::write(p, text).with_context(|| format!("writing {}", p.display()))?;
-                    progress(g, &format!("wrote {} ranges to {}", sim.observations.len(), p.display()));
+                    progress(
+                        g,
+                        &format!("wrote {} ranges to {}", sim.observations.len(), p.display()),
+                    );
                     if g.json {
-                        print_json(&serde_json::json!({"file": p, "count": sim.observations.len(), "scheduled": sim.times.len()}))?;
+                        print_json(
+                            &serde_json::json!({"file": p, "count": sim.observations.len(), "scheduled": sim.times.len()}),
+                        )?;
                     }
                 }
                 None => print!("{text}"),
             }
             Ok(())
         }
-        OdCommand::Estimate { measurements, estimator, solve_for, gauge } => {
+        OdCommand::Estimate {
+            measurements,
+            estimator,
+            solve_for,
+            gauge,
+        } => {
             let mut od = cfg.od.clone();
             if let Some(gg) = gauge {
                 od.estimator.gauge = match gg {
@@ -156,13 +172,21 @@ pub fn run(args: &Args, g: &Global) -> anyhow::Result<()> {
                 Some(SolveForArg::Both) => SolveFor::Both,
                 None => od.estimator.solve_for,
             };
-            let text = std::fs::read_to_string(measurements).with_context(|| format!("reading {}", measurements.display()))?;
+            let text = std::fs::read_to_string(measurements)
+                .with_context(|| format!("reading {}", measurements.display()))?;
             let mut obs = nutate_orbit::io::parse(&text)?;
             obs.sort_by(|a, b| a.t.total_cmp(&b.t));
             let sc = Scenario::new(&od)?;
             let dim = dimension(sf);
-            let guess = if od.estimator.perturb_guess { sc.initial_guess(dim, od.estimator.guess_seed) } else { sc.truth_vector(dim) };
-            progress(g, &format!("estimating ({kind:?}, {sf:?}) from {} ranges…", obs.len()));
+            let guess = if od.estimator.perturb_guess {
+                sc.initial_guess(dim, od.estimator.guess_seed)
+            } else {
+                sc.truth_vector(dim)
+            };
+            progress(
+                g,
+                &format!("estimating ({kind:?}, {sf:?}) from {} ranges…", obs.len()),
+            );
             let out = estimate(&sc, &obs, kind, sf, &guess)?;
             if g.json {
                 print_json(&out.report)
@@ -179,7 +203,11 @@ pub fn run(args: &Args, g: &Global) -> anyhow::Result<()> {
             }
             for s in &spectra {
                 println!("{} — rank {}", s.case, s.rank);
-                let sv: Vec<String> = s.singular_values.iter().map(|v| format!("{v:.3e}")).collect();
+                let sv: Vec<String> = s
+                    .singular_values
+                    .iter()
+                    .map(|v| format!("{v:.3e}"))
+                    .collect();
                 println!("  singular values: {}", sv.join(" "));
                 println!("  rotation cosines: {:?}", s.rotation_cosines);
                 println!("  {}", s.verdict);
@@ -187,33 +215,58 @@ pub fn run(args: &Args, g: &Global) -> anyhow::Result<()> {
             Ok(())
         }
         OdCommand::Series => {
-            progress(g, "running EKF, smoother and batch on the configured scenario…");
+            progress(
+                g,
+                "running EKF, smoother and batch on the configured scenario…",
+            );
             let err = nutate_orbit::plots::position_error_series(&cfg.od)?;
             let res = nutate_orbit::plots::residual_series(&cfg.od)?;
             let spectra = nutate_orbit::plots::observability_spectra(&cfg.od)?;
-            print_json(&serde_json::json!({"position_error": err, "residuals": res, "observability": spectra}))
+            print_json(
+                &serde_json::json!({"position_error": err, "residuals": res, "observability": spectra}),
+            )
         }
         OdCommand::MonteCarlo { runs, hours } => {
-            anyhow::ensure!(*runs >= 1 && hours.is_finite() && *hours > 0.0, "--runs >= 1 and --hours > 0 required");
+            anyhow::ensure!(
+                *runs >= 1 && hours.is_finite() && *hours > 0.0,
+                "--runs >= 1 and --hours > 0 required"
+            );
             progress(g, &format!("{runs} Monte Carlo runs of {hours} h…"));
             let rep = nutate_orbit::plots::nees_monte_carlo(&cfg.od, *runs, hours * 3600.0)?;
             if g.json {
                 return print_json(&rep);
             }
-            println!("NEES total {:.2} over {} dof; 99% bounds [{:.2}, {:.2}]: {}", rep.total, rep.dof, rep.bounds.0, rep.bounds.1, if rep.consistent { "consistent" } else { "INCONSISTENT" });
+            println!(
+                "NEES total {:.2} over {} dof; 99% bounds [{:.2}, {:.2}]: {}",
+                rep.total,
+                rep.dof,
+                rep.bounds.0,
+                rep.bounds.1,
+                if rep.consistent {
+                    "consistent"
+                } else {
+                    "INCONSISTENT"
+                }
+            );
             Ok(())
         }
     }
 }
 
 fn print_report(r: &EstimateReport) {
-    println!("estimator {:?}, solve for {:?}, gauge {:?}, iterations/passes {}", r.estimator, r.solve_for, r.gauge, r.iterations);
+    println!(
+        "estimator {:?}, solve for {:?}, gauge {:?}, iterations/passes {}",
+        r.estimator, r.solve_for, r.gauge, r.iterations
+    );
     for s in &r.satellites {
         println!("{}:", s.name);
         let names = ["x", "y", "z", "vx", "vy", "vz"];
         for i in 0..6 {
             let unit = if i < 3 { "m  " } else { "m/s" };
-            println!("  {:>2} = {:>20.6} {unit} ± {:<12.4e} (error vs configured truth {:+.4e})", names[i], s.state[i], s.sigma[i], s.error_vs_config_truth[i]);
+            println!(
+                "  {:>2} = {:>20.6} {unit} ± {:<12.4e} (error vs configured truth {:+.4e})",
+                names[i], s.state[i], s.sigma[i], s.error_vs_config_truth[i]
+            );
         }
         let e = &s.elements;
         println!(
@@ -226,16 +279,31 @@ fn print_report(r: &EstimateReport) {
             e.arg_perigee.to_degrees(),
             e.time_of_perigee
         );
-        println!("  position error vs configured truth: {:.3} m", s.position_error);
+        println!(
+            "  position error vs configured truth: {:.3} m",
+            s.position_error
+        );
     }
     let st = &r.residuals;
-    println!("residuals: {} of {} used ({} edited), mean {:.3} m, RMS {:.3} m, weighted RMS {:.3}", st.used, st.count, st.rejected, st.mean, st.rms, st.weighted_rms);
+    println!(
+        "residuals: {} of {} used ({} edited), mean {:.3} m, RMS {:.3} m, weighted RMS {:.3}",
+        st.used, st.count, st.rejected, st.mean, st.rms, st.weighted_rms
+    );
     if let Some(n) = r.mean_nis {
         println!("mean NIS {n:.3}");
     }
     let o = &r.observability;
-    let sv: Vec<String> = o.singular_values.iter().map(|v| format!("{v:.2e}")).collect();
-    println!("observability: rank {} of {}, singular values {}", o.rank, o.dimension, sv.join(" "));
+    let sv: Vec<String> = o
+        .singular_values
+        .iter()
+        .map(|v| format!("{v:.2e}"))
+        .collect();
+    println!(
+        "observability: rank {} of {}, singular values {}",
+        o.rank,
+        o.dimension,
+        sv.join(" ")
+    );
     println!("  {}", o.verdict);
     if let Some((w, errs)) = &r.common_rotation {
         println!(

@@ -1,10 +1,10 @@
 //! The `od` configuration section: scenario, orbits, noise, force models, estimator options.
 
-use crate::constants::{er_to_m, m_to_er, R_EARTH};
+use crate::OrbitError;
+use crate::constants::{R_EARTH, er_to_m, m_to_er};
 use crate::elements::ClassicalElements;
 use crate::force::ForceModel;
 use crate::measurement::GroundStation;
-use crate::OrbitError;
 use serde::{Deserialize, Serialize};
 
 /// Length unit of the configured semi-major axes and of measurement files.
@@ -101,7 +101,11 @@ impl OrbitConfig {
         let el = self.elements(units);
         if let Err(e) = el.validate() {
             out.push(match e {
-                OrbitError::InvalidParameter { field, value, constraint } => OrbitError::InvalidParameter {
+                OrbitError::InvalidParameter {
+                    field,
+                    value,
+                    constraint,
+                } => OrbitError::InvalidParameter {
                     field: format!("{name}.{field}"),
                     value,
                     constraint,
@@ -303,12 +307,24 @@ pub fn state_index(name: &str) -> Result<usize, OrbitError> {
     let base = match sat {
         "tracker" => 0,
         "target" => 6,
-        _ => return Err(OrbitError::invalid(&format!("fixed[{name}]"), f64::NAN, "must start with tracker. or target.")),
+        _ => {
+            return Err(OrbitError::invalid(
+                &format!("fixed[{name}]"),
+                f64::NAN,
+                "must start with tracker. or target.",
+            ));
+        }
     };
     let off = ["x", "y", "z", "vx", "vy", "vz"]
         .iter()
         .position(|c| *c == comp)
-        .ok_or_else(|| OrbitError::invalid(&format!("fixed[{name}]"), f64::NAN, "component must be x|y|z|vx|vy|vz"))?;
+        .ok_or_else(|| {
+            OrbitError::invalid(
+                &format!("fixed[{name}]"),
+                f64::NAN,
+                "component must be x|y|z|vx|vy|vz",
+            )
+        })?;
     Ok(base + off)
 }
 
@@ -329,7 +345,11 @@ impl OdConfig {
         positive("measurements.duration", m.duration, &mut out);
         positive("measurements.sigma", m.sigma, &mut out);
         if !(m.graze_height.is_finite() && m.graze_height >= 0.0) {
-            out.push(OrbitError::invalid("measurements.graze_height", m.graze_height, "must be >= 0"));
+            out.push(OrbitError::invalid(
+                "measurements.graze_height",
+                m.graze_height,
+                "must be >= 0",
+            ));
         }
         if m.interval.is_finite() && m.interval > 0.0 && m.duration / m.interval > 1e6 {
             out.push(OrbitError::invalid(
@@ -340,31 +360,69 @@ impl OdConfig {
         }
         for (i, s) in m.stations.iter().enumerate() {
             if !(-90.0..=90.0).contains(&s.latitude_deg) {
-                out.push(OrbitError::invalid(&format!("measurements.stations[{i}].latitude_deg"), s.latitude_deg, "must be in [-90, 90]"));
+                out.push(OrbitError::invalid(
+                    &format!("measurements.stations[{i}].latitude_deg"),
+                    s.latitude_deg,
+                    "must be in [-90, 90]",
+                ));
             }
-            if !s.longitude_deg.is_finite() || !s.altitude.is_finite() || !s.elevation_mask_deg.is_finite() {
-                out.push(OrbitError::invalid(&format!("measurements.stations[{i}]"), f64::NAN, "coordinates must be finite"));
+            if !s.longitude_deg.is_finite()
+                || !s.altitude.is_finite()
+                || !s.elevation_mask_deg.is_finite()
+            {
+                out.push(OrbitError::invalid(
+                    &format!("measurements.stations[{i}]"),
+                    f64::NAN,
+                    "coordinates must be finite",
+                ));
             }
         }
         out.extend(self.truth_force.validate("truth_force"));
         out.extend(self.estimation_force.validate("estimation_force"));
         let e = &self.estimator;
-        positive("estimator.prior_position_sigma", e.prior_position_sigma, &mut out);
-        positive("estimator.prior_velocity_sigma", e.prior_velocity_sigma, &mut out);
+        positive(
+            "estimator.prior_position_sigma",
+            e.prior_position_sigma,
+            &mut out,
+        );
+        positive(
+            "estimator.prior_velocity_sigma",
+            e.prior_velocity_sigma,
+            &mut out,
+        );
         positive("estimator.convergence", e.convergence, &mut out);
         positive("estimator.rank_tolerance", e.rank_tolerance, &mut out);
         positive("estimator.weak_tolerance", e.weak_tolerance, &mut out);
-        if !(e.integrator_rtol.is_finite() && e.integrator_rtol >= 1e-15 && e.integrator_rtol <= 1e-6) {
-            out.push(OrbitError::invalid("estimator.integrator_rtol", e.integrator_rtol, "must be in [1e-15, 1e-6]"));
+        if !(e.integrator_rtol.is_finite()
+            && e.integrator_rtol >= 1e-15
+            && e.integrator_rtol <= 1e-6)
+        {
+            out.push(OrbitError::invalid(
+                "estimator.integrator_rtol",
+                e.integrator_rtol,
+                "must be in [1e-15, 1e-6]",
+            ));
         }
         if !(e.process_noise.is_finite() && e.process_noise >= 0.0) {
-            out.push(OrbitError::invalid("estimator.process_noise", e.process_noise, "must be >= 0"));
+            out.push(OrbitError::invalid(
+                "estimator.process_noise",
+                e.process_noise,
+                "must be >= 0",
+            ));
         }
         if !(e.edit_sigma.is_finite() && e.edit_sigma >= 0.0) {
-            out.push(OrbitError::invalid("estimator.edit_sigma", e.edit_sigma, "must be >= 0 (0 disables)"));
+            out.push(OrbitError::invalid(
+                "estimator.edit_sigma",
+                e.edit_sigma,
+                "must be >= 0 (0 disables)",
+            ));
         }
         if e.max_iterations == 0 {
-            out.push(OrbitError::invalid("estimator.max_iterations", 0.0, "must be >= 1"));
+            out.push(OrbitError::invalid(
+                "estimator.max_iterations",
+                0.0,
+                "must be >= 1",
+            ));
         }
         for name in &e.fixed {
             if let Err(err) = state_index(name) {
@@ -372,7 +430,11 @@ impl OdConfig {
             }
         }
         if e.gauge == GaugeKind::Fixed && e.fixed.is_empty() {
-            out.push(OrbitError::invalid("estimator.fixed", 0.0, "gauge = \"fixed\" needs at least one state name"));
+            out.push(OrbitError::invalid(
+                "estimator.fixed",
+                0.0,
+                "gauge = \"fixed\" needs at least one state name",
+            ));
         }
         out
     }

@@ -97,11 +97,19 @@ impl EquinoctialElements {
             });
         }
         if self.a <= 0.0 {
-            return Err(OrbitError::invalid("semi_major_axis", self.a, "must be > 0"));
+            return Err(OrbitError::invalid(
+                "semi_major_axis",
+                self.a,
+                "must be > 0",
+            ));
         }
         let e = self.h.hypot(self.k);
         if e >= 1.0 {
-            return Err(OrbitError::invalid("eccentricity", e, "an ellipse needs e < 1"));
+            return Err(OrbitError::invalid(
+                "eccentricity",
+                e,
+                "an ellipse needs e < 1",
+            ));
         }
         Ok(())
     }
@@ -432,12 +440,18 @@ mod tests {
             arg_perigee: 0.0,
             time_of_perigee: 0.0,
         };
-        assert!(matches!(el.validate(), Err(OrbitError::InvalidParameter { .. })));
+        assert!(matches!(
+            el.validate(),
+            Err(OrbitError::InvalidParameter { .. })
+        ));
         el.eccentricity = 0.1;
         el.semi_major_axis = -1.0;
         assert!(el.to_state(MU_EARTH, 0.0).is_err());
         el.semi_major_axis = f64::NAN;
-        assert!(matches!(el.to_state(MU_EARTH, 0.0), Err(OrbitError::NonFinite { .. })));
+        assert!(matches!(
+            el.to_state(MU_EARTH, 0.0),
+            Err(OrbitError::NonFinite { .. })
+        ));
         // Escape speed state → NotElliptic.
         let r = 7e6;
         let ve = (2.0 * MU_EARTH / r).sqrt() * 1.01;

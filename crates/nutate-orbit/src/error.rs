@@ -64,7 +64,9 @@ pub enum OrbitError {
         description: String,
     },
     /// The iteration did not converge.
-    #[error("{estimator} did not converge in {iterations} iterations (last correction {last_step})")]
+    #[error(
+        "{estimator} did not converge in {iterations} iterations (last correction {last_step})"
+    )]
     NotConverged {
         /// Which estimator.
         estimator: String,

@@ -6,8 +6,8 @@
 //! reproduces the textbook J2 expression −(3/2) J2 μ R² r⁻⁵ [x(1−5s²), y(1−5s²), z(3−5s²)]
 //! and is differentiated once more, exactly, for the gradient.
 
-use crate::constants::{J2_EARTH, J3_EARTH, J4_EARTH, MU_EARTH, R_EARTH};
 use crate::OrbitError;
+use crate::constants::{J2_EARTH, J3_EARTH, J4_EARTH, MU_EARTH, R_EARTH};
 use nalgebra::{Matrix3, Vector3};
 
 /// A zonal gravity field.
@@ -89,7 +89,11 @@ impl ForceModel {
     pub fn validate(&self, prefix: &str) -> Vec<OrbitError> {
         let mut out = Vec::new();
         if !(self.mu.is_finite() && self.mu > 0.0) {
-            out.push(OrbitError::invalid(&format!("{prefix}.mu"), self.mu, "must be > 0"));
+            out.push(OrbitError::invalid(
+                &format!("{prefix}.mu"),
+                self.mu,
+                "must be > 0",
+            ));
         }
         if !(self.radius.is_finite() && self.radius > 0.0) {
             out.push(OrbitError::invalid(
@@ -157,8 +161,10 @@ impl ForceModel {
             let k3 = rn.powi(-(ni + 3));
             let k2 = rn.powi(-(ni + 2));
             // ∂/∂r [f(s) r^-(n+3) r] and ∂/∂r [P'(s) r^-(n+2) ẑ].
-            let t1 = k3 * (f * id + df * r * grad_s.transpose() - (nf + 3.0) * f * rhat * rhat.transpose());
-            let t2 = zhat * (ddp * k2 * grad_s.transpose() - (nf + 2.0) * dp * k3 * rhat.transpose());
+            let t1 = k3
+                * (f * id + df * r * grad_s.transpose() - (nf + 3.0) * f * rhat * rhat.transpose());
+            let t2 =
+                zhat * (ddp * k2 * grad_s.transpose() - (nf + 2.0) * dp * k3 * rhat.transpose());
             g += c * (t1 - t2);
         }
         g
@@ -177,7 +183,11 @@ mod tests {
         let s2: f64 = (r.z / rn).powi(2);
         let k = -1.5 * f.j2 * f.mu * f.radius.powi(2) / rn.powi(5);
         let want = -f.mu / rn.powi(3) * r
-            + k * Vector3::new(r.x * (1.0 - 5.0 * s2), r.y * (1.0 - 5.0 * s2), r.z * (3.0 - 5.0 * s2));
+            + k * Vector3::new(
+                r.x * (1.0 - 5.0 * s2),
+                r.y * (1.0 - 5.0 * s2),
+                r.z * (3.0 - 5.0 * s2),
+            );
         assert!((f.acceleration(&r) - want).norm() < 1e-15 * want.norm());
     }
 
@@ -203,12 +213,20 @@ mod tests {
             dr[i] = h;
             num[i] = (pot(&(r + dr)) - pot(&(r - dr))) / (2.0 * h);
         }
-        assert!((num - f.acceleration(&r)).norm() < 1e-7, "{}", (num - f.acceleration(&r)).norm());
+        assert!(
+            (num - f.acceleration(&r)).norm() < 1e-7,
+            "{}",
+            (num - f.acceleration(&r)).norm()
+        );
     }
 
     #[test]
     fn gradient_matches_finite_differences_and_is_symmetric() {
-        for f in [ForceModel::point_mass(), ForceModel::earth_j2(), ForceModel::earth_j4()] {
+        for f in [
+            ForceModel::point_mass(),
+            ForceModel::earth_j2(),
+            ForceModel::earth_j4(),
+        ] {
             let r = Vector3::new(-3.0e6, 5.5e6, 2.5e6);
             let g = f.gradient(&r);
             let h = 10.0;

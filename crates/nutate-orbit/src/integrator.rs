@@ -30,13 +30,104 @@ pub const C: [f64; 13] = [
 pub const A: [[f64; 12]; 13] = [
     [0.0; 12],
     [2.0 / 27.0, 0., 0., 0., 0., 0., 0., 0., 0., 0., 0., 0.],
-    [1.0 / 36.0, 1.0 / 12.0, 0., 0., 0., 0., 0., 0., 0., 0., 0., 0.],
-    [1.0 / 24.0, 0.0, 1.0 / 8.0, 0., 0., 0., 0., 0., 0., 0., 0., 0.],
-    [5.0 / 12.0, 0.0, -25.0 / 16.0, 25.0 / 16.0, 0., 0., 0., 0., 0., 0., 0., 0.],
-    [1.0 / 20.0, 0.0, 0.0, 1.0 / 4.0, 1.0 / 5.0, 0., 0., 0., 0., 0., 0., 0.],
-    [-25.0 / 108.0, 0.0, 0.0, 125.0 / 108.0, -65.0 / 27.0, 125.0 / 54.0, 0., 0., 0., 0., 0., 0.],
-    [31.0 / 300.0, 0.0, 0.0, 0.0, 61.0 / 225.0, -2.0 / 9.0, 13.0 / 900.0, 0., 0., 0., 0., 0.],
-    [2.0, 0.0, 0.0, -53.0 / 6.0, 704.0 / 45.0, -107.0 / 9.0, 67.0 / 90.0, 3.0, 0., 0., 0., 0.],
+    [
+        1.0 / 36.0,
+        1.0 / 12.0,
+        0.,
+        0.,
+        0.,
+        0.,
+        0.,
+        0.,
+        0.,
+        0.,
+        0.,
+        0.,
+    ],
+    [
+        1.0 / 24.0,
+        0.0,
+        1.0 / 8.0,
+        0.,
+        0.,
+        0.,
+        0.,
+        0.,
+        0.,
+        0.,
+        0.,
+        0.,
+    ],
+    [
+        5.0 / 12.0,
+        0.0,
+        -25.0 / 16.0,
+        25.0 / 16.0,
+        0.,
+        0.,
+        0.,
+        0.,
+        0.,
+        0.,
+        0.,
+        0.,
+    ],
+    [
+        1.0 / 20.0,
+        0.0,
+        0.0,
+        1.0 / 4.0,
+        1.0 / 5.0,
+        0.,
+        0.,
+        0.,
+        0.,
+        0.,
+        0.,
+        0.,
+    ],
+    [
+        -25.0 / 108.0,
+        0.0,
+        0.0,
+        125.0 / 108.0,
+        -65.0 / 27.0,
+        125.0 / 54.0,
+        0.,
+        0.,
+        0.,
+        0.,
+        0.,
+        0.,
+    ],
+    [
+        31.0 / 300.0,
+        0.0,
+        0.0,
+        0.0,
+        61.0 / 225.0,
+        -2.0 / 9.0,
+        13.0 / 900.0,
+        0.,
+        0.,
+        0.,
+        0.,
+        0.,
+    ],
+    [
+        2.0,
+        0.0,
+        0.0,
+        -53.0 / 6.0,
+        704.0 / 45.0,
+        -107.0 / 9.0,
+        67.0 / 90.0,
+        3.0,
+        0.,
+        0.,
+        0.,
+        0.,
+    ],
     [
         -91.0 / 108.0,
         0.0,
@@ -238,9 +329,15 @@ pub fn integrate<const N: usize, S: OdeSystem<N>>(
             t = if last { t1 } else { t + dir * h_try };
             y = y_new;
             stats.accepted += 1;
-            let fac = if en == 0.0 { 4.0 } else { (0.9 * en.powf(-1.0 / 8.0)).clamp(0.2, 4.0) };
+            let fac = if en == 0.0 {
+                4.0
+            } else {
+                (0.9 * en.powf(-1.0 / 8.0)).clamp(0.2, 4.0)
+            };
             // A clamped final step says nothing about the natural size: keep the larger.
-            h = (h_try * fac).max(if last { h } else { 0.0 }).min(tol.max_step);
+            h = (h_try * fac)
+                .max(if last { h } else { 0.0 })
+                .min(tol.max_step);
         } else {
             h = h_try * (0.9 * en.powf(-1.0 / 8.0)).clamp(0.2, 1.0);
             stats.rejected += 1;
@@ -284,7 +381,10 @@ mod tests {
         // Σ b_i a_ij c_j^{q-1} = 1/(q(q+1)) for q ≤ 4 — both fail for a single mistyped entry.
         for q in 1..=8 {
             let s: f64 = (0..13).map(|i| B8[i] * C[i].powi(q - 1)).sum();
-            assert!((s - 1.0 / f64::from(q)).abs() < 1e-14, "quadrature q={q}: {s}");
+            assert!(
+                (s - 1.0 / f64::from(q)).abs() < 1e-14,
+                "quadrature q={q}: {s}"
+            );
         }
         for q in 1..=4 {
             let mut s = 0.0;
@@ -331,12 +431,20 @@ mod tests {
         };
         let (e1, e2) = (run(10), run(20));
         let order = (e1 / e2).log2();
-        assert!(order > 7.5 && order < 9.5, "observed order {order} ({e1}, {e2})");
+        assert!(
+            order > 7.5 && order < 9.5,
+            "observed order {order} ({e1}, {e2})"
+        );
     }
 
     #[test]
     fn adaptive_harmonic_meets_tolerance_backwards_too() {
-        let tol = Tolerance { rtol: 1e-12, atol: 1e-12, max_step: 1.0, max_steps: 100_000 };
+        let tol = Tolerance {
+            rtol: 1e-12,
+            atol: 1e-12,
+            max_step: 1.0,
+            max_steps: 100_000,
+        };
         let y0 = SVector::<f64, 2>::new(1.0, 0.0);
         let mut h = 0.1;
         let mut st = StepStats::default();

@@ -98,7 +98,7 @@ pub fn eccentric_from_mean(mean_anomaly: f64, e: f64) -> Result<f64, OrbitError>
         }
         let d = 1.0 - e * x.cos();
         let mut next = x - r / d;
-        if !(next > lo && next < hi) || !next.is_finite() {
+        if !(next > lo && next < hi && next.is_finite()) {
             next = 0.5 * (lo + hi);
         }
         if (next - x).abs() <= 4.0 * f64::EPSILON * x.abs().max(1e-300) {
@@ -145,7 +145,10 @@ pub fn eccentric_from_true(true_anomaly: f64, e: f64) -> f64 {
 /// # Errors
 /// As [`eccentric_from_mean`].
 pub fn true_from_mean(mean_anomaly: f64, e: f64) -> Result<f64, OrbitError> {
-    Ok(true_from_eccentric(eccentric_from_mean(mean_anomaly, e)?, e))
+    Ok(true_from_eccentric(
+        eccentric_from_mean(mean_anomaly, e)?,
+        e,
+    ))
 }
 
 /// Mean anomaly from true anomaly (rad).
@@ -188,7 +191,11 @@ mod tests {
         let m = 1e-9;
         let ea = eccentric_from_mean(m, e).unwrap();
         let back = (1.0 - e) * ea.sin() + e_minus_sin(ea);
-        assert!(((back - m) / m).abs() < 1e-12, "relative residual {}", (back - m) / m);
+        assert!(
+            ((back - m) / m).abs() < 1e-12,
+            "relative residual {}",
+            (back - m) / m
+        );
     }
 
     proptest! {

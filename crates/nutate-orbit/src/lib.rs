@@ -1,19 +1,52 @@
-//! Range-only orbit determination of a synchronous tracker and a subsynchronous target.
+//! Range-only orbit determination of a synchronous tracker and a subsynchronous geodetic
+//! target — the second paper of the seed, "Orbit Determination by Range-Only Data" (1973).
 //!
-//! WIP
+//! A geostationary tracker S measures its range ρ to a target T (LAGEOS-like by default);
+//! from those ranges alone the target's orbit, or both orbits, are estimated. Everything is
+//! SI inside (m, s, rad); the paper's Earth radii and seconds are an input/output option
+//! ([`config::Units::Paper`], [`constants::er_to_m`]).
+//!
+//! * [`elements`] / [`kepler`] — the paper's elements (a, e, i, Ω, ω, T) ↔ Cartesian,
+//!   through non-singular equinoctial elements (circular and equatorial orbits are fine);
+//!   Kepler's equation robust up to e → 1.
+//! * [`force`] / [`integrator`] / [`propagate`] — point mass + J2, J3, J4 with the analytic
+//!   gravity gradient, an embedded Runge–Kutta–Fehlberg 7(8) integrator, and the variational
+//!   equations for the state transition matrix.
+//! * [`measurement`] — one-way range with light time, Earth occultation, ground stations,
+//!   partials w.r.t. both states, behind the [`measurement::MeasurementModel`] trait.
+//! * [`estimate`] — the paper's recursive rectification (sequential EKF, Joseph form,
+//!   process noise, editing), iterated batch least squares (Levenberg–Marquardt-safeguarded
+//!   Gauss–Newton on QR) and the RTS smoother; target alone or both satellites (12 states).
+//! * [`observability`] — rank, singular values and weakest directions matched to the common
+//!   rotation of both orbits about the geocentre (the gauge freedom of the joint problem).
+//! * [`simulate`], [`solve`], [`plots`], [`io`] — the scenario, one-call estimation with a
+//!   serialisable report, the data behind the figures, measurement files.
 //!
 //! ```
-//! let _ = nutate_orbit::OdConfig::default();
+//! use nutate_orbit::config::{EstimatorKind, OdConfig, SolveFor};
+//! use nutate_orbit::simulate::Scenario;
+//! use nutate_orbit::solve::estimate;
+//!
+//! // The default scenario, shortened to 3 hours: GEO tracker, LAGEOS-like target, σ = 10 m.
+//! let mut cfg = OdConfig::default();
+//! cfg.measurements.duration = 3.0 * 3600.0;
+//! let sc = Scenario::new(&cfg)?;
+//! let sim = sc.simulate(cfg.measurements.seed)?;
+//! let guess = sc.initial_guess(6, 7); // truth + a 1 km, 1 m/s draw
+//! let fit = estimate(&sc, &sim.observations, EstimatorKind::Batch, SolveFor::Target, &guess)?;
+//! assert!(fit.report.satellites[0].position_error < 30.0); // metres
+//! assert!((fit.report.residuals.weighted_rms - 1.0).abs() < 0.2);
+//! # Ok::<(), nutate_orbit::OrbitError>(())
 //! ```
 
 pub mod config;
 pub mod constants;
 pub mod elements;
 mod error;
+pub mod estimate;
 pub mod force;
 pub mod integrator;
 pub mod io;
-pub mod estimate;
 pub mod kepler;
 pub mod measurement;
 pub mod observability;

@@ -84,7 +84,10 @@ impl GroundStation {
     /// Earth-fixed position (m) and local up unit vector.
     #[must_use]
     pub fn ecef(&self) -> (Vector3<f64>, Vector3<f64>) {
-        let (lat, lon) = (self.latitude_deg.to_radians(), self.longitude_deg.to_radians());
+        let (lat, lon) = (
+            self.latitude_deg.to_radians(),
+            self.longitude_deg.to_radians(),
+        );
         let e2 = FLATTENING * (2.0 - FLATTENING);
         let n = R_EARTH / (1.0 - e2 * lat.sin().powi(2)).sqrt();
         let up = Vector3::new(lat.cos() * lon.cos(), lat.cos() * lon.sin(), lat.sin());
@@ -199,12 +202,18 @@ impl RangeModel {
     ///
     /// # Errors
     /// [`OrbitError::InvalidParameter`] for an unknown station index.
-    pub fn station_inertial(&self, i: usize, t: f64) -> Result<(Vector3<f64>, Vector3<f64>), OrbitError> {
-        let st = self.stations.get(i).ok_or_else(|| {
-            OrbitError::invalid("station", i as f64, "no such ground station")
-        })?;
+    pub fn station_inertial(
+        &self,
+        i: usize,
+        t: f64,
+    ) -> Result<(Vector3<f64>, Vector3<f64>), OrbitError> {
+        let st = self
+            .stations
+            .get(i)
+            .ok_or_else(|| OrbitError::invalid("station", i as f64, "no such ground station"))?;
         let (r, up) = st.ecef();
-        let rot = nalgebra::Rotation3::from_axis_angle(&Vector3::z_axis(), self.gmst0 + OMEGA_EARTH * t);
+        let rot =
+            nalgebra::Rotation3::from_axis_angle(&Vector3::z_axis(), self.gmst0 + OMEGA_EARTH * t);
         Ok((rot * r, rot * up))
     }
 }
@@ -232,7 +241,9 @@ impl MeasurementModel for RangeModel {
                 let r_s = Vector3::new(tracker[0], tracker[1], tracker[2]);
                 let ow = self.one_way(target, &r_s);
                 let mut d_tracker = RowVector6::zeros();
-                d_tracker.fixed_columns_mut::<3>(0).copy_from(&ow.d_receiver_pos);
+                d_tracker
+                    .fixed_columns_mut::<3>(0)
+                    .copy_from(&ow.d_receiver_pos);
                 Ok(Prediction {
                     range: ow.range,
                     d_tracker,

@@ -131,7 +131,10 @@ pub fn analyse(
         vecs.push(cand);
     }
     let smax = sv.first().copied().unwrap_or(0.0);
-    let rel: Vec<f64> = sv.iter().map(|s| if smax > 0.0 { s / smax } else { 0.0 }).collect();
+    let rel: Vec<f64> = sv
+        .iter()
+        .map(|s| if smax > 0.0 { s / smax } else { 0.0 })
+        .collect();
     let rank = rel.iter().filter(|&&x| x > rank_tolerance).count();
     let n_weak = if rank < dim { dim - rank } else { 3.min(dim) };
     let d_inv = DMatrix::from_diagonal(&scale.map(|s| 1.0 / s));
@@ -143,12 +146,18 @@ pub fn analyse(
         let v = &vecs[idx];
         let proj = qg.transpose() * v;
         let share = proj.norm().min(1.0);
-        let omega = geq.clone().svd(true, true).solve(v, 1e-12).unwrap_or_else(|_| DVector::zeros(3));
+        let omega = geq
+            .clone()
+            .svd(true, true)
+            .solve(v, 1e-12)
+            .unwrap_or_else(|_| DVector::zeros(3));
         let mut axis = Vector3::new(omega[0], omega[1], omega[2]);
         if axis.norm() > 0.0 {
             axis /= axis.norm();
         }
-        let big = (0..3).max_by(|&a, &b| axis[a].abs().total_cmp(&axis[b].abs())).unwrap_or(2);
+        let big = (0..3)
+            .max_by(|&a, &b| axis[a].abs().total_cmp(&axis[b].abs()))
+            .unwrap_or(2);
         if axis[big] < 0.0 {
             axis = -axis;
         }
@@ -159,13 +168,25 @@ pub fn analyse(
         let label = if share > 0.99 && dim == 12 {
             format!("common rotation of the orbits about {}", axis_name(&axis))
         } else if share > 0.99 {
-            format!("rotation of the target orbit about {} (not a symmetry: the tracker is known)", axis_name(&axis))
+            format!(
+                "rotation of the target orbit about {} (not a symmetry: the tracker is known)",
+                axis_name(&axis)
+            )
         } else {
             let phys = &d * v;
-            let big_c = (0..dim).max_by(|&a, &b| phys[a].abs().total_cmp(&phys[b].abs())).unwrap_or(0);
+            let big_c = (0..dim)
+                .max_by(|&a, &b| phys[a].abs().total_cmp(&phys[b].abs()))
+                .unwrap_or(0);
             let names = ["x", "y", "z", "vx", "vy", "vz"];
-            let sat = if dim == 12 && big_c < 6 { "tracker" } else { "target" };
-            format!("not a symmetry (rotation share {share:.3}); largest component {sat}.{}", names[big_c % 6])
+            let sat = if dim == 12 && big_c < 6 {
+                "tracker"
+            } else {
+                "target"
+            };
+            format!(
+                "not a symmetry (rotation share {share:.3}); largest component {sat}.{}",
+                names[big_c % 6]
+            )
         };
         let phys = &d * v;
         let phys = phys.normalize();
@@ -180,10 +201,16 @@ pub fn analyse(
         });
     }
     let weak_span = DMatrix::from_columns(&vecs[(dim - n_weak)..]);
-    let cos = (qg.transpose() * weak_span).svd(false, false).singular_values;
+    let cos = (qg.transpose() * weak_span)
+        .svd(false, false)
+        .singular_values;
     let mut rotation_cosines: Vec<f64> = cos.iter().map(|c| c.min(1.0)).collect();
     rotation_cosines.sort_by(|a, b| b.total_cmp(a));
-    let condition_number = if rel[dim - 1] > 0.0 { 1.0 / rel[dim - 1] } else { f64::INFINITY };
+    let condition_number = if rel[dim - 1] > 0.0 {
+        1.0 / rel[dim - 1]
+    } else {
+        f64::INFINITY
+    };
     let mut flagged = false;
     let mut verdict = if rank < dim {
         flagged = true;
@@ -206,7 +233,13 @@ pub fn analyse(
     let prior_set: Vec<String> = weakest
         .iter()
         .filter(|w| w.prior_share.is_some_and(|s| s > 0.5))
-        .map(|w| format!("{} (prior share {:.3})", w.label, w.prior_share.unwrap_or(0.0)))
+        .map(|w| {
+            format!(
+                "{} (prior share {:.3})",
+                w.label,
+                w.prior_share.unwrap_or(0.0)
+            )
+        })
         .collect();
     if !prior_set.is_empty() {
         flagged = true;
@@ -238,7 +271,11 @@ pub fn best_rotation(estimate: &DVector<f64>, truth: &DVector<f64>) -> Vector3<f
     let mut o = 0;
     while o + 6 <= estimate.len() {
         for off in [0, 3] {
-            let r = Vector3::new(estimate[o + off], estimate[o + off + 1], estimate[o + off + 2]);
+            let r = Vector3::new(
+                estimate[o + off],
+                estimate[o + off + 1],
+                estimate[o + off + 2],
+            );
             let dr = Vector3::new(truth[o + off], truth[o + off + 1], truth[o + off + 2]) - r;
             // ω × r = −[r]× ω; normal equations of min |dr + [r]× ω|².
             let rx = r.cross_matrix();

@@ -91,10 +91,29 @@ pub fn position_error_series(cfg: &OdConfig) -> Result<ErrorSeries, OrbitError> 
     let sc = Scenario::new(cfg)?;
     let sim = sc.simulate(cfg.measurements.seed)?;
     let guess = sc.initial_guess(6, cfg.estimator.guess_seed);
-    let ekf = estimate(&sc, &sim.observations, EstimatorKind::Ekf, SolveFor::Target, &guess)?;
-    let bat = estimate(&sc, &sim.observations, EstimatorKind::Batch, SolveFor::Target, &guess)?;
-    let run = ekf.filter.as_ref().ok_or_else(|| OrbitError::Unsupported { reason: "no filter run".into() })?;
-    let sm = ekf.smoothed.as_ref().ok_or_else(|| OrbitError::Unsupported { reason: "no smoother run".into() })?;
+    let ekf = estimate(
+        &sc,
+        &sim.observations,
+        EstimatorKind::Ekf,
+        SolveFor::Target,
+        &guess,
+    )?;
+    let bat = estimate(
+        &sc,
+        &sim.observations,
+        EstimatorKind::Batch,
+        SolveFor::Target,
+        &guess,
+    )?;
+    let run = ekf.filter.as_ref().ok_or_else(|| OrbitError::Unsupported {
+        reason: "no filter run".into(),
+    })?;
+    let sm = ekf
+        .smoothed
+        .as_ref()
+        .ok_or_else(|| OrbitError::Unsupported {
+            reason: "no smoother run".into(),
+        })?;
     let t: Vec<f64> = run.steps.iter().map(|s| s.t).collect();
     // Truth at every step time (step 0 is the epoch).
     let truth = sc.truth.ephemeris(&sc.target0, 0.0, &t)?;
@@ -102,9 +121,11 @@ pub fn position_error_series(cfg: &OdConfig) -> Result<ErrorSeries, OrbitError> 
     let bat_traj = sc.estimation.ephemeris_stm(&b0, 0.0, &t)?;
     let p0 = &bat.covariance;
     let err = |x: &[f64], k: usize| {
-        ((x[0] - truth[k][0]).powi(2) + (x[1] - truth[k][1]).powi(2) + (x[2] - truth[k][2]).powi(2)).sqrt()
+        ((x[0] - truth[k][0]).powi(2) + (x[1] - truth[k][1]).powi(2) + (x[2] - truth[k][2]).powi(2))
+            .sqrt()
     };
-    let tr3 = |p: &nalgebra::DMatrix<f64>| 3.0 * (p[(0, 0)] + p[(1, 1)] + p[(2, 2)]).max(0.0).sqrt();
+    let tr3 =
+        |p: &nalgebra::DMatrix<f64>| 3.0 * (p[(0, 0)] + p[(1, 1)] + p[(2, 2)]).max(0.0).sqrt();
     let mut out = ErrorSeries {
         t: t.clone(),
         filter_error: Vec::new(),
@@ -135,9 +156,23 @@ pub fn residual_series(cfg: &OdConfig) -> Result<ResidualSeries, OrbitError> {
     let sc = Scenario::new(cfg)?;
     let sim = sc.simulate(cfg.measurements.seed)?;
     let guess = sc.initial_guess(6, cfg.estimator.guess_seed);
-    let ekf = estimate(&sc, &sim.observations, EstimatorKind::Ekf, SolveFor::Target, &guess)?;
-    let bat = estimate(&sc, &sim.observations, EstimatorKind::Batch, SolveFor::Target, &guess)?;
-    let run = ekf.filter.as_ref().ok_or_else(|| OrbitError::Unsupported { reason: "no filter run".into() })?;
+    let ekf = estimate(
+        &sc,
+        &sim.observations,
+        EstimatorKind::Ekf,
+        SolveFor::Target,
+        &guess,
+    )?;
+    let bat = estimate(
+        &sc,
+        &sim.observations,
+        EstimatorKind::Batch,
+        SolveFor::Target,
+        &guess,
+    )?;
+    let run = ekf.filter.as_ref().ok_or_else(|| OrbitError::Unsupported {
+        reason: "no filter run".into(),
+    })?;
     Ok(ResidualSeries {
         t: sim.observations.iter().map(|o| o.t).collect(),
         ekf_innovation: run.steps[1..].iter().map(|s| s.innovation).collect(),
@@ -154,12 +189,26 @@ pub fn residual_series(cfg: &OdConfig) -> Result<ResidualSeries, OrbitError> {
 /// Simulation errors.
 pub fn observability_spectra(cfg: &OdConfig) -> Result<Vec<Spectrum>, OrbitError> {
     let mut point = cfg.clone();
-    point.truth_force = ForceModel { j2: 0.0, j3: 0.0, j4: 0.0, ..cfg.truth_force };
-    point.estimation_force = ForceModel { j2: 0.0, j3: 0.0, j4: 0.0, ..cfg.estimation_force };
+    point.truth_force = ForceModel {
+        j2: 0.0,
+        j3: 0.0,
+        j4: 0.0,
+        ..cfg.truth_force
+    };
+    point.estimation_force = ForceModel {
+        j2: 0.0,
+        j3: 0.0,
+        j4: 0.0,
+        ..cfg.estimation_force
+    };
     let cases = [
         ("target only (tracker known)", cfg.clone(), SolveFor::Target),
         ("both satellites, point-mass gravity", point, SolveFor::Both),
-        ("both satellites, zonal gravity (configured)", cfg.clone(), SolveFor::Both),
+        (
+            "both satellites, zonal gravity (configured)",
+            cfg.clone(),
+            SolveFor::Both,
+        ),
     ];
     let mut out = Vec::new();
     for (name, c, sf) in cases {
@@ -169,7 +218,13 @@ pub fn observability_spectra(cfg: &OdConfig) -> Result<Vec<Spectrum>, OrbitError
         let x = sc.truth_vector(dimension(sf));
         let lin = problem.linearize(&x)?;
         let jw = whitened_jacobian(&lin, &lin.visible);
-        let rep = analyse(&jw, &rotation_generators(&x), None, c.estimator.rank_tolerance, c.estimator.weak_tolerance);
+        let rep = analyse(
+            &jw,
+            &rotation_generators(&x),
+            None,
+            c.estimator.rank_tolerance,
+            c.estimator.weak_tolerance,
+        );
         out.push(Spectrum {
             case: name.to_string(),
             singular_values: rep.singular_values,
@@ -197,7 +252,11 @@ pub fn chi2_quantile(k: f64, z: f64) -> f64 {
 ///
 /// # Errors
 /// Simulation and estimation errors.
-pub fn nees_monte_carlo(cfg: &OdConfig, runs: usize, duration: f64) -> Result<NeesReport, OrbitError> {
+pub fn nees_monte_carlo(
+    cfg: &OdConfig,
+    runs: usize,
+    duration: f64,
+) -> Result<NeesReport, OrbitError> {
     let mut c = cfg.clone();
     c.measurements.duration = duration;
     c.estimator.gauge = GaugeKind::APriori;
@@ -208,14 +267,32 @@ pub fn nees_monte_carlo(cfg: &OdConfig, runs: usize, duration: f64) -> Result<Ne
         let seed = c.measurements.seed.wrapping_add(1000 + r as u64);
         let sim = sc.simulate(seed)?;
         let guess = sc.initial_guess(6, c.estimator.guess_seed.wrapping_add(2000 + r as u64));
-        let out = estimate(&sc, &sim.observations, EstimatorKind::Batch, SolveFor::Target, &guess)?;
+        let out = estimate(
+            &sc,
+            &sim.observations,
+            EstimatorKind::Batch,
+            SolveFor::Target,
+            &guess,
+        )?;
         let e = &out.state - &truth;
-        let pinv = out.covariance.clone().cholesky().ok_or_else(|| OrbitError::NotPositiveDefinite { what: "batch covariance".into() })?;
+        let pinv =
+            out.covariance
+                .clone()
+                .cholesky()
+                .ok_or_else(|| OrbitError::NotPositiveDefinite {
+                    what: "batch covariance".into(),
+                })?;
         nees.push(e.dot(&pinv.solve(&e)));
     }
     let dof = 6 * runs;
     let total: f64 = nees.iter().sum();
     let k = dof as f64;
     let bounds = (chi2_quantile(k, -Z_995), chi2_quantile(k, Z_995));
-    Ok(NeesReport { consistent: total >= bounds.0 && total <= bounds.1, nees, total, dof, bounds })
+    Ok(NeesReport {
+        consistent: total >= bounds.0 && total <= bounds.1,
+        nees,
+        total,
+        dof,
+        bounds,
+    })
 }

@@ -7,14 +7,18 @@
 
 use crate::constants::{FLATTENING, R_EARTH};
 use crate::force::ForceModel;
-use crate::integrator::{integrate, OdeSystem, StepStats, Tolerance};
+use crate::integrator::{OdeSystem, StepStats, Tolerance, integrate};
 use crate::{Matrix6, OrbitError, State6};
 use nalgebra::{SVector, Vector3};
 
 struct StateOde<'a>(&'a ForceModel);
 struct StmOde<'a>(&'a ForceModel);
 
-fn orbit_error_norm<const N: usize>(err: &SVector<f64, N>, y: &SVector<f64, N>, tol: &Tolerance) -> f64 {
+fn orbit_error_norm<const N: usize>(
+    err: &SVector<f64, N>,
+    y: &SVector<f64, N>,
+    tol: &Tolerance,
+) -> f64 {
     let r = Vector3::new(y[0], y[1], y[2]).norm();
     let v = Vector3::new(y[3], y[4], y[5]).norm();
     let er = Vector3::new(err[0], err[1], err[2]).norm();
@@ -130,7 +134,12 @@ impl Propagator {
     ///
     /// # Errors
     /// As [`Self::state_at`].
-    pub fn state_stm_at(&self, x0: &State6, t0: f64, t1: f64) -> Result<(State6, Matrix6), OrbitError> {
+    pub fn state_stm_at(
+        &self,
+        x0: &State6,
+        t0: f64,
+        t1: f64,
+    ) -> Result<(State6, Matrix6), OrbitError> {
         Ok(self.ephemeris_stm(x0, t0, &[t1])?[0])
     }
 
@@ -138,7 +147,12 @@ impl Propagator {
     ///
     /// # Errors
     /// As [`Self::state_at`].
-    pub fn ephemeris(&self, x0: &State6, t0: f64, times: &[f64]) -> Result<Vec<State6>, OrbitError> {
+    pub fn ephemeris(
+        &self,
+        x0: &State6,
+        t0: f64,
+        times: &[f64],
+    ) -> Result<Vec<State6>, OrbitError> {
         check_radius(x0, t0)?;
         let sys = StateOde(&self.force);
         let mut h = self.initial_step(x0);

@@ -71,8 +71,14 @@ impl Scenario {
             config: config.clone(),
             tracker0,
             target0,
-            truth: Propagator { force: config.truth_force, tol },
-            estimation: Propagator { force: config.estimation_force, tol },
+            truth: Propagator {
+                force: config.truth_force,
+                tol,
+            },
+            estimation: Propagator {
+                force: config.estimation_force,
+                tol,
+            },
             truth_model: model(config.truth_force),
             model: model(config.estimation_force),
         })
@@ -144,14 +150,18 @@ impl Scenario {
         let e = &self.config.estimator;
         let mut p = nalgebra::DMatrix::zeros(dim, dim);
         for i in 0..dim {
-            let s = if i % 6 < 3 { e.prior_position_sigma } else { e.prior_velocity_sigma };
+            let s = if i % 6 < 3 {
+                e.prior_position_sigma
+            } else {
+                e.prior_velocity_sigma
+            };
             p[(i, i)] = s * s;
         }
         p
     }
 
     /// A random initial guess: truth + a draw from the a-priori covariance (seed `seed`),
-    /// for the estimated vector of dimension `dim` ([target] or [tracker; target]).
+    /// for the estimated vector of dimension `dim` (target, or tracker and target).
     #[must_use]
     pub fn initial_guess(&self, dim: usize, seed: u64) -> nalgebra::DVector<f64> {
         let truth = self.truth_vector(dim);
@@ -163,7 +173,7 @@ impl Scenario {
         })
     }
 
-    /// The true estimated vector at the epoch ([target] or [tracker; target]).
+    /// The true estimated vector at the epoch (target, or tracker and target).
     #[must_use]
     pub fn truth_vector(&self, dim: usize) -> nalgebra::DVector<f64> {
         if dim == 6 {

@@ -88,7 +88,11 @@ fn fixed_indices(sc: &Scenario, solve_for: SolveFor) -> Result<Vec<usize>, Orbit
             SolveFor::Both => i,
             SolveFor::Target if i >= 6 => i - 6,
             SolveFor::Target => {
-                return Err(OrbitError::invalid(&format!("fixed[{name}]"), i as f64, "the tracker is not estimated with solve_for = target"));
+                return Err(OrbitError::invalid(
+                    &format!("fixed[{name}]"),
+                    i as f64,
+                    "the tracker is not estimated with solve_for = target",
+                ));
             }
         };
         out.push(i);
@@ -141,40 +145,63 @@ pub fn estimate(
 ) -> Result<Outcome, OrbitError> {
     let dim = dimension(solve_for);
     let fixed = fixed_indices(sc, solve_for)?;
-    let problem = Problem::new(&sc.model, sc.estimation, observations, solve_for, sc.tracker0)?;
-    let (state, cov, residuals, stats, obs_rep, iterations, nis, final_state, filter, smoothed) = match kind {
-        EstimatorKind::Batch => {
-            let sol = batch::fit(&problem, guess, &batch_options(sc, guess, fixed))?;
-            (sol.state_vector(), sol.covariance_matrix(), sol.residuals.clone(), sol.stats, sol.observability, sol.iterations, None, None, None, None)
-        }
-        EstimatorKind::Ekf => {
-            let opts = ekf_options(sc, fixed);
-            let p0 = sc.prior_covariance(dim);
-            let passes = sc.config.estimator.ekf_passes.max(1);
-            let mut start = guess.clone();
-            let mut last = None;
-            for _ in 0..passes {
-                let run = ekf::run(&problem, &start, &p0, &opts)?;
-                let sm = smoother::smooth(&problem, &run)?;
-                start = sm[0].x.clone();
-                last = Some((run, sm));
+    let problem = Problem::new(
+        &sc.model,
+        sc.estimation,
+        observations,
+        solve_for,
+        sc.tracker0,
+    )?;
+    let (state, cov, residuals, stats, obs_rep, iterations, nis, final_state, filter, smoothed) =
+        match kind {
+            EstimatorKind::Batch => {
+                let sol = batch::fit(&problem, guess, &batch_options(sc, guess, fixed))?;
+                (
+                    sol.state_vector(),
+                    sol.covariance_matrix(),
+                    sol.residuals.clone(),
+                    sol.stats,
+                    sol.observability,
+                    sol.iterations,
+                    None,
+                    None,
+                    None,
+                    None,
+                )
             }
-            let (run, sm) = last.ok_or_else(|| OrbitError::Unsupported { reason: "no EKF pass".into() })?;
-            let lastp = run.steps.last().map(|s| (s.t, s.x.iter().copied().collect::<Vec<f64>>()));
-            (
-                sm[0].x.clone(),
-                sm[0].p.clone(),
-                run.residuals.clone(),
-                run.stats,
-                run.observability.clone(),
-                passes,
-                Some(run.mean_nis),
-                lastp,
-                Some(run),
-                Some(sm),
-            )
-        }
-    };
+            EstimatorKind::Ekf => {
+                let opts = ekf_options(sc, fixed);
+                let p0 = sc.prior_covariance(dim);
+                let passes = sc.config.estimator.ekf_passes.max(1);
+                let mut start = guess.clone();
+                let mut last = None;
+                for _ in 0..passes {
+                    let run = ekf::run(&problem, &start, &p0, &opts)?;
+                    let sm = smoother::smooth(&problem, &run)?;
+                    start = sm[0].x.clone();
+                    last = Some((run, sm));
+                }
+                let (run, sm) = last.ok_or_else(|| OrbitError::Unsupported {
+                    reason: "no EKF pass".into(),
+                })?;
+                let lastp = run
+                    .steps
+                    .last()
+                    .map(|s| (s.t, s.x.iter().copied().collect::<Vec<f64>>()));
+                (
+                    sm[0].x.clone(),
+                    sm[0].p.clone(),
+                    run.residuals.clone(),
+                    run.stats,
+                    run.observability.clone(),
+                    passes,
+                    Some(run.mean_nis),
+                    lastp,
+                    Some(run),
+                    Some(sm),
+                )
+            }
+        };
     let truth = sc.truth_vector(dim);
     let names: Vec<&str> = match solve_for {
         SolveFor::Target => vec!["target"],
@@ -213,13 +240,16 @@ pub fn estimate(
     if obs_rep.flagged {
         warnings.push(obs_rep.verdict.clone());
     }
-    if let Some(n) = nis {
-        if !(0.5..=2.0).contains(&n) {
-            warnings.push(format!("mean NIS {n:.2} is far from 1: the filter is inconsistent"));
-        }
+    if let Some(n) = nis.filter(|n| !(0.5..=2.0).contains(n)) {
+        warnings.push(format!(
+            "mean NIS {n:.2} is far from 1: the filter is inconsistent"
+        ));
     }
     if !(0.8..=1.25).contains(&stats.weighted_rms) && kind == EstimatorKind::Batch {
-        warnings.push(format!("weighted RMS {:.3} differs from 1: noise or force model mismatch", stats.weighted_rms));
+        warnings.push(format!(
+            "weighted RMS {:.3} differs from 1: noise or force model mismatch",
+            stats.weighted_rms
+        ));
     }
     let report = EstimateReport {
         estimator: kind,
@@ -235,5 +265,12 @@ pub fn estimate(
         common_rotation,
         warnings,
     };
-    Ok(Outcome { report, state, covariance: cov, residuals, filter, smoothed })
+    Ok(Outcome {
+        report,
+        state,
+        covariance: cov,
+        residuals,
+        filter,
+        smoothed,
+    })
 }

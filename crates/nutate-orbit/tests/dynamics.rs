@@ -1,10 +1,10 @@
 //! Dynamics checks: analytic two-body motion, J2 secular rates, STM against finite differences.
 
+use nutate_orbit::State6;
 use nutate_orbit::constants::{J2_EARTH, MU_EARTH, R_EARTH};
 use nutate_orbit::elements::{ClassicalElements, EquinoctialElements};
 use nutate_orbit::force::ForceModel;
 use nutate_orbit::propagate::Propagator;
-use nutate_orbit::State6;
 use std::f64::consts::PI;
 
 fn orbit(a: f64, e: f64, i_deg: f64) -> ClassicalElements {
@@ -37,14 +37,21 @@ fn two_body_matches_kepler_to_1e9_over_a_day() {
             worst = worst.max((x.fixed_rows::<3>(0) - exact.fixed_rows::<3>(0)).norm() / r);
         }
         // The requirement: 1e-9 relative over a day.
-        assert!(worst < 1e-9, "a = {} e = {}: relative error {worst:e}", el.semi_major_axis, el.eccentricity);
+        assert!(
+            worst < 1e-9,
+            "a = {} e = {}: relative error {worst:e}",
+            el.semi_major_axis,
+            el.eccentricity
+        );
     }
 }
 
 #[test]
 fn propagation_is_reversible() {
     let prop = Propagator::new(ForceModel::earth_j4());
-    let x0 = orbit(7_378_137.0, 0.01, 50.0).to_state(MU_EARTH, 0.0).unwrap();
+    let x0 = orbit(7_378_137.0, 0.01, 50.0)
+        .to_state(MU_EARTH, 0.0)
+        .unwrap();
     let x1 = prop.state_at(&x0, 0.0, 86_400.0).unwrap();
     let back = prop.state_at(&x1, 86_400.0, 0.0).unwrap();
     // Each direction keeps the 1e-9 relative budget of the two-body check: 2e-9 · 7000 km.
@@ -90,8 +97,14 @@ fn j2_secular_rates_of_node_and_perigee() {
     let raan_rate = -1.5 * k * ci;
     let argp_rate = 0.75 * k * (5.0 * ci * ci - 1.0);
     let (r_num, w_num) = (slope(&times, &raan), slope(&times, &argp));
-    assert!(((r_num - raan_rate) / raan_rate).abs() < 0.01, "Ω̇ {r_num:e} vs {raan_rate:e}");
-    assert!(((w_num - argp_rate) / argp_rate).abs() < 0.01, "ω̇ {w_num:e} vs {argp_rate:e}");
+    assert!(
+        ((r_num - raan_rate) / raan_rate).abs() < 0.01,
+        "Ω̇ {r_num:e} vs {raan_rate:e}"
+    );
+    assert!(
+        ((w_num - argp_rate) / argp_rate).abs() < 0.01,
+        "ω̇ {w_num:e} vs {argp_rate:e}"
+    );
 }
 
 #[test]
@@ -99,7 +112,9 @@ fn j2_conserves_energy_and_polar_angular_momentum() {
     // A zonal field is time-invariant and axisymmetric: energy and h_z are exact invariants.
     let f = ForceModel::earth_j4();
     let prop = Propagator::new(f);
-    let x0 = orbit(7_000_000.0, 0.02, 97.0).to_state(MU_EARTH, 0.0).unwrap();
+    let x0 = orbit(7_000_000.0, 0.02, 97.0)
+        .to_state(MU_EARTH, 0.0)
+        .unwrap();
     let x1 = prop.state_at(&x0, 0.0, 86_400.0).unwrap();
     let energy = |x: &State6| {
         let r = x.fixed_rows::<3>(0).into_owned();
@@ -109,20 +124,29 @@ fn j2_conserves_energy_and_polar_angular_momentum() {
         let p3 = 0.5 * (5.0 * s.powi(3) - 3.0 * s);
         let p4 = (35.0 * s.powi(4) - 30.0 * s * s + 3.0) / 8.0;
         let u = f.mu / rn
-            * (1.0 - f.j2 * (f.radius / rn).powi(2) * p2 - f.j3 * (f.radius / rn).powi(3) * p3
+            * (1.0
+                - f.j2 * (f.radius / rn).powi(2) * p2
+                - f.j3 * (f.radius / rn).powi(3) * p3
                 - f.j4 * (f.radius / rn).powi(4) * p4);
         0.5 * x.fixed_rows::<3>(3).norm_squared() - u
     };
     let hz = |x: &State6| x[0] * x[4] - x[1] * x[3];
     let (e0, e1) = (energy(&x0), energy(&x1));
-    assert!(((e1 - e0) / e0).abs() < 1e-10, "energy drift {}", (e1 - e0) / e0);
+    assert!(
+        ((e1 - e0) / e0).abs() < 1e-10,
+        "energy drift {}",
+        (e1 - e0) / e0
+    );
     assert!(((hz(&x1) - hz(&x0)) / hz(&x0)).abs() < 1e-10);
 }
 
 #[test]
 fn stm_matches_central_differences() {
     let prop = Propagator::new(ForceModel::earth_j2());
-    for el in [orbit(12_270_000.0, 0.0045, 109.84), orbit(42_164_172.0, 0.0, 0.0)] {
+    for el in [
+        orbit(12_270_000.0, 0.0045, 109.84),
+        orbit(42_164_172.0, 0.0, 0.0),
+    ] {
         let x0 = el.to_state(MU_EARTH, 0.0).unwrap();
         let t1 = 21_600.0;
         let (_, phi) = prop.state_stm_at(&x0, 0.0, t1).unwrap();
@@ -145,7 +169,11 @@ fn stm_matches_central_differences() {
             jm[(i + 3, i)] = -1.0;
         }
         let dev = phi.transpose() * jm * phi - jm;
-        assert!(dev.norm() < 1e-6 * phi.norm(), "symplectic defect {}", dev.norm());
+        assert!(
+            dev.norm() < 1e-6 * phi.norm(),
+            "symplectic defect {}",
+            dev.norm()
+        );
     }
 }
 

@@ -3,6 +3,7 @@
 //! Monte Carlo NEES falls within its χ² bounds.
 
 use nalgebra::DVector;
+use nutate_orbit::OrbitError;
 use nutate_orbit::config::{EstimatorKind, GaugeKind, OdConfig, SolveFor};
 use nutate_orbit::estimate::{Problem, ekf, smoother};
 use nutate_orbit::force::ForceModel;
@@ -11,11 +12,14 @@ use nutate_orbit::observability::best_rotation;
 use nutate_orbit::plots::{chi2_quantile, nees_monte_carlo, observability_spectra};
 use nutate_orbit::simulate::Scenario;
 use nutate_orbit::solve::{Outcome, ekf_options, estimate};
-use nutate_orbit::OrbitError;
 
 fn nees(out: &Outcome, truth: &DVector<f64>) -> f64 {
     let e = &out.state - truth;
-    let c = out.covariance.clone().cholesky().expect("positive definite covariance");
+    let c = out
+        .covariance
+        .clone()
+        .cholesky()
+        .expect("positive definite covariance");
     e.dot(&c.solve(&e))
 }
 
@@ -40,16 +44,29 @@ fn target_only_batch_and_filter_agree_and_are_consistent() {
     for out in [&bat, &flt] {
         for i in 0..6 {
             let s = out.covariance[(i, i)].sqrt();
-            assert!((out.state[i] - truth[i]).abs() < 3.0 * s, "component {i}: {} vs 3σ {}", out.state[i] - truth[i], 3.0 * s);
+            assert!(
+                (out.state[i] - truth[i]).abs() < 3.0 * s,
+                "component {i}: {} vs 3σ {}",
+                out.state[i] - truth[i],
+                3.0 * s
+            );
         }
         assert!(nees(out, &truth) < CHI2_6_999);
-        assert!(!out.report.observability.flagged, "{}", out.report.observability.verdict);
+        assert!(
+            !out.report.observability.flagged,
+            "{}",
+            out.report.observability.verdict
+        );
     }
     // Same data, same prior: RTS-smoothed epoch = batch, to a small fraction of the formal σ
     // in the metric of the batch covariance (linearization differences only).
     let d = &flt.state - &bat.state;
     let c = bat.covariance.clone().cholesky().unwrap();
-    assert!(d.dot(&c.solve(&d)) < 0.05, "filter–batch distance² {}", d.dot(&c.solve(&d)));
+    assert!(
+        d.dot(&c.solve(&d)) < 0.05,
+        "filter–batch distance² {}",
+        d.dot(&c.solve(&d))
+    );
     // The fit is metre-level (od-notes: ≈ 1 m for a LAGEOS-like target) and white.
     assert!(bat.report.satellites[0].position_error < 5.0);
     assert!((bat.report.residuals.weighted_rms - 1.0).abs() < 0.1);
@@ -64,7 +81,11 @@ fn joint_fit_without_gauge_is_refused_and_names_the_polar_rotation() {
     let guess = sc.initial_guess(12, 3);
     for kind in [EstimatorKind::Batch, EstimatorKind::Ekf] {
         match estimate(&sc, &obs, kind, SolveFor::Both, &guess) {
-            Err(OrbitError::RankDeficient { rank, dimension, description }) => {
+            Err(OrbitError::RankDeficient {
+                rank,
+                dimension,
+                description,
+            }) => {
                 assert_eq!((rank, dimension), (11, 12));
                 assert!(description.contains("polar (z) axis"), "{description}");
             }
@@ -83,7 +104,11 @@ fn symmetry_spectra_rank_9_point_mass_and_11_with_j2() {
     assert_eq!(spectra[2].rank, 11, "{}", spectra[2].verdict);
     // Null spaces coincide with so(3) (point mass) and with the polar rotation (J2):
     // principal cosines 1 to the accuracy of the STM (relative 1e-10 or so).
-    assert!(spectra[1].rotation_cosines.iter().all(|c| *c > 1.0 - 1e-6), "{:?}", spectra[1].rotation_cosines);
+    assert!(
+        spectra[1].rotation_cosines.iter().all(|c| *c > 1.0 - 1e-6),
+        "{:?}",
+        spectra[1].rotation_cosines
+    );
     assert!(spectra[2].rotation_cosines[0] > 1.0 - 1e-6);
     // The gap is wide: the null values sit ≥ 4 decades below the weakest observable one.
     let sv = &spectra[2].singular_values;
@@ -96,7 +121,10 @@ fn minimum_norm_and_fixed_gauges_recover_the_orbits_up_to_the_rotation() {
     let (sc, obs) = setup(&cfg);
     let guess = sc.initial_guess(12, 3);
     let truth = sc.truth_vector(12);
-    for (gauge, fixed) in [(GaugeKind::MinimumNorm, vec![]), (GaugeKind::Fixed, vec!["tracker.y".to_string()])] {
+    for (gauge, fixed) in [
+        (GaugeKind::MinimumNorm, vec![]),
+        (GaugeKind::Fixed, vec!["tracker.y".to_string()]),
+    ] {
         let mut c = cfg.clone();
         c.estimator.gauge = gauge;
         c.estimator.fixed = fixed;
@@ -108,7 +136,10 @@ fn minimum_norm_and_fixed_gauges_recover_the_orbits_up_to_the_rotation() {
         // comparison is after removing the full rotation.
         let w = best_rotation(&out.state, &truth);
         let (_, errs) = out.report.common_rotation.clone().unwrap();
-        assert!(errs[0] < 30.0 && errs[1] < 30.0, "{gauge:?}: {errs:?} after rotation {w:?}");
+        assert!(
+            errs[0] < 30.0 && errs[1] < 30.0,
+            "{gauge:?}: {errs:?} after rotation {w:?}"
+        );
         if gauge == GaugeKind::MinimumNorm {
             assert!(out.report.observability.flagged);
             assert!(out.report.observability.verdict.contains("RANK DEFICIENT"));
@@ -127,7 +158,11 @@ fn a_priori_gauge_is_flagged_as_prior_determined() {
     let out = estimate(&sc, &obs, EstimatorKind::Batch, SolveFor::Both, &guess).unwrap();
     let rep = &out.report.observability;
     assert!(rep.flagged);
-    assert!(rep.verdict.contains("DETERMINED BY THE A PRIORI"), "{}", rep.verdict);
+    assert!(
+        rep.verdict.contains("DETERMINED BY THE A PRIORI"),
+        "{}",
+        rep.verdict
+    );
     let null = rep.weakest.last().unwrap();
     assert!(null.prior_share.unwrap() > 0.999);
     assert!(!out.report.warnings.is_empty());
@@ -145,8 +180,15 @@ fn outliers_are_edited_by_both_estimators() {
     let guess = sc.initial_guess(6, 1);
     for kind in [EstimatorKind::Batch, EstimatorKind::Ekf] {
         let out = estimate(&sc, &obs, kind, SolveFor::Target, &guess).unwrap();
-        assert!(!out.residuals[400].used && !out.residuals[800].used, "{kind:?}");
-        assert!(out.report.residuals.rejected <= 5, "{kind:?} rejected {}", out.report.residuals.rejected);
+        assert!(
+            !out.residuals[400].used && !out.residuals[800].used,
+            "{kind:?}"
+        );
+        assert!(
+            out.report.residuals.rejected <= 5,
+            "{kind:?} rejected {}",
+            out.report.residuals.rejected
+        );
         assert!(out.report.satellites[0].position_error < 5.0);
     }
 }
@@ -157,9 +199,22 @@ fn process_noise_and_smoother_behave() {
     cfg.measurements.duration = 6.0 * 3600.0;
     cfg.estimator.process_noise = 1e-12;
     let (sc, obs) = setup(&cfg);
-    let problem = Problem::new(&sc.model, sc.estimation, &obs, SolveFor::Target, sc.tracker0).unwrap();
+    let problem = Problem::new(
+        &sc.model,
+        sc.estimation,
+        &obs,
+        SolveFor::Target,
+        sc.tracker0,
+    )
+    .unwrap();
     let guess = sc.initial_guess(6, 2);
-    let run = ekf::run(&problem, &guess, &sc.prior_covariance(6), &ekf_options(&sc, vec![])).unwrap();
+    let run = ekf::run(
+        &problem,
+        &guess,
+        &sc.prior_covariance(6),
+        &ekf_options(&sc, vec![]),
+    )
+    .unwrap();
     let sm = smoother::smooth(&problem, &run).unwrap();
     // Smoothing never increases the variance; it uses later data, so mid-arc it shrinks.
     for k in (1..run.steps.len()).step_by(37) {
@@ -180,19 +235,42 @@ fn unusable_inputs_are_typed_errors() {
     let cfg = OdConfig::default();
     let sc = Scenario::new(&cfg).unwrap();
     let guess = sc.initial_guess(6, 1);
-    assert!(matches!(estimate(&sc, &[], EstimatorKind::Batch, SolveFor::Target, &guess), Err(OrbitError::NoMeasurements { .. })));
-    let bad = [Observation { t: 0.0, link: Link::Crosslink, range: f64::NAN, sigma: 10.0 }];
-    assert!(matches!(estimate(&sc, &bad, EstimatorKind::Ekf, SolveFor::Target, &guess), Err(OrbitError::NonFinite { .. })));
+    assert!(matches!(
+        estimate(&sc, &[], EstimatorKind::Batch, SolveFor::Target, &guess),
+        Err(OrbitError::NoMeasurements { .. })
+    ));
+    let bad = [Observation {
+        t: 0.0,
+        link: Link::Crosslink,
+        range: f64::NAN,
+        sigma: 10.0,
+    }];
+    assert!(matches!(
+        estimate(&sc, &bad, EstimatorKind::Ekf, SolveFor::Target, &guess),
+        Err(OrbitError::NonFinite { .. })
+    ));
     // One range cannot determine six elements.
     let (_, obs) = setup(&cfg);
     let mut c = cfg.clone();
     c.estimator.gauge = GaugeKind::None;
     let sc2 = Scenario::new(&c).unwrap();
-    assert!(matches!(estimate(&sc2, &obs[..1], EstimatorKind::Batch, SolveFor::Target, &guess), Err(OrbitError::RankDeficient { .. } | OrbitError::NoMeasurements { .. })));
+    assert!(matches!(
+        estimate(
+            &sc2,
+            &obs[..1],
+            EstimatorKind::Batch,
+            SolveFor::Target,
+            &guess
+        ),
+        Err(OrbitError::RankDeficient { .. } | OrbitError::NoMeasurements { .. })
+    ));
     // Minimum norm needs the batch.
     c.estimator.gauge = GaugeKind::MinimumNorm;
     let sc3 = Scenario::new(&c).unwrap();
-    assert!(matches!(estimate(&sc3, &obs, EstimatorKind::Ekf, SolveFor::Target, &guess), Err(OrbitError::Unsupported { .. })));
+    assert!(matches!(
+        estimate(&sc3, &obs, EstimatorKind::Ekf, SolveFor::Target, &guess),
+        Err(OrbitError::Unsupported { .. })
+    ));
 }
 
 #[test]
@@ -200,20 +278,32 @@ fn monte_carlo_nees_is_within_chi_square_bounds() {
     // 12 runs of a 6-hour arc: χ²(72) two-sided 99% bounds ≈ [45, 108].
     let rep = nees_monte_carlo(&OdConfig::default(), 12, 6.0 * 3600.0).unwrap();
     assert_eq!(rep.dof, 72);
-    assert!(rep.consistent, "NEES total {} outside {:?}: {:?}", rep.total, rep.bounds, rep.nees);
+    assert!(
+        rep.consistent,
+        "NEES total {} outside {:?}: {:?}",
+        rep.total, rep.bounds, rep.nees
+    );
     // Wilson–Hilferty against a tabulated value: χ²₇₀(0.995) = 104.215.
     assert!((chi2_quantile(70.0, 2.575_829) - 104.215).abs() < 0.1);
 }
 
 #[test]
 fn point_mass_truth_and_model_also_refuse_without_gauge() {
-    let mut cfg = OdConfig::default();
-    cfg.truth_force = ForceModel::point_mass();
-    cfg.estimation_force = ForceModel::point_mass();
+    let mut cfg = OdConfig {
+        truth_force: ForceModel::point_mass(),
+        estimation_force: ForceModel::point_mass(),
+        ..OdConfig::default()
+    };
     cfg.estimator.gauge = GaugeKind::None;
     cfg.measurements.duration = 43_200.0;
     let (sc, obs) = setup(&cfg);
-    match estimate(&sc, &obs, EstimatorKind::Batch, SolveFor::Both, &sc.initial_guess(12, 5)) {
+    match estimate(
+        &sc,
+        &obs,
+        EstimatorKind::Batch,
+        SolveFor::Both,
+        &sc.initial_guess(12, 5),
+    ) {
         Err(OrbitError::RankDeficient { rank, .. }) => assert_eq!(rank, 9),
         other => panic!("expected rank 9, got {other:?}"),
     }

@@ -14,7 +14,10 @@ fn model(light_time: bool) -> RangeModel {
     RangeModel {
         light_time,
         graze_height: 100e3,
-        stations: vec![GroundStation { name: "equator".into(), ..GroundStation::default() }],
+        stations: vec![GroundStation {
+            name: "equator".into(),
+            ..GroundStation::default()
+        }],
         gmst0: 0.3,
         force: ForceModel::earth_j2(),
     }
@@ -33,8 +36,14 @@ fn partials_match_central_differences() {
         let m = model(lt);
         let links = [
             Link::Crosslink,
-            Link::Ground { station: 0, satellite: Satellite::Tracker },
-            Link::Ground { station: 0, satellite: Satellite::Target },
+            Link::Ground {
+                station: 0,
+                satellite: Satellite::Tracker,
+            },
+            Link::Ground {
+                station: 0,
+                satellite: Satellite::Target,
+            },
         ];
         for link in links {
             let p = m.predict(10.0, &link, &s, &t).unwrap();
@@ -44,11 +53,23 @@ fn partials_match_central_differences() {
                 let h = 1.0;
                 let mut d = State6::zeros();
                 d[j] = h;
-                let fd_s = (m.predict(10.0, &link, &(s + d), &t).unwrap().range - m.predict(10.0, &link, &(s - d), &t).unwrap().range) / (2.0 * h);
-                let fd_t = (m.predict(10.0, &link, &s, &(t + d)).unwrap().range - m.predict(10.0, &link, &s, &(t - d)).unwrap().range) / (2.0 * h);
+                let fd_s = (m.predict(10.0, &link, &(s + d), &t).unwrap().range
+                    - m.predict(10.0, &link, &(s - d), &t).unwrap().range)
+                    / (2.0 * h);
+                let fd_t = (m.predict(10.0, &link, &s, &(t + d)).unwrap().range
+                    - m.predict(10.0, &link, &s, &(t - d)).unwrap().range)
+                    / (2.0 * h);
                 let tol = 1e-7;
-                assert!((fd_s - p.d_tracker[j]).abs() < tol, "{link:?} lt={lt} tracker {j}: {fd_s} vs {}", p.d_tracker[j]);
-                assert!((fd_t - p.d_target[j]).abs() < tol, "{link:?} lt={lt} target {j}: {fd_t} vs {}", p.d_target[j]);
+                assert!(
+                    (fd_s - p.d_tracker[j]).abs() < tol,
+                    "{link:?} lt={lt} tracker {j}: {fd_s} vs {}",
+                    p.d_tracker[j]
+                );
+                assert!(
+                    (fd_t - p.d_target[j]).abs() < tol,
+                    "{link:?} lt={lt} target {j}: {fd_t} vs {}",
+                    p.d_target[j]
+                );
             }
         }
     }
@@ -70,7 +91,11 @@ fn light_time_matches_exact_emission_state() {
         rho = (te.fixed_rows::<3>(0) - rs).norm();
         tau = rho / SPEED_OF_LIGHT;
     }
-    assert!((rho - p.range).abs() < 1e-4, "exact {rho} vs model {}", p.range);
+    assert!(
+        (rho - p.range).abs() < 1e-4,
+        "exact {rho} vs model {}",
+        p.range
+    );
     // And light time matters: the instantaneous range differs by |v| τ-scale hundreds of m.
     let geo = model(false).predict(0.0, &Link::Crosslink, &s, &t).unwrap();
     let delta = (geo.range - p.range).abs();
@@ -83,13 +108,24 @@ fn earth_blocks_opposite_satellites() {
     let geo = State6::new(42_164e3, 0.0, 0.0, 0.0, 3074.7, 0.0);
     let behind = State6::new(-7_000e3, 0.0, 0.0, 0.0, -7546.0, 0.0);
     let beside = State6::new(0.0, 7_000e3, 0.0, -7546.0, 0.0, 0.0);
-    assert!(!m.predict(0.0, &Link::Crosslink, &geo, &behind).unwrap().visible);
-    assert!(m.predict(0.0, &Link::Crosslink, &geo, &beside).unwrap().visible);
+    assert!(
+        !m.predict(0.0, &Link::Crosslink, &geo, &behind)
+            .unwrap()
+            .visible
+    );
+    assert!(
+        m.predict(0.0, &Link::Crosslink, &geo, &beside)
+            .unwrap()
+            .visible
+    );
     // A ray grazing at 50 km passes a 0 km check and fails the 100 km one.
     let a = nalgebra::Vector3::new(-1e8, R_EARTH + 50e3, 0.0);
     let b = nalgebra::Vector3::new(1e8, R_EARTH + 50e3, 0.0);
     assert!(!m.line_of_sight_clear(&a, &b));
-    let low = RangeModel { graze_height: 0.0, ..m };
+    let low = RangeModel {
+        graze_height: 0.0,
+        ..m
+    };
     assert!(low.line_of_sight_clear(&a, &b));
 }
 
@@ -99,7 +135,10 @@ fn no_visible_measurement_is_a_typed_error() {
     // A grazing height beyond GEO hides every line of sight.
     cfg.measurements.graze_height = 1e9;
     let sc = Scenario::new(&cfg).unwrap();
-    assert!(matches!(sc.simulate(1), Err(OrbitError::NoMeasurements { .. })));
+    assert!(matches!(
+        sc.simulate(1),
+        Err(OrbitError::NoMeasurements { .. })
+    ));
 }
 
 #[test]
@@ -110,9 +149,19 @@ fn bad_configurations_are_typed_errors() {
     cfg.measurements.sigma = f64::NAN;
     let errs = cfg.validate();
     assert!(errs.len() >= 3, "{errs:?}");
-    assert!(errs.iter().all(|e| matches!(e, OrbitError::InvalidParameter { .. } | OrbitError::NonFinite { .. })));
+    assert!(errs.iter().all(|e| matches!(
+        e,
+        OrbitError::InvalidParameter { .. } | OrbitError::NonFinite { .. }
+    )));
     assert!(Scenario::new(&cfg).is_err());
-    let el = ClassicalElements { semi_major_axis: 7e6, eccentricity: 1.2, inclination: 0.0, raan: 0.0, arg_perigee: 0.0, time_of_perigee: 0.0 };
+    let el = ClassicalElements {
+        semi_major_axis: 7e6,
+        eccentricity: 1.2,
+        inclination: 0.0,
+        raan: 0.0,
+        arg_perigee: 0.0,
+        time_of_perigee: 0.0,
+    };
     assert!(el.to_state(MU_EARTH, 0.0).is_err());
     // A perigee inside the Earth is refused too.
     let mut cfg = OdConfig::default();
@@ -124,8 +173,10 @@ fn bad_configurations_are_typed_errors() {
 #[test]
 fn paper_units_give_the_same_scenario() {
     let si = Scenario::new(&OdConfig::default()).unwrap();
-    let mut cfg = OdConfig::default();
-    cfg.units = nutate_orbit::config::Units::Paper;
+    let mut cfg = OdConfig {
+        units: nutate_orbit::config::Units::Paper,
+        ..OdConfig::default()
+    };
     cfg.tracker.semi_major_axis /= R_EARTH;
     cfg.target.semi_major_axis /= R_EARTH;
     let er = Scenario::new(&cfg).unwrap();

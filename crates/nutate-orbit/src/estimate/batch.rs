@@ -2,11 +2,13 @@
 //! whitened, column-equilibrated Jacobian (never the normal equations, which would square a
 //! condition number of ~1e5 and more), with optional a-priori information and gauge options.
 
-use super::{Linearization, Problem, Residual, ResidualStats, rotation_generators, whitened_jacobian};
+use super::{
+    Linearization, Problem, Residual, ResidualStats, rotation_generators, whitened_jacobian,
+};
+use crate::OrbitError;
 use crate::config::GaugeKind;
 use crate::measurement::MeasurementModel;
 use crate::observability::{ObservabilityReport, analyse};
-use crate::OrbitError;
 use nalgebra::{DMatrix, DVector};
 use serde::{Deserialize, Serialize};
 
@@ -69,7 +71,9 @@ impl BatchSolution {
 /// Converts a matrix to nested rows (for serialisation).
 #[must_use]
 pub fn to_rows(m: &DMatrix<f64>) -> Vec<Vec<f64>> {
-    (0..m.nrows()).map(|i| m.row(i).iter().copied().collect()).collect()
+    (0..m.nrows())
+        .map(|i| m.row(i).iter().copied().collect())
+        .collect()
 }
 
 struct Step {
@@ -79,7 +83,10 @@ struct Step {
 
 fn used_flags(lin: &Linearization, edit: f64, wrms: f64) -> Vec<bool> {
     (0..lin.residuals.len())
-        .map(|i| lin.visible[i] && (edit <= 0.0 || (lin.residuals[i] / lin.sigma[i]).abs() <= edit * wrms.max(1.0)))
+        .map(|i| {
+            lin.visible[i]
+                && (edit <= 0.0 || (lin.residuals[i] / lin.sigma[i]).abs() <= edit * wrms.max(1.0))
+        })
         .collect()
 }
 
@@ -94,17 +101,32 @@ fn solve_step(
 ) -> Result<Step, OrbitError> {
     let dim = x.len();
     let jw = whitened_jacobian(lin, used);
-    let rw: Vec<f64> = (0..lin.residuals.len()).filter(|&i| used[i]).map(|i| lin.residuals[i] / lin.sigma[i]).collect();
+    let rw: Vec<f64> = (0..lin.residuals.len())
+        .filter(|&i| used[i])
+        .map(|i| lin.residuals[i] / lin.sigma[i])
+        .collect();
     let mut rows = jw.nrows();
     let prior_rows = match (&opts.gauge, &opts.prior) {
         (GaugeKind::APriori, Some((mean, cov))) => {
-            let chol = cov.clone().cholesky().ok_or_else(|| OrbitError::NotPositiveDefinite { what: "a-priori covariance".into() })?;
-            let l_inv = chol.l().try_inverse().ok_or_else(|| OrbitError::NotPositiveDefinite { what: "a-priori covariance".into() })?;
+            let chol = cov
+                .clone()
+                .cholesky()
+                .ok_or_else(|| OrbitError::NotPositiveDefinite {
+                    what: "a-priori covariance".into(),
+                })?;
+            let l_inv = chol
+                .l()
+                .try_inverse()
+                .ok_or_else(|| OrbitError::NotPositiveDefinite {
+                    what: "a-priori covariance".into(),
+                })?;
             rows += dim;
             Some((l_inv.clone(), &l_inv * (mean - x)))
         }
         (GaugeKind::APriori, None) => {
-            return Err(OrbitError::Unsupported { reason: "gauge = a_priori needs a prior".into() });
+            return Err(OrbitError::Unsupported {
+                reason: "gauge = a_priori needs a prior".into(),
+            });
         }
         _ => None,
     };
@@ -146,8 +168,12 @@ fn solve_step(
         let svd = a.svd(true, true);
         let smax = svd.singular_values.max();
         let tol = opts.rank_tolerance * smax;
-        let u = svd.u.as_ref().ok_or_else(|| OrbitError::Unsupported { reason: "SVD failed".into() })?;
-        let vt = svd.v_t.as_ref().ok_or_else(|| OrbitError::Unsupported { reason: "SVD failed".into() })?;
+        let u = svd.u.as_ref().ok_or_else(|| OrbitError::Unsupported {
+            reason: "SVD failed".into(),
+        })?;
+        let vt = svd.v_t.as_ref().ok_or_else(|| OrbitError::Unsupported {
+            reason: "SVD failed".into(),
+        })?;
         let mut dx = DVector::zeros(nf);
         let mut cov = DMatrix::zeros(nf, nf);
         for k in 0..svd.singular_values.len() {
@@ -161,13 +187,20 @@ fn solve_step(
         (dx, cov)
     } else {
         if a.nrows() < nf {
-            return Err(OrbitError::NoMeasurements { reason: format!("{} usable rows for {nf} unknowns", a.nrows()) });
+            return Err(OrbitError::NoMeasurements {
+                reason: format!("{} usable rows for {nf} unknowns", a.nrows()),
+            });
         }
         let qr = a.qr();
         let r = qr.r();
         let mut qtb = b.clone();
         qr.q_tr_mul(&mut qtb);
-        let r_inv = r.clone().try_inverse().ok_or_else(|| OrbitError::NotPositiveDefinite { what: "triangular factor of the information matrix".into() })?;
+        let r_inv = r
+            .clone()
+            .try_inverse()
+            .ok_or_else(|| OrbitError::NotPositiveDefinite {
+                what: "triangular factor of the information matrix".into(),
+            })?;
         let dx = &r_inv * qtb.rows(0, nf);
         (dx, &r_inv * r_inv.transpose())
     };
@@ -198,11 +231,23 @@ pub fn fit<M: MeasurementModel>(
 ) -> Result<BatchSolution, OrbitError> {
     let dim = problem.dim();
     if x0.len() != dim {
-        return Err(OrbitError::invalid("initial guess length", x0.len() as f64, "must match solve_for (6 or 12)"));
+        return Err(OrbitError::invalid(
+            "initial guess length",
+            x0.len() as f64,
+            "must match solve_for (6 or 12)",
+        ));
     }
-    let fixed: Vec<usize> = if opts.gauge == GaugeKind::Fixed { opts.fixed.clone() } else { Vec::new() };
+    let fixed: Vec<usize> = if opts.gauge == GaugeKind::Fixed {
+        opts.fixed.clone()
+    } else {
+        Vec::new()
+    };
     if fixed.iter().any(|&i| i >= dim) {
-        return Err(OrbitError::invalid("fixed", dim as f64, "fixed state index beyond the estimated vector"));
+        return Err(OrbitError::invalid(
+            "fixed",
+            dim as f64,
+            "fixed state index beyond the estimated vector",
+        ));
     }
     let free: Vec<usize> = (0..dim).filter(|i| !fixed.contains(i)).collect();
     let prior_info = match (&opts.gauge, &opts.prior) {
@@ -214,7 +259,10 @@ pub fn fit<M: MeasurementModel>(
     // gauge then takes over from that point (the final solution carries no prior).
     let mut x = match (&opts.gauge, &opts.prior) {
         (GaugeKind::None | GaugeKind::Fixed | GaugeKind::MinimumNorm, Some(_)) => {
-            let warm = BatchOptions { gauge: GaugeKind::APriori, ..opts.clone() };
+            let warm = BatchOptions {
+                gauge: GaugeKind::APriori,
+                ..opts.clone()
+            };
             if matches!(opts.gauge, GaugeKind::None | GaugeKind::Fixed) {
                 let lin0 = problem.linearize(x0)?;
                 let used0 = used_flags(&lin0, 0.0, f64::INFINITY);
@@ -236,7 +284,9 @@ pub fn fit<M: MeasurementModel>(
     let mut small_cost_changes = 0;
     for it in 1..=opts.max_iterations {
         if !used.iter().any(|&u| u) {
-            return Err(OrbitError::NoMeasurements { reason: "no visible, unedited observation".into() });
+            return Err(OrbitError::NoMeasurements {
+                reason: "no visible, unedited observation".into(),
+            });
         }
         if it == 1 && matches!(opts.gauge, GaugeKind::None | GaugeKind::Fixed) {
             check_rank(&lin, &used, &x, &free, opts)?;
@@ -249,7 +299,11 @@ pub fn fit<M: MeasurementModel>(
             let x_try = &x + &step.dx;
             let trial = problem.linearize(&x_try);
             if let Ok(lt) = trial {
-                let used_try: Vec<bool> = used.iter().zip(&lt.visible).map(|(u, v)| *u && *v).collect();
+                let used_try: Vec<bool> = used
+                    .iter()
+                    .zip(&lt.visible)
+                    .map(|(u, v)| *u && *v)
+                    .collect();
                 if cost_of(&lt, &used_try, &x_try, opts) <= cost {
                     lambda = if lambda < 1e-6 { 0.0 } else { lambda / 10.0 };
                     break (step, x_try, lt);
@@ -257,13 +311,22 @@ pub fn fit<M: MeasurementModel>(
             }
             lambda = if lambda == 0.0 { 1e-3 } else { lambda * 10.0 };
             if lambda > 1e12 {
-                return Err(OrbitError::NotConverged { estimator: "batch least squares (no descent step)".into(), iterations: it, last_step });
+                return Err(OrbitError::NotConverged {
+                    estimator: "batch least squares (no descent step)".into(),
+                    iterations: it,
+                    last_step,
+                });
             }
         };
         x = x_new;
         lin = lin_new;
         let n_used = used.iter().filter(|&&u| u).count().max(1) as f64;
-        wrms = ((0..lin.residuals.len()).filter(|&i| used[i]).map(|i| (lin.residuals[i] / lin.sigma[i]).powi(2)).sum::<f64>() / n_used).sqrt();
+        wrms = ((0..lin.residuals.len())
+            .filter(|&i| used[i])
+            .map(|i| (lin.residuals[i] / lin.sigma[i]).powi(2))
+            .sum::<f64>()
+            / n_used)
+            .sqrt();
         used = used_flags(&lin, opts.edit_sigma, wrms);
         last_step = free
             .iter()
@@ -277,12 +340,29 @@ pub fn fit<M: MeasurementModel>(
         // otherwise crawls for many iterations through a flat, slightly curved valley.
         let new_cost = cost_of(&lin, &used, &x, opts);
         let cost_settled = (cost - new_cost).abs() < COST_TOLERANCE;
-        small_cost_changes = if cost_settled { small_cost_changes + 1 } else { 0 };
+        small_cost_changes = if cost_settled {
+            small_cost_changes + 1
+        } else {
+            0
+        };
         if last_step < opts.convergence || small_cost_changes >= 2 {
-            return finish(problem, &x, &lin, &used, opts, &free, it, prior_info.as_ref());
+            return finish(
+                problem,
+                &x,
+                &lin,
+                &used,
+                opts,
+                &free,
+                it,
+                prior_info.as_ref(),
+            );
         }
     }
-    Err(OrbitError::NotConverged { estimator: "batch least squares".into(), iterations: opts.max_iterations, last_step })
+    Err(OrbitError::NotConverged {
+        estimator: "batch least squares".into(),
+        iterations: opts.max_iterations,
+        last_step,
+    })
 }
 
 /// Absolute change of the weighted cost χ² below which an iteration counts as settled.
@@ -290,7 +370,10 @@ pub const COST_TOLERANCE: f64 = 1e-2;
 
 /// Weighted cost Σ (r/σ)² over `used` plus the a-priori term.
 fn cost_of(lin: &Linearization, used: &[bool], x: &DVector<f64>, opts: &BatchOptions) -> f64 {
-    let data: f64 = (0..lin.residuals.len()).filter(|&i| used[i]).map(|i| (lin.residuals[i] / lin.sigma[i]).powi(2)).sum();
+    let data: f64 = (0..lin.residuals.len())
+        .filter(|&i| used[i])
+        .map(|i| (lin.residuals[i] / lin.sigma[i]).powi(2))
+        .sum();
     let prior = match (&opts.gauge, &opts.prior) {
         (GaugeKind::APriori, Some((mean, cov))) => {
             let d = x - mean;
@@ -302,7 +385,13 @@ fn cost_of(lin: &Linearization, used: &[bool], x: &DVector<f64>, opts: &BatchOpt
 }
 
 /// Refuses a rank-deficient problem when no gauge regularises it.
-fn check_rank(lin: &Linearization, used: &[bool], x: &DVector<f64>, free: &[usize], opts: &BatchOptions) -> Result<(), OrbitError> {
+fn check_rank(
+    lin: &Linearization,
+    used: &[bool],
+    x: &DVector<f64>,
+    free: &[usize],
+    opts: &BatchOptions,
+) -> Result<(), OrbitError> {
     let jw = whitened_jacobian(lin, used);
     let jf = DMatrix::from_fn(jw.nrows(), free.len(), |i, c| jw[(i, free[c])]);
     let gen_full = rotation_generators(x);
@@ -312,9 +401,18 @@ fn check_rank(lin: &Linearization, used: &[bool], x: &DVector<f64>, free: &[usiz
         let labels: Vec<String> = rep
             .weakest
             .iter()
-            .map(|w| format!("{} (relative singular value {:.1e}, rotation cosine {:.6})", w.label, w.relative, w.rotation_share))
+            .map(|w| {
+                format!(
+                    "{} (relative singular value {:.1e}, rotation cosine {:.6})",
+                    w.label, w.relative, w.rotation_share
+                )
+            })
             .collect();
-        return Err(OrbitError::RankDeficient { rank: rep.rank, dimension: free.len(), description: labels.join("; ") });
+        return Err(OrbitError::RankDeficient {
+            rank: rep.rank,
+            dimension: free.len(),
+            description: labels.join("; "),
+        });
     }
     Ok(())
 }
@@ -334,10 +432,22 @@ fn finish<M: MeasurementModel>(
         .observations
         .iter()
         .enumerate()
-        .map(|(i, o)| Residual { t: o.t, link: o.link, residual: lin.residuals[i], sigma: o.sigma, used: used[i] })
+        .map(|(i, o)| Residual {
+            t: o.t,
+            link: o.link,
+            residual: lin.residuals[i],
+            sigma: o.sigma,
+            used: used[i],
+        })
         .collect();
     let jw = whitened_jacobian(lin, used);
-    let observability = analyse(&jw, &rotation_generators(x), prior_info, opts.rank_tolerance, opts.weak_tolerance);
+    let observability = analyse(
+        &jw,
+        &rotation_generators(x),
+        prior_info,
+        opts.rank_tolerance,
+        opts.weak_tolerance,
+    );
     Ok(BatchSolution {
         state: x.iter().copied().collect(),
         covariance: to_rows(&step.cov),

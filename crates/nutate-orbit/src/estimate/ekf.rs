@@ -9,7 +9,10 @@
 //! form P = (I − K H) P⁻ (I − K H)ᵀ + K σ² Kᵀ, which stays symmetric positive semi-definite
 //! for any gain. An innovation larger than `edit_sigma` √(H P⁻ Hᵀ + σ²) is rejected.
 
-use super::{Problem, Residual, ResidualStats, dimension, rotation_generators, split_states, whitened_jacobian};
+use super::{
+    Problem, Residual, ResidualStats, dimension, rotation_generators, split_states,
+    whitened_jacobian,
+};
 use crate::config::{GaugeKind, SolveFor};
 use crate::measurement::MeasurementModel;
 use crate::observability::{ObservabilityReport, analyse};
@@ -113,7 +116,11 @@ fn propagate<M: MeasurementModel>(
     let mut blocks = Vec::new();
     for b in 0..x.len() / 6 {
         let s = State6::from_column_slice(&x.as_slice()[6 * b..6 * b + 6]);
-        let (s1, phi) = if t1 == t0 { (s, Matrix6::identity()) } else { problem.propagator.state_stm_at(&s, t0, t1)? };
+        let (s1, phi) = if (t1 - t0).abs() == 0.0 {
+            (s, Matrix6::identity())
+        } else {
+            problem.propagator.state_stm_at(&s, t0, t1)?
+        };
         out.rows_mut(6 * b, 6).copy_from(&s1);
         blocks.push(phi);
     }
@@ -134,17 +141,27 @@ pub fn run<M: MeasurementModel>(
 ) -> Result<FilterRun, OrbitError> {
     let dim = dimension(problem.solve_for);
     if x0.len() != dim || p0.nrows() != dim || p0.ncols() != dim {
-        return Err(OrbitError::invalid("initial guess length", x0.len() as f64, "must match solve_for (6 or 12)"));
+        return Err(OrbitError::invalid(
+            "initial guess length",
+            x0.len() as f64,
+            "must match solve_for (6 or 12)",
+        ));
     }
     let mut p = p0.clone();
     match opts.gauge {
         GaugeKind::MinimumNorm => {
-            return Err(OrbitError::Unsupported { reason: "the minimum-norm gauge needs the batch estimator".into() });
+            return Err(OrbitError::Unsupported {
+                reason: "the minimum-norm gauge needs the batch estimator".into(),
+            });
         }
         GaugeKind::Fixed => {
             for &i in &opts.fixed {
                 if i >= dim {
-                    return Err(OrbitError::invalid("fixed", i as f64, "index beyond the estimated vector"));
+                    return Err(OrbitError::invalid(
+                        "fixed",
+                        i as f64,
+                        "index beyond the estimated vector",
+                    ));
                 }
                 p.row_mut(i).fill(0.0);
                 p.column_mut(i).fill(0.0);
@@ -154,10 +171,20 @@ pub fn run<M: MeasurementModel>(
             // No regularisation is accepted silently: check the data's own rank first.
             let lin = problem.linearize(x0)?;
             let jw = whitened_jacobian(&lin, &lin.visible);
-            let rep = analyse(&jw, &rotation_generators(x0), None, opts.rank_tolerance, opts.weak_tolerance);
+            let rep = analyse(
+                &jw,
+                &rotation_generators(x0),
+                None,
+                opts.rank_tolerance,
+                opts.weak_tolerance,
+            );
             if rep.rank < dim {
                 let labels: Vec<String> = rep.weakest.iter().map(|w| w.label.clone()).collect();
-                return Err(OrbitError::RankDeficient { rank: rep.rank, dimension: dim, description: labels.join("; ") });
+                return Err(OrbitError::RankDeficient {
+                    rank: rep.rank,
+                    dimension: dim,
+                    description: labels.join("; "),
+                });
             }
         }
         GaugeKind::APriori => {}
@@ -181,67 +208,29 @@ pub fn run<M: MeasurementModel>(
     let mut t = 0.0;
     let mut residuals = Vec::new();
     let mut nis_sum = 0.0;
-    let id = DMatrix::<f64>::identity(dim, dim);
-    for (k, o) in problem.observations.iter().enumerate() {
-        let (xp, phi) = propagate(problem, &x, t, o.t)?;
-        let mut pp = &phi * &p * phi.transpose();
-        if opts.process_noise > 0.0 {
-            pp += process_noise(opts.process_noise, o.t - t, dim / 6);
+    for k in 0..problem.observations.len() {
+        let st = step(problem, &x, &p, t, k, opts)?;
+        let o = &problem.observations[k];
+        if st.accepted {
+            nis_sum += st.innovation * st.innovation / (st.innovation_sigma * st.innovation_sigma);
         }
-        let t_prev = t;
-        t = o.t;
-        let tracker_known = problem.known_tracker(k).copied();
-        let pred_of = |xv: &DVector<f64>| {
-            let (s, tg) = split_states(problem.solve_for, xv, &tracker_known.unwrap_or(problem.tracker0));
-            problem.model.predict(o.t, &o.link, &s, &tg)
-        };
-        let pred = pred_of(&xp)?;
-        let mut h = DMatrix::zeros(1, dim);
-        match problem.solve_for {
-            SolveFor::Target => h.row_mut(0).copy_from_slice(pred.d_target.as_slice()),
-            SolveFor::Both => {
-                for j in 0..6 {
-                    h[(0, j)] = pred.d_tracker[j];
-                    h[(0, 6 + j)] = pred.d_target[j];
-                }
-            }
-        }
-        let innov = o.range - pred.range;
-        let s = (&h * &pp * h.transpose())[(0, 0)] + o.sigma * o.sigma;
-        let accepted = pred.visible && (opts.edit_sigma <= 0.0 || innov.abs() <= opts.edit_sigma * s.sqrt());
-        let (xu, pu, post) = if accepted {
-            let kgain = &pp * h.transpose() / s;
-            let xu = &xp + &kgain * innov;
-            let ikh = &id - &kgain * &h;
-            let mut pu = &ikh * &pp * ikh.transpose() + &kgain * kgain.transpose() * (o.sigma * o.sigma);
-            pu = (&pu + pu.transpose()) * 0.5;
-            nis_sum += innov * innov / s;
-            let post = o.range - pred_of(&xu)?.range;
-            (xu, pu, post)
-        } else {
-            (xp.clone(), pp.clone(), innov)
-        };
-        residuals.push(Residual { t: o.t, link: o.link, residual: innov, sigma: o.sigma, used: accepted });
-        steps.push(FilterStep {
+        residuals.push(Residual {
             t: o.t,
-            x_pred: xp,
-            p_pred: pp,
-            x: xu.clone(),
-            p: pu.clone(),
-            phi,
-            observation: Some(k),
-            innovation: innov,
-            innovation_sigma: s.sqrt(),
-            postfit: post,
-            accepted,
-            process_noise_added: opts.process_noise > 0.0 && o.t > t_prev,
+            link: o.link,
+            residual: st.innovation,
+            sigma: o.sigma,
+            used: st.accepted,
         });
-        x = xu;
-        p = pu;
+        x = st.x.clone();
+        p = st.p.clone();
+        t = st.t;
+        steps.push(st);
     }
     let stats = ResidualStats::of(&residuals);
     if stats.used == 0 {
-        return Err(OrbitError::NoMeasurements { reason: "every observation was occulted or edited".into() });
+        return Err(OrbitError::NoMeasurements {
+            reason: "every observation was occulted or edited".into(),
+        });
     }
     // Observability of the data, linearized about the final estimate mapped back to the epoch.
     let (x_epoch, _) = propagate(problem, &x, t, 0.0)?;
@@ -252,7 +241,13 @@ pub fn run<M: MeasurementModel>(
         GaugeKind::APriori => p0.clone().try_inverse(),
         _ => None,
     };
-    let observability = analyse(&jw, &rotation_generators(&x_epoch), prior_info.as_ref(), opts.rank_tolerance, opts.weak_tolerance);
+    let observability = analyse(
+        &jw,
+        &rotation_generators(&x_epoch),
+        prior_info.as_ref(),
+        opts.rank_tolerance,
+        opts.weak_tolerance,
+    );
     Ok(FilterRun {
         mean_nis: nis_sum / stats.used as f64,
         steps,
@@ -260,4 +255,94 @@ pub fn run<M: MeasurementModel>(
         stats,
         observability,
     })
+}
+
+/// One recursive step: propagate the rectified state (x, P) at time `t` to observation `k`,
+/// then the Joseph-form update with that range (or none if occulted or edited).
+///
+/// # Errors
+/// Propagation and measurement errors.
+pub fn step<M: MeasurementModel>(
+    problem: &Problem<'_, M>,
+    x: &DVector<f64>,
+    p: &DMatrix<f64>,
+    t: f64,
+    k: usize,
+    opts: &EkfOptions,
+) -> Result<FilterStep, OrbitError> {
+    let dim = x.len();
+    let o = problem
+        .observations
+        .get(k)
+        .ok_or_else(|| OrbitError::invalid("observation index", k as f64, "beyond the data"))?;
+    let (xp, phi) = propagate(problem, x, t, o.t)?;
+    let mut pp = &phi * p * phi.transpose();
+    let noise = opts.process_noise > 0.0 && o.t > t;
+    if noise {
+        pp += process_noise(opts.process_noise, o.t - t, dim / 6);
+    }
+    let tracker_known = problem
+        .known_tracker(k)
+        .copied()
+        .unwrap_or(problem.tracker0);
+    let pred_of = |xv: &DVector<f64>| {
+        let (s, tg) = split_states(problem.solve_for, xv, &tracker_known);
+        problem.model.predict(o.t, &o.link, &s, &tg)
+    };
+    let pred = pred_of(&xp)?;
+    let mut h = DMatrix::zeros(1, dim);
+    match problem.solve_for {
+        SolveFor::Target => h.row_mut(0).copy_from_slice(pred.d_target.as_slice()),
+        SolveFor::Both => {
+            for j in 0..6 {
+                h[(0, j)] = pred.d_tracker[j];
+                h[(0, 6 + j)] = pred.d_target[j];
+            }
+        }
+    }
+    let innov = o.range - pred.range;
+    let s = (&h * &pp * h.transpose())[(0, 0)] + o.sigma * o.sigma;
+    let accepted =
+        pred.visible && (opts.edit_sigma <= 0.0 || innov.abs() <= opts.edit_sigma * s.sqrt());
+    let (xu, pu, post) = if accepted {
+        let (xu, pu) = joseph_update(&xp, &pp, &h, innov, o.sigma);
+        let post = o.range - pred_of(&xu)?.range;
+        (xu, pu, post)
+    } else {
+        (xp.clone(), pp.clone(), innov)
+    };
+    Ok(FilterStep {
+        t: o.t,
+        x_pred: xp,
+        p_pred: pp,
+        x: xu,
+        p: pu,
+        phi,
+        observation: Some(k),
+        innovation: innov,
+        innovation_sigma: s.sqrt(),
+        postfit: post,
+        accepted,
+        process_noise_added: noise,
+    })
+}
+
+/// Joseph-form scalar measurement update: K = P⁻Hᵀ/S, x = x⁻ + K ν,
+/// P = (I − KH) P⁻ (I − KH)ᵀ + K σ² Kᵀ (symmetrised).
+#[must_use]
+pub fn joseph_update(
+    xp: &DVector<f64>,
+    pp: &DMatrix<f64>,
+    h: &DMatrix<f64>,
+    innovation: f64,
+    sigma: f64,
+) -> (DVector<f64>, DMatrix<f64>) {
+    let dim = xp.len();
+    let s = (h * pp * h.transpose())[(0, 0)] + sigma * sigma;
+    let kgain = pp * h.transpose() / s;
+    let xu = xp + &kgain * innovation;
+    let ikh = DMatrix::<f64>::identity(dim, dim) - &kgain * h;
+    let pu = &ikh * pp * ikh.transpose() + &kgain * kgain.transpose() * (sigma * sigma);
+    let pu = (&pu + pu.transpose()) * 0.5;
+    (xu, pu)
 }

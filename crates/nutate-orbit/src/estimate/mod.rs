@@ -86,7 +86,12 @@ impl ResidualStats {
         let n = used.len().max(1) as f64;
         let mean = used.iter().map(|r| r.residual).sum::<f64>() / n;
         let rms = (used.iter().map(|r| r.residual.powi(2)).sum::<f64>() / n).sqrt();
-        let wrms = (used.iter().map(|r| (r.residual / r.sigma).powi(2)).sum::<f64>() / n).sqrt();
+        let wrms = (used
+            .iter()
+            .map(|r| (r.residual / r.sigma).powi(2))
+            .sum::<f64>()
+            / n)
+            .sqrt();
         Self {
             count: res.len(),
             used: used.len(),
@@ -112,13 +117,25 @@ fn check_observations(obs: &[Observation]) -> Result<(), OrbitError> {
             });
         }
         if o.t < last {
-            return Err(OrbitError::invalid(&format!("observations[{i}].t"), o.t, "must be >= 0 and sorted by time"));
+            return Err(OrbitError::invalid(
+                &format!("observations[{i}].t"),
+                o.t,
+                "must be >= 0 and sorted by time",
+            ));
         }
         if o.sigma <= 0.0 {
-            return Err(OrbitError::invalid(&format!("observations[{i}].sigma"), o.sigma, "must be > 0"));
+            return Err(OrbitError::invalid(
+                &format!("observations[{i}].sigma"),
+                o.sigma,
+                "must be > 0",
+            ));
         }
         if o.range <= 0.0 {
-            return Err(OrbitError::invalid(&format!("observations[{i}].range"), o.range, "must be > 0"));
+            return Err(OrbitError::invalid(
+                &format!("observations[{i}].range"),
+                o.range,
+                "must be > 0",
+            ));
         }
         last = o.t;
     }
@@ -269,5 +286,7 @@ impl<'a, M: MeasurementModel> Problem<'a, M> {
 #[must_use]
 pub fn whitened_jacobian(lin: &Linearization, used: &[bool]) -> DMatrix<f64> {
     let rows: Vec<usize> = (0..lin.residuals.len()).filter(|&i| used[i]).collect();
-    DMatrix::from_fn(rows.len(), lin.jacobian.ncols(), |i, j| lin.jacobian[(rows[i], j)] / lin.sigma[rows[i]])
+    DMatrix::from_fn(rows.len(), lin.jacobian.ncols(), |i, j| {
+        lin.jacobian[(rows[i], j)] / lin.sigma[rows[i]]
+    })
 }

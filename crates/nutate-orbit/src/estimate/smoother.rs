@@ -36,13 +36,21 @@ pub struct SmoothedStep {
 fn inverse_psd(m: &DMatrix<f64>) -> DMatrix<f64> {
     // Equilibrate by the diagonal first (mixed units), then Cholesky.
     let n = m.nrows();
-    let d = nalgebra::DVector::from_fn(n, |i, _| if m[(i, i)] > 0.0 { 1.0 / m[(i, i)].sqrt() } else { 1.0 });
+    let d = nalgebra::DVector::from_fn(n, |i, _| {
+        if m[(i, i)] > 0.0 {
+            1.0 / m[(i, i)].sqrt()
+        } else {
+            1.0
+        }
+    });
     let dm = DMatrix::from_diagonal(&d);
     if let Some(c) = (&dm * m * &dm).cholesky() {
         return &dm * c.inverse() * &dm;
     }
     // Fixed-gauge states have zero rows: the pseudo-inverse leaves them untouched.
-    m.clone().pseudo_inverse(1e-14 * m.norm()).unwrap_or_else(|_| DMatrix::zeros(m.nrows(), m.ncols()))
+    m.clone()
+        .pseudo_inverse(1e-14 * m.norm())
+        .unwrap_or_else(|_| DMatrix::zeros(m.nrows(), m.ncols()))
 }
 
 fn back_propagate<M: MeasurementModel>(
@@ -52,12 +60,13 @@ fn back_propagate<M: MeasurementModel>(
     t0: f64,
 ) -> Result<DVector<f64>, OrbitError> {
     let mut out = x.clone();
-    if t1 == t0 {
+    if (t1 - t0).abs() == 0.0 {
         return Ok(out);
     }
     for b in 0..x.len() / 6 {
         let s = State6::from_column_slice(&x.as_slice()[6 * b..6 * b + 6]);
-        out.rows_mut(6 * b, 6).copy_from(&problem.propagator.state_at(&s, t1, t0)?);
+        out.rows_mut(6 * b, 6)
+            .copy_from(&problem.propagator.state_at(&s, t1, t0)?);
     }
     Ok(out)
 }
@@ -66,24 +75,45 @@ fn back_propagate<M: MeasurementModel>(
 ///
 /// # Errors
 /// Propagation errors of the backward pass.
-pub fn smooth<M: MeasurementModel>(problem: &Problem<'_, M>, run: &FilterRun) -> Result<Vec<SmoothedStep>, OrbitError> {
+pub fn smooth<M: MeasurementModel>(
+    problem: &Problem<'_, M>,
+    run: &FilterRun,
+) -> Result<Vec<SmoothedStep>, OrbitError> {
     let n = run.steps.len();
     let mut out = vec![
-        SmoothedStep { t: 0.0, x: DVector::zeros(0), p: DMatrix::zeros(0, 0) };
+        SmoothedStep {
+            t: 0.0,
+            x: DVector::zeros(0),
+            p: DMatrix::zeros(0, 0)
+        };
         n
     ];
     let last = &run.steps[n - 1];
-    out[n - 1] = SmoothedStep { t: last.t, x: last.x.clone(), p: last.p.clone() };
+    out[n - 1] = SmoothedStep {
+        t: last.t,
+        x: last.x.clone(),
+        p: last.p.clone(),
+    };
     for k in (0..n - 1).rev() {
         let cur = &run.steps[k];
         let next = &run.steps[k + 1];
-        let phi_inv = if next.process_noise_added { None } else { next.phi.clone().try_inverse() };
+        let phi_inv = if next.process_noise_added {
+            None
+        } else {
+            next.phi.clone().try_inverse()
+        };
         let (x, mut p) = match phi_inv {
-            Some(pi) => (back_propagate(problem, &out[k + 1].x, next.t, cur.t)?, &pi * &out[k + 1].p * pi.transpose()),
+            Some(pi) => (
+                back_propagate(problem, &out[k + 1].x, next.t, cur.t)?,
+                &pi * &out[k + 1].p * pi.transpose(),
+            ),
             None => {
                 let c = &cur.p * next.phi.transpose() * inverse_psd(&next.p_pred);
                 let x = &cur.x + &c * (&out[k + 1].x - &next.x_pred);
-                (x.clone(), &cur.p + &c * (&out[k + 1].p - &next.p_pred) * c.transpose())
+                (
+                    x.clone(),
+                    &cur.p + &c * (&out[k + 1].p - &next.p_pred) * c.transpose(),
+                )
             }
         };
         p = (&p + p.transpose()) * 0.5;
