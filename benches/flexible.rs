@@ -1,14 +1,45 @@
-//! Criterion benches: flexible (scaffold; the flexible issue adds the real measurements).
+//! Criterion benches of the flexible-array (hybrid-coordinate) satellite model: one
+//! eigen-analysis of the (2,2,1) model, the mode-shape computation it needs, and the Fig. 6
+//! boundary set at the paper's resolution (figures in docs/flexible.md).
 #![allow(missing_docs)]
 
 use criterion::{Criterion, criterion_group, criterion_main};
+use nutate_stability::SatelliteConfig;
+use nutate_stability::analyze_model;
+use nutate_stability::eigen::Solver;
+use nutate_stability::flexible::figures::{Fig6Options, fig6};
+use nutate_stability::flexible::{
+    ArrayModes, ArrayPreset, FlexibleConfig, FlexibleModel, ModeCounts, synced_config,
+};
+use nutate_stability::satellite::Satellite;
 use std::hint::black_box;
 
-fn scaffold(c: &mut Criterion) {
-    c.bench_function("flexible_scaffold_sum", |b| {
-        b.iter(|| black_box((0..100u64).sum::<u64>()))
+fn eigen_221(c: &mut Criterion) {
+    let flex = FlexibleConfig::new(ArrayPreset::Low, ModeCounts::new(2, 2, 1), 0.0);
+    let modes = ArrayModes::new(&flex).expect("modes");
+    let cfg = synced_config(&SatelliteConfig::default(), &modes.array);
+    let sat = Satellite::new(&cfg).expect("satellite");
+    c.bench_function("flexible_modes_221", |b| {
+        b.iter(|| black_box(ArrayModes::new(black_box(&flex)).expect("modes")))
+    });
+    c.bench_function("flexible_build_and_eigen_221", |b| {
+        b.iter(|| {
+            let fm = FlexibleModel::build(&cfg, &sat, &modes, 0.0).expect("model");
+            black_box(analyze_model(&fm.satellite, &fm.model, &cfg, Solver::Auto).expect("eigen"))
+        })
     });
 }
 
-criterion_group!(benches, scaffold);
+fn fig6_set(c: &mut Criterion) {
+    let base = SatelliteConfig::default();
+    let opts = Fig6Options::default();
+    let mut g = c.benchmark_group("flexible_fig6");
+    g.sample_size(10);
+    g.bench_function("fig6_boundary_set", |b| {
+        b.iter(|| black_box(fig6(&base, &opts).expect("fig6")))
+    });
+    g.finish();
+}
+
+criterion_group!(benches, eigen_221, fig6_set);
 criterion_main!(benches);

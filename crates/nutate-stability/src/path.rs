@@ -15,7 +15,6 @@ use crate::eigen::{Solver, eigenpairs};
 use crate::error::{StabilityError, invalid};
 use crate::linalg::C64;
 use crate::model::{Group, StateSystem};
-use crate::reference::rigid_model;
 use crate::satellite::Satellite;
 use crate::track::{Tracked, left_vector, refine};
 use serde::{Deserialize, Serialize};
@@ -70,6 +69,7 @@ impl NutationPath {
     /// Configuration errors of the base (for the damper-coefficient path, which resolves the
     /// satellite once).
     pub fn new(base: &SatelliteConfig, param: Parameter) -> Result<Self, StabilityError> {
+        let base = &crate::flexible::prepared(base)?;
         let fixed = match param {
             Parameter::DamperCoefficient => {
                 if base.damper.mode != BodyMode::Active {
@@ -110,7 +110,7 @@ impl NutationPath {
             }
             _ => Satellite::new(&with_parameter(&self.base, self.param, x))?,
         };
-        let sys = rigid_model(&sat)?.reduce()?;
+        let sys = crate::flexible::model_of(&self.base, &sat)?.reduce()?;
         Ok((sat, sys))
     }
 

@@ -299,8 +299,83 @@ pub fn analyze_flexible(
     flex: &FlexibleConfig,
 ) -> Result<EigenReport, StabilityError> {
     if !flex.enabled {
-        return crate::analysis::analyze(cfg);
+        let sat = Satellite::new(cfg)?;
+        let model = crate::reference::rigid_model(&sat)?;
+        return analyze_model(&sat, &model, cfg, Solver::Auto);
     }
     let fm = flexible_model(cfg, flex)?;
     analyze_model(&fm.satellite, &fm.model, cfg, Solver::Auto)
+}
+
+/// [`ArrayModes::new`] through a small process-wide cache (mode shapes are computed once per
+/// distinct array and mode counts; repeated analyses along a sweep reuse them).
+///
+/// # Errors
+/// As [`ArrayModes::new`].
+pub fn cached_modes(flex: &FlexibleConfig) -> Result<ArrayModes, StabilityError> {
+    use std::sync::Mutex;
+    static CACHE: Mutex<Vec<ArrayModes>> = Mutex::new(Vec::new());
+    let array = flex.array_config()?;
+    if let Ok(c) = CACHE.lock()
+        && let Some(m) = c
+            .iter()
+            .find(|m| m.array == array && m.counts == flex.modes)
+    {
+        return Ok(m.clone());
+    }
+    let m = ArrayModes::new(flex)?;
+    if let Ok(mut c) = CACHE.lock() {
+        if c.len() >= 16 {
+            c.remove(0);
+        }
+        c.push(m.clone());
+    }
+    Ok(m)
+}
+
+/// The transverse model of a satellite resolved from `cfg`: hybrid-coordinate when
+/// `cfg.flexible.enabled` (rigid wings must then be synced, as [`model_for`] does), else rigid.
+///
+/// # Errors
+/// Modes or model failures.
+pub fn model_of(cfg: &SatelliteConfig, sat: &Satellite) -> Result<MatrixModel, StabilityError> {
+    if cfg.flexible.enabled {
+        let modes = cached_modes(&cfg.flexible)?;
+        Ok(FlexibleModel::build(cfg, sat, &modes, cfg.flexible.damping_ratio)?.model)
+    } else {
+        crate::reference::rigid_model(sat)
+    }
+}
+
+/// The resolved satellite and its transverse model for a configuration: the hybrid-coordinate
+/// model when `cfg.flexible.enabled`, else the rigid model of [`crate::reference`]. The entry
+/// point for commands that take a configuration.
+///
+/// # Errors
+/// Configuration, modes or model failures.
+pub fn model_for(cfg: &SatelliteConfig) -> Result<(Satellite, MatrixModel), StabilityError> {
+    if cfg.flexible.enabled {
+        let modes = cached_modes(&cfg.flexible)?;
+        let synced = synced_config(cfg, &modes.array);
+        let sat = Satellite::new(&synced)?;
+        let model = FlexibleModel::build(&synced, &sat, &modes, cfg.flexible.damping_ratio)?.model;
+        Ok((sat, model))
+    } else {
+        let sat = Satellite::new(cfg)?;
+        let model = crate::reference::rigid_model(&sat)?;
+        Ok((sat, model))
+    }
+}
+
+/// The configuration as the models see it: with `flexible.enabled`, the rigid wings synced to
+/// the flexible array ([`synced_config`]); otherwise unchanged.
+///
+/// # Errors
+/// An invalid flexible section.
+pub fn prepared(cfg: &SatelliteConfig) -> Result<SatelliteConfig, StabilityError> {
+    if cfg.flexible.enabled {
+        Ok(synced_config(cfg, &cfg.flexible.array_config()?))
+    } else {
+        Ok(cfg.clone())
+    }
 }
