@@ -140,7 +140,14 @@ pub fn run(args: &Args, g: &Global) -> anyhow::Result<()> {
                         )?;
                     }
                 }
-                None => print!("{text}"),
+                None => {
+                    // A closed pipe (`| head`) ends the output quietly instead of panicking.
+                    use std::io::Write as _;
+                    match std::io::stdout().lock().write_all(text.as_bytes()) {
+                        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => {}
+                        other => other.context("writing measurements to stdout")?,
+                    }
+                }
             }
             Ok(())
         }

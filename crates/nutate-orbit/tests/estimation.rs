@@ -308,3 +308,26 @@ fn point_mass_truth_and_model_also_refuse_without_gauge() {
         other => panic!("expected rank 9, got {other:?}"),
     }
 }
+
+#[test]
+fn a_ground_station_anchors_the_rotation() {
+    // Ranges from a station on the rotating Earth to the tracker are not invariant under a
+    // rotation about the pole: the joint problem becomes full rank without any prior.
+    let mut cfg = OdConfig::default();
+    cfg.measurements.duration = 43_200.0;
+    cfg.measurements.stations = vec![nutate_orbit::measurement::GroundStation {
+        name: "equatorial".into(),
+        latitude_deg: 5.0,
+        longitude_deg: 10.0,
+        ..Default::default()
+    }];
+    cfg.estimator.gauge = GaugeKind::None;
+    let (sc, obs) = setup(&cfg);
+    assert!(obs.iter().any(|o| matches!(o.link, Link::Ground { .. })));
+    let guess = sc.initial_guess(12, 4);
+    let out = estimate(&sc, &obs, EstimatorKind::Batch, SolveFor::Both, &guess).unwrap();
+    assert_eq!(out.report.observability.rank, 12, "{}", out.report.observability.verdict);
+    let truth = sc.truth_vector(12);
+    assert!(nees(&out, &truth) < 32.9, "NEES {} (χ²₁₂(0.999) = 32.9)", nees(&out, &truth));
+    assert!((out.report.residuals.weighted_rms - 1.0).abs() < 0.1);
+}
