@@ -21,6 +21,7 @@
 use super::{Global, print_json};
 use anyhow::Context;
 use indicatif::{ProgressBar, ProgressStyle};
+use nutate_stability::analysis::{Assembly, analyze_with};
 use nutate_stability::boundary::{BoundaryOptions, cd_band, ratio_boundary};
 use nutate_stability::eigen::Solver;
 use nutate_stability::sweep::{SweepPoint, grid, linspace};
@@ -45,6 +46,19 @@ pub struct EigenArgs {
     /// Eigen-solver.
     #[arg(long, value_enum, default_value_t = SolverArg::Auto)]
     pub solver: SolverArg,
+    /// Model assembly: the nutate-lagrange components (default) or the hand-derived
+    /// reference model (identical matrices, tested).
+    #[arg(long, value_enum, default_value_t = AssemblyArg::Lagrange)]
+    pub assembly: AssemblyArg,
+}
+
+/// Assembly choice on the command line.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum AssemblyArg {
+    /// nutate-lagrange components.
+    Lagrange,
+    /// Hand-derived reference model.
+    Reference,
 }
 
 /// Which boundary.
@@ -143,14 +157,25 @@ struct EigenOut<'a> {
     max_residual: f64,
     state_names: &'a [String],
     decoupling: &'a nutate_stability::satellite::DecouplingReport,
+    builder_coupling: &'a Option<nutate_lagrange::CouplingReport>,
+    assembly: &'a str,
 }
 
 /// Runs `nutate eigen`.
 pub fn run_eigen(args: &EigenArgs, g: &Global) -> anyhow::Result<()> {
     let cfg = g.config()?.satellite;
-    // Rigid, or the hybrid-coordinate model when `satellite.flexible.enabled` (issue 7).
-    let (sat, model) = nutate_stability::flexible::model_for(&cfg).context("resolving the satellite")?;
-    let rep: EigenReport = analyze_model(&sat, &model, &cfg, solver(args.solver))?;
+    let rep: EigenReport = if cfg.flexible.enabled {
+        // The hybrid-coordinate model of issue 7.
+        let (sat, model) =
+            nutate_stability::flexible::model_for(&cfg).context("resolving the satellite")?;
+        analyze_model(&sat, &model, &cfg, solver(args.solver))?
+    } else {
+        let assembly = match args.assembly {
+            AssemblyArg::Lagrange => Assembly::Lagrange,
+            AssemblyArg::Reference => Assembly::Reference,
+        };
+        analyze_with(&cfg, assembly, solver(args.solver)).context("eigen-analysis")?
+    };
     let n = rep.nutation();
     if g.json {
         return print_json(&EigenOut {
@@ -178,12 +203,33 @@ pub fn run_eigen(args: &EigenArgs, g: &Global) -> anyhow::Result<()> {
             max_residual: rep.max_residual,
             state_names: &rep.state_names,
             decoupling: &rep.decoupling,
+            builder_coupling: &rep.builder_coupling,
+            assembly: &rep.assembly,
         });
     }
     println!(
-        "R = {:.6}, ω_s = {:.4} rad/s, Eq. 3 ω_N = {:.6} rad/s; solver {} (max residual {:.1e})",
-        rep.inertia_ratio, rep.spin_rate, rep.eq3_nutation_frequency, rep.solver, rep.max_residual
+        "R = {:.6}, ω_s = {:.4} rad/s, Eq. 3 ω_N = {:.6} rad/s; {} assembly, solver {} (max residual {:.1e})",
+        rep.inertia_ratio,
+        rep.spin_rate,
+        rep.eq3_nutation_frequency,
+        rep.assembly,
+        rep.solver,
+        rep.max_residual
     );
+    if let Some(c) = &rep.builder_coupling {
+        let spin_free = ["nutation", "fuel", "damper"]
+            .iter()
+            .all(|g| c.decoupled("despin", g) && c.decoupled("spin", g));
+        println!(
+            "decoupling (builder): spin/despin variables {} the transverse ones; blocks {:?}",
+            if spin_free {
+                "decouple from"
+            } else {
+                "COUPLE to"
+            },
+            c.blocks
+        );
+    }
     println!(
         "{:>3} {:>14} {:>12} {:>12}  {:<9} {:>9} {:>9} {:>9}",
         "#", "Re [1/s]", "Im [rad/s]", "decay [s]", "label", "nutation", "damper", "fuel"
@@ -192,11 +238,15 @@ pub fn run_eigen(args: &EigenArgs, g: &Global) -> anyhow::Result<()> {
         let p = |k| m.participation.get(&k).copied().unwrap_or(0.0);
         use nutate_stability::Group::{Damper, Fuel, Nutation as Nu};
         println!(
-            "{:>3} {:>14.6e} {:>12.6} {:>12.4e}  {:<9} {:>9.4} {:>9.4} {:>9.4}{}",
+            "{:>3} {:>14.6e} {:>12.6} {:>12}  {:<9} {:>9.4} {:>9.4} {:>9.4}{}",
             i,
             m.re,
             m.im,
-            m.decay_time,
+            if m.re.abs() <= rep.verdict.epsilon {
+                "neutral".to_string()
+            } else {
+                format!("{:.4e}", m.decay_time)
+            },
             m.label.name(),
             p(Nu),
             p(Damper),

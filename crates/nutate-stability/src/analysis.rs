@@ -82,8 +82,12 @@ pub struct EigenReport {
     pub max_residual: f64,
     /// Names of the state variables (rates then retained displacements).
     pub state_names: Vec<String>,
-    /// The decoupling report.
+    /// The decoupling report (inertia products of the resolved satellite).
     pub decoupling: DecouplingReport,
+    /// The Lagrange builder's group-coupling analysis, when the model came from it.
+    pub builder_coupling: Option<nutate_lagrange::CouplingReport>,
+    /// Which assembly produced the model (`"lagrange"` or `"reference"`).
+    pub assembly: String,
 }
 
 impl EigenReport {
@@ -215,7 +219,46 @@ pub fn analyze_model(
         max_residual: pairs.max_residual,
         state_names: state_names(&sys),
         decoupling: sat.decoupling.clone(),
+        builder_coupling: None,
+        assembly: "reference".into(),
     })
+}
+
+/// Which assembly builds the transverse model.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Assembly {
+    /// The `nutate-lagrange` component assembly (main path; ~7 ms per build).
+    #[default]
+    Lagrange,
+    /// The hand-derived reference model (≈2 µs; identical matrices to 1e-11, tested), used by
+    /// the sweeps and boundary searches.
+    Reference,
+}
+
+/// Eigen-analysis of a configuration with a chosen assembly and solver.
+///
+/// # Errors
+/// Configuration, equilibrium, decoupling, assembly, reduction or eigen-solver failures.
+pub fn analyze_with(
+    cfg: &SatelliteConfig,
+    assembly: Assembly,
+    solver: Solver,
+) -> Result<EigenReport, StabilityError> {
+    let sat = Satellite::new(cfg)?;
+    match assembly {
+        Assembly::Reference => {
+            let model = crate::reference::rigid_model(&sat)?;
+            analyze_model(&sat, &model, cfg, solver)
+        }
+        Assembly::Lagrange => {
+            let asm = crate::assembly::assemble(cfg, &sat)?;
+            let mut rep = analyze_model(&sat, &asm.transverse, cfg, solver)?;
+            rep.builder_coupling = Some(asm.coupling);
+            rep.assembly = "lagrange".into();
+            Ok(rep)
+        }
+    }
 }
 
 /// Eigen-analysis of a configuration with the hand-derived rigid model.

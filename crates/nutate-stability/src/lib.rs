@@ -14,6 +14,7 @@
 //! ```
 
 pub mod analysis;
+pub mod assembly;
 pub mod boundary;
 pub mod config;
 pub mod eigen;

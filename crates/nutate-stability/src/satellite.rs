@@ -198,6 +198,23 @@ fn wing_parts(cfg: &SatelliteConfig, sign: f64) -> Vec<Part> {
         .collect()
 }
 
+/// The rigid despun parts other than the damper: the platform and (if mounted) every part of
+/// the two wings, positions from the rotor mass centre in platform axes.
+#[must_use]
+pub fn despun_parts(cfg: &SatelliteConfig) -> Vec<Part> {
+    let p = &cfg.platform;
+    let mut parts = vec![Part {
+        mass: p.mass,
+        position: Vector3::from(p.cm_position),
+        inertia: Matrix3::from_fn(|r, c| p.inertia[r][c]),
+    }];
+    if cfg.arrays.enabled {
+        parts.extend(wing_parts(cfg, 1.0));
+        parts.extend(wing_parts(cfg, -1.0));
+    }
+    parts
+}
+
 fn assemble(cfg: &SatelliteConfig, radius: f64) -> Assembly {
     let (rt, ra) = rotor_inertias(cfg, radius);
     let mut parts = vec![Part {
@@ -205,16 +222,7 @@ fn assemble(cfg: &SatelliteConfig, radius: f64) -> Assembly {
         position: Vector3::new(cfg.rotor.imbalance[0], cfg.rotor.imbalance[1], 0.0),
         inertia: Matrix3::from_diagonal(&Vector3::new(rt, rt, ra)),
     }];
-    let p = &cfg.platform;
-    parts.push(Part {
-        mass: p.mass,
-        position: Vector3::from(p.cm_position),
-        inertia: Matrix3::from_fn(|r, c| p.inertia[r][c]),
-    });
-    if cfg.arrays.enabled {
-        parts.extend(wing_parts(cfg, 1.0));
-        parts.extend(wing_parts(cfg, -1.0));
-    }
+    parts.extend(despun_parts(cfg));
     if cfg.damper.mode != BodyMode::Absent {
         let d = &cfg.damper;
         parts.push(Part::point(

@@ -1,0 +1,226 @@
+//! The main assembly path: the satellite as a list of `nutate-lagrange` components (rigid
+//! bodies on a frame chain, the `nutate-damping` pendulum and fuel components), linearized
+//! automatically, with the builder's decoupling analysis of spin versus transverse variables.
+//!
+//! Frames: platform F_A from inertial by the 3-2-1 angles (α3, α2, α1); rotor F_R turned by
+//! ψ3 = ω_s t + β about a3; fuel F_F inside the rotor turned by φ = C(ψ3) ξ (Eq. 11); damper
+//! arm F_D from F_A by (0, δ2, δ1). Coordinate groups: `despin` (α3), `spin` (β), `nutation`
+//! (α1, α2), `fuel` (ξ1, ξ2), `damper` (δ1, δ2). Kinetic energy about the system mass centre
+//! (Eq. 7's −(1/2m)|Σ m ρ̇|² terms). A later appendage (issue 7) adds its components and
+//! coordinates to the same [`System`] before linearization.
+
+use crate::config::{BodyMode, SatelliteConfig};
+use crate::error::StabilityError;
+use crate::model::{Group, MatrixModel};
+use crate::satellite::{Satellite, despun_parts};
+use nalgebra::{DMatrix, Matrix3, Vector3};
+use nutate_damping::components::{RotorSpin, attach_fuel, attach_pendulum_damper};
+use nutate_damping::fuel::{FuelBody, FuelDamper};
+use nutate_damping::pendulum::{DamperConfig as PendulumConfig, DamperSpring};
+use nutate_lagrange::components::{Particle, RigidBody};
+use nutate_lagrange::{
+    Angle, Axis, CouplingReport, EulerSequence, FrameDef, LinearSystem, Offset, System,
+};
+use serde::Serialize;
+
+/// The transverse coordinates in the order of the hand model.
+const TRANSVERSE: [(&str, Group); 6] = [
+    ("alpha1", Group::Nutation),
+    ("alpha2", Group::Nutation),
+    ("xi1", Group::Fuel),
+    ("xi2", Group::Fuel),
+    ("delta1", Group::Damper),
+    ("delta2", Group::Damper),
+];
+
+/// The assembled model with its decoupling report.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Assembled {
+    /// The full linear system (spin and transverse variables).
+    pub full: LinearSystem,
+    /// The builder's group coupling analysis.
+    pub coupling: CouplingReport,
+    /// The transverse subsystem in the hand model's coordinate order.
+    pub transverse: MatrixModel,
+}
+
+fn lag(e: impl std::fmt::Display) -> StabilityError {
+    StabilityError::Assembly(e.to_string())
+}
+
+/// Builds the component list of a resolved satellite (configuration `cfg` for the geometry).
+///
+/// # Errors
+/// [`StabilityError::Assembly`] if a component refuses its parameters.
+pub fn build_system(cfg: &SatelliteConfig, sat: &Satellite) -> Result<System, StabilityError> {
+    let mut sys = System::new();
+    let a3 = sys.add_coordinate("alpha3", "despin").map_err(lag)?;
+    let a2 = sys.add_coordinate("alpha2", "nutation").map_err(lag)?;
+    let a1 = sys.add_coordinate("alpha1", "nutation").map_err(lag)?;
+    let beta = sys.add_coordinate("beta", "spin").map_err(lag)?;
+    let platform = sys
+        .add_frame(FrameDef::new("platform", None).euler(
+            EulerSequence::S321,
+            [
+                Angle::Coordinate(a3),
+                Angle::Coordinate(a2),
+                Angle::Coordinate(a1),
+            ],
+        ))
+        .map_err(lag)?;
+    let spin = RotorSpin {
+        rate: sat.spin_rate,
+        phase: 0.0,
+        perturbation: Some(beta),
+    };
+    let rotor = sys
+        .add_frame(FrameDef::new("rotor", Some(platform)).rotate(
+            Axis::Three,
+            Angle::Spinning {
+                rate: spin.rate,
+                phase: spin.phase,
+                perturbation: spin.perturbation,
+            },
+        ))
+        .map_err(lag)?;
+    // Platform and wings as one rigid body (a wing's rods alone have a zero principal moment,
+    // which the builder rightly refuses for a body).
+    let parts = despun_parts(cfg);
+    let (m_p, c_p) = crate::mass::mass_centre(&parts);
+    let j_p = crate::mass::inertia_about(&parts, &c_p);
+    sys.add(RigidBody::new("platform and arrays", platform, m_p, c_p, j_p).map_err(lag)?);
+    let (rt, ra) = (sat.rotor_transverse_inertia, sat.rotor_spin_inertia);
+    sys.add(
+        RigidBody::new(
+            "rotor",
+            rotor,
+            cfg.rotor.mass,
+            Vector3::zeros(),
+            Matrix3::from_diagonal(&Vector3::new(rt, rt, ra)),
+        )
+        .map_err(lag)?,
+    );
+    if let Some(f) = &sat.fuel {
+        let position = [0.0, 0.0, cfg.fuel.centre_height];
+        let body = FuelBody {
+            mass: f.mass,
+            transverse_inertia: f.transverse_inertia,
+            axial_inertia: f.axial_inertia,
+            position,
+        };
+        match f.mode {
+            BodyMode::Active => {
+                let damper = FuelDamper::new(
+                    f.transverse_damping,
+                    f.wetted_moments.1 * f.skin_friction,
+                    sat.spin_rate,
+                    vec!["xi1".into(), "xi2".into()],
+                )
+                .map_err(lag)?;
+                attach_fuel(&mut sys, &body, &damper, rotor, spin).map_err(lag)?;
+            }
+            _ => {
+                let j = Matrix3::from_diagonal(&Vector3::new(
+                    f.transverse_inertia,
+                    f.transverse_inertia,
+                    f.axial_inertia,
+                ));
+                sys.add(
+                    RigidBody::new("fuel (locked)", rotor, f.mass, Vector3::from(position), j)
+                        .map_err(lag)?,
+                );
+            }
+        }
+    }
+    if let Some(d) = &sat.damper {
+        let hinge = [0.0, 0.0, cfg.damper.hinge_height];
+        match d.mode {
+            BodyMode::Active => {
+                let pc = PendulumConfig {
+                    mass: d.mass,
+                    arm_length: d.arm_length,
+                    hinge_position: hinge,
+                    arm_direction: [0.0, 0.0, 1.0],
+                    spring: DamperSpring::Stiffness(d.stiffness),
+                    damping_coefficient: d.damping_coefficient,
+                };
+                let pd = pc
+                    .damper(sat.nutation_frequency, ["delta1", "delta2"])
+                    .map_err(lag)?;
+                attach_pendulum_damper(&mut sys, &pd, platform).map_err(lag)?;
+            }
+            _ => {
+                let at = Offset::fixed(0.0, 0.0, cfg.damper.hinge_height + d.arm_length);
+                sys.add(Particle::new("damper (locked)", platform, d.mass, at).map_err(lag)?);
+            }
+        }
+    }
+    sys.about_mass_centre(true);
+    Ok(sys)
+}
+
+/// Assembles and linearizes through nutate-lagrange, checks the nominal motion and the
+/// spin/transverse decoupling, and extracts the transverse model.
+///
+/// # Errors
+/// [`StabilityError::NotEquilibrium`] for a residual nominal force;
+/// [`StabilityError::NotDecoupled`] if the `despin`/`spin` groups couple to the transverse
+/// ones; [`StabilityError::Assembly`] for other builder failures.
+pub fn assemble(cfg: &SatelliteConfig, sat: &Satellite) -> Result<Assembled, StabilityError> {
+    let sys = build_system(cfg, sat)?;
+    let full = match sys.linearize() {
+        Ok(l) => l,
+        Err(nutate_lagrange::LagrangeError::NominalNotSolution { .. }) => {
+            let l = sys.linearize_with_residual().map_err(lag)?;
+            let (term, value) = l
+                .residuals_above(0.0)
+                .into_iter()
+                .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))
+                .unwrap_or_default();
+            return Err(StabilityError::NotEquilibrium {
+                term: format!("generalized force on {term}"),
+                value,
+                reason: "the nominal motion does not satisfy the equations of motion".into(),
+            });
+        }
+        Err(e) => return Err(lag(e)),
+    };
+    let coupling = full.coupling(1e-12);
+    for spin in ["despin", "spin"] {
+        for other in ["nutation", "fuel", "damper"] {
+            if let Some(e) = coupling
+                .entries(spin, other)
+                .into_iter()
+                .max_by(|a, b| a.value.abs().total_cmp(&b.value.abs()))
+            {
+                return Err(StabilityError::NotDecoupled {
+                    term: format!("{}[{},{}]", e.matrix.symbol(), e.row, e.col),
+                    value: e.value,
+                });
+            }
+        }
+    }
+    let picked: Vec<(usize, &str, Group)> = TRANSVERSE
+        .iter()
+        .filter_map(|(n, g)| full.index(n).map(|i| (i, *n, *g)))
+        .collect();
+    let sub = |m: &DMatrix<f64>| {
+        DMatrix::from_fn(picked.len(), picked.len(), |r, c| {
+            m[(picked[r].0, picked[c].0)]
+        })
+    };
+    let transverse = MatrixModel {
+        names: picked.iter().map(|p| p.1.to_string()).collect(),
+        groups: picked.iter().map(|p| p.2).collect(),
+        mass: sub(&full.mass),
+        gyroscopic: sub(&full.gyroscopic),
+        damping: sub(&full.damping),
+        stiffness: sub(&full.stiffness),
+        circulatory: sub(&full.circulatory),
+    };
+    Ok(Assembled {
+        full,
+        coupling,
+        transverse,
+    })
+}
