@@ -54,6 +54,9 @@ pub struct EstimateReport {
     pub iterations: usize,
     /// EKF only: mean normalised innovation squared (≈ 1 when consistent).
     pub mean_nis: Option<f64>,
+    /// EKF only: χ² decrease one Gauss–Newton step would still achieve from the filter's
+    /// estimate (≈ 0 for a consistent single pass; warned above [`GAP_WARNING`]).
+    pub optimality_gap: Option<f64>,
     /// EKF only: filtered state at the last observation time, and that time (s).
     pub final_state: Option<(f64, Vec<f64>)>,
     /// Joint fits: the best common rotation (rad, about x, y, z) between estimate and
@@ -62,6 +65,10 @@ pub struct EstimateReport {
     /// Plain-language warnings (empty when none).
     pub warnings: Vec<String>,
 }
+
+/// χ² gap above which the EKF is warned as not at its own least-squares optimum: a
+/// χ²(12) variable exceeds 25 with probability 1.5%, the linearized-optimal filter gives ≈ 0.
+pub const GAP_WARNING: f64 = 25.0;
 
 /// Everything an estimation produced (the report plus the raw runs for plotting).
 #[derive(Debug, Clone)]
@@ -152,6 +159,7 @@ pub fn estimate(
         solve_for,
         sc.tracker0,
     )?;
+    let mut gap = None;
     let (state, cov, residuals, stats, obs_rep, iterations, nis, final_state, filter, smoothed) =
         match kind {
             EstimatorKind::Batch => {
@@ -184,6 +192,7 @@ pub fn estimate(
                 let (run, sm) = last.ok_or_else(|| OrbitError::Unsupported {
                     reason: "no EKF pass".into(),
                 })?;
+                gap = run.optimality_gap;
                 let lastp = run
                     .steps
                     .last()
@@ -240,6 +249,13 @@ pub fn estimate(
     if obs_rep.flagged {
         warnings.push(obs_rep.verdict.clone());
     }
+    if let Some(gap) = gap.filter(|g| *g > GAP_WARNING) {
+        warnings.push(format!(
+            "the EKF estimate is not at the least-squares optimum of its own data: one \
+             Gauss-Newton step would still lower chi-square by {gap:.1} (linearization about a \
+             poor nominal); its covariance is overconfident — use ekf_passes > 1 or the batch"
+        ));
+    }
     if let Some(n) = nis.filter(|n| !(0.5..=2.0).contains(n)) {
         warnings.push(format!(
             "mean NIS {n:.2} is far from 1: the filter is inconsistent"
@@ -261,6 +277,7 @@ pub fn estimate(
         observability: obs_rep,
         iterations,
         mean_nis: nis,
+        optimality_gap: gap,
         final_state,
         common_rotation,
         warnings,

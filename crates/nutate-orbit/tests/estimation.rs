@@ -326,8 +326,65 @@ fn a_ground_station_anchors_the_rotation() {
     assert!(obs.iter().any(|o| matches!(o.link, Link::Ground { .. })));
     let guess = sc.initial_guess(12, 4);
     let out = estimate(&sc, &obs, EstimatorKind::Batch, SolveFor::Both, &guess).unwrap();
-    assert_eq!(out.report.observability.rank, 12, "{}", out.report.observability.verdict);
+    assert_eq!(
+        out.report.observability.rank, 12,
+        "{}",
+        out.report.observability.verdict
+    );
     let truth = sc.truth_vector(12);
-    assert!(nees(&out, &truth) < 32.9, "NEES {} (χ²₁₂(0.999) = 32.9)", nees(&out, &truth));
+    assert!(
+        nees(&out, &truth) < 32.9,
+        "NEES {} (χ²₁₂(0.999) = 32.9)",
+        nees(&out, &truth)
+    );
     assert!((out.report.residuals.weighted_rms - 1.0).abs() < 0.1);
+}
+
+#[test]
+fn single_pass_joint_filter_from_a_poor_nominal_is_warned() {
+    // The paper's one recursive pass on the joint problem, started 1 km / 1 m/s off: its
+    // innovations look healthy, but it ends far from the optimum of its own data. The
+    // optimality gap (χ² a Gauss–Newton step would still remove) exposes that; the target-only
+    // pass has none.
+    let cfg = OdConfig::default();
+    let (sc, obs) = setup(&cfg);
+    let joint = estimate(
+        &sc,
+        &obs,
+        EstimatorKind::Ekf,
+        SolveFor::Both,
+        &sc.initial_guess(12, 7),
+    )
+    .unwrap();
+    let gap = joint.report.optimality_gap.unwrap();
+    assert!(gap > nutate_orbit::solve::GAP_WARNING, "gap {gap}");
+    assert!(
+        joint
+            .report
+            .warnings
+            .iter()
+            .any(|w| w.contains("not at the least-squares optimum"))
+    );
+    let target = estimate(
+        &sc,
+        &obs,
+        EstimatorKind::Ekf,
+        SolveFor::Target,
+        &sc.initial_guess(6, 7),
+    )
+    .unwrap();
+    assert!(target.report.optimality_gap.unwrap() < 1.0);
+    // More passes close the gap.
+    let mut c3 = cfg.clone();
+    c3.estimator.ekf_passes = 3;
+    let sc3 = Scenario::new(&c3).unwrap();
+    let joint3 = estimate(
+        &sc3,
+        &obs,
+        EstimatorKind::Ekf,
+        SolveFor::Both,
+        &sc.initial_guess(12, 7),
+    )
+    .unwrap();
+    assert!(joint3.report.optimality_gap.unwrap() < gap / 10.0);
 }

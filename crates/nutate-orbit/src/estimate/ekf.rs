@@ -79,6 +79,11 @@ pub struct FilterRun {
     pub observability: ObservabilityReport,
     /// Normalised innovation squared averaged over the used observations (≈ 1).
     pub mean_nis: f64,
+    /// Self-consistency of the single pass: the χ² decrease one Gauss–Newton step would still
+    /// achieve from the filter's epoch estimate on the same data and prior (≈ 0 when the
+    /// filter reached the least-squares optimum; large when early linearization about a poor
+    /// nominal left errors the data cannot remove). None for the fixed gauge.
+    pub optimality_gap: Option<f64>,
 }
 
 fn block_diag(blocks: &[Matrix6]) -> DMatrix<f64> {
@@ -248,7 +253,19 @@ pub fn run<M: MeasurementModel>(
         opts.rank_tolerance,
         opts.weak_tolerance,
     );
+    let optimality_gap = match opts.gauge {
+        GaugeKind::APriori | GaugeKind::None => {
+            let rw: Vec<f64> = (0..lin.residuals.len())
+                .filter(|&i| used[i])
+                .map(|i| lin.residuals[i] / lin.sigma[i])
+                .collect();
+            let prior = (opts.gauge == GaugeKind::APriori).then(|| (x0.clone(), p0.clone()));
+            Some(optimality_gap(&jw, &rw, &x_epoch, prior.as_ref()))
+        }
+        _ => None,
+    };
     Ok(FilterRun {
+        optimality_gap,
         mean_nis: nis_sum / stats.used as f64,
         steps,
         residuals,
@@ -345,4 +362,39 @@ pub fn joseph_update(
     let pu = &ikh * pp * ikh.transpose() + &kgain * kgain.transpose() * (sigma * sigma);
     let pu = (&pu + pu.transpose()) * 0.5;
     (xu, pu)
+}
+
+/// Predicted χ² decrease of one Gauss–Newton step from `x` on the whitened data (`jw`, `rw`)
+/// and optional prior (mean, covariance): ‖P_A b‖², the part of the whitened residual vector
+/// b that the columns of A = [J_w; L⁻¹] can still explain.
+fn optimality_gap(
+    jw: &DMatrix<f64>,
+    rw: &[f64],
+    x: &DVector<f64>,
+    prior: Option<&(DVector<f64>, DMatrix<f64>)>,
+) -> f64 {
+    let dim = jw.ncols();
+    let mut a = jw.clone();
+    let mut b = DVector::from_column_slice(rw);
+    let l_inv = prior.and_then(|(mean, cov)| {
+        let l = cov.clone().cholesky().and_then(|c| c.l().try_inverse())?;
+        let r = &l * (mean - x);
+        Some((l, r))
+    });
+    if let Some((l, r)) = l_inv {
+        let m = a.nrows();
+        a = a.resize_vertically(m + dim, 0.0);
+        b = b.resize_vertically(m + dim, 0.0);
+        a.view_mut((m, 0), (dim, dim)).copy_from(&l);
+        b.rows_mut(m, dim).copy_from(&r);
+    }
+    let svd = a.svd(true, false);
+    let smax = svd.singular_values.max();
+    let Some(u) = svd.u.as_ref() else {
+        return f64::NAN;
+    };
+    (0..svd.singular_values.len())
+        .filter(|&k| svd.singular_values[k] > 1e-9 * smax)
+        .map(|k| u.column(k).dot(&b).powi(2))
+        .sum()
 }
