@@ -2,6 +2,9 @@
 //! (Kane) equations of a gyrostat carrying a sprung particle agrees with the extracted
 //! matrices on random physical configurations; invariants of the extracted system.
 
+mod common;
+
+use common::rot;
 use nalgebra::{DMatrix, Matrix3, Rotation3, Vector3};
 use nutate_kinematics::{Dual, Real};
 use nutate_lagrange::components::{
@@ -29,46 +32,6 @@ struct Model {
 }
 
 // ---- Independent kinematics (hand-written, generic so that Dual gives exact rates) ----
-
-fn rot<S: Real>(axis: usize, a: &S) -> Matrix3<S> {
-    let (c, s) = (a.cos(), a.sin());
-    let (o, z) = (S::one(), S::zero());
-    match axis {
-        1 => Matrix3::new(
-            o,
-            z.clone(),
-            z.clone(),
-            z.clone(),
-            c.clone(),
-            s.clone(),
-            z,
-            -s,
-            c,
-        ),
-        2 => Matrix3::new(
-            c.clone(),
-            z.clone(),
-            -s.clone(),
-            z.clone(),
-            o,
-            z.clone(),
-            s,
-            z,
-            c,
-        ),
-        _ => Matrix3::new(
-            c.clone(),
-            s.clone(),
-            z.clone(),
-            -s,
-            c,
-            z.clone(),
-            z.clone(),
-            z,
-            o,
-        ),
-    }
-}
 
 /// (ω_platform [platform axes], ω_rotor [rotor axes], v_rotor_cm [inertial], v_particle [inertial]).
 fn velocities<S: Real>(m: &Model, q: &[S; N], u: &[S; N], t: &S) -> [Vector3<S>; 4] {

@@ -2,6 +2,7 @@
 #![allow(dead_code)]
 
 use nalgebra::{Complex, Matrix3, Vector3};
+use nutate_kinematics::Real;
 use nutate_lagrange::components::RigidBody;
 use nutate_lagrange::{Angle, Axis, EulerSequence, FrameDef, LinearSystem, System};
 
@@ -116,4 +117,46 @@ pub fn gyrostat(g: &Gyrostat) -> System {
         .unwrap(),
     );
     sys
+}
+
+/// Hand-written passive elementary rotation about axis 1, 2 or 3 (independent of the crate's
+/// kinematics, for the second-method tests).
+pub fn rot<S: Real>(axis: usize, a: &S) -> Matrix3<S> {
+    let (c, s) = (a.cos(), a.sin());
+    let (o, z) = (S::one(), S::zero());
+    match axis {
+        1 => Matrix3::new(
+            o,
+            z.clone(),
+            z.clone(),
+            z.clone(),
+            c.clone(),
+            s.clone(),
+            z,
+            -s,
+            c,
+        ),
+        2 => Matrix3::new(
+            c.clone(),
+            z.clone(),
+            -s.clone(),
+            z.clone(),
+            o,
+            z.clone(),
+            s,
+            z,
+            c,
+        ),
+        _ => Matrix3::new(
+            c.clone(),
+            s.clone(),
+            z.clone(),
+            -s,
+            c,
+            z.clone(),
+            z.clone(),
+            z,
+            o,
+        ),
+    }
 }
