@@ -186,3 +186,47 @@ fn set_errors_name_the_key_or_the_expression() {
         assert!(o.status.success(), "{}", stderr(&o));
     }
 }
+
+#[test]
+fn physical_problems_name_the_field_and_the_value() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = write(
+        dir.path(),
+        "bad.toml",
+        "[array]\nlength = -1.0\n[satellite.damper]\ndamping_coefficient = -0.5\n",
+    );
+    let o = nutate(&["config", "check", "--config", &file, "--json"]);
+    assert!(!o.status.success());
+    let v: Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["valid"], false);
+    let problems: Vec<&str> = v["problems"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| p.as_str().unwrap())
+        .collect();
+    assert!(
+        problems.iter().any(|p| p.contains("length = -1")),
+        "{problems:?}"
+    );
+    assert!(
+        problems
+            .iter()
+            .any(|p| p.contains("damping_coefficient = -0.5")),
+        "{problems:?}"
+    );
+    // The human form lists the same problems, one a line.
+    let o = nutate(&["config", "check", "--config", &file]);
+    assert!(!o.status.success());
+    assert_eq!(stdout(&o).lines().count(), problems.len());
+    // A wrong type in a file names the key and the value.
+    let file = write(dir.path(), "type.toml", "[array]\nlength = \"long\"\n");
+    let o = nutate(&["config", "check", "--config", &file]);
+    assert!(!o.status.success());
+    let err = stderr(&o);
+    assert!(err.contains("length") && err.contains("\"long\""), "{err}");
+    // Overrides are validated the same way.
+    let o = nutate(&["config", "check", "--set", "satellite.spin_rate=0"]);
+    assert!(!o.status.success());
+    assert!(stdout(&o).contains("spin rate 0"), "{}", stdout(&o));
+}

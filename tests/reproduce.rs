@@ -252,6 +252,18 @@ fn bad_configurations_fail_clearly_and_leave_the_previous_output_untouched() {
         ("this is = = not toml\n", &[], "bad.toml"),
         ("", &["--set", "no_such_section.x=1"], "no_such_section"),
         ("", &["--set", "missing-equals-sign"], "dotted.key=value"),
+        // Physically invalid values are named with the value and the constraint.
+        (
+            "",
+            &["--set", "array.tension_per_width=1e6"],
+            "critical tension",
+        ),
+        ("", &["--set", "satellite.spin_rate=0"], "spin rate 0"),
+        (
+            "[satellite.damper]\ndamping_coefficient = -0.5\n",
+            &[],
+            "damping_coefficient = -0.5",
+        ),
     ];
     for (body, extra, needle) in cases {
         std::fs::write(&bad, body).unwrap();

@@ -176,6 +176,9 @@ pub struct FigureData {
 pub enum Outcome {
     /// The figure was computed.
     Computed(FigureData),
-    /// The library capability it needs does not exist yet; the text names it.
+    /// The library capability it needs does not exist yet; the text names it. Every current
+    /// recipe has its science, so nothing constructs this today; the report and the tests keep
+    /// handling it for recipes added ahead of their library.
+    #[allow(dead_code)]
     Missing(String),
 }

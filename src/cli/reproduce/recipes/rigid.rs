@@ -439,10 +439,9 @@ pub fn fig10(ctx: &Ctx) -> anyhow::Result<Outcome> {
     ];
     let mut data = FigureData::default();
     data.findings.push(rigid_boundary_finding(&points));
-    let flexible = super::flexible::fig10_flexible(ctx, &spins, &points)?;
-    series.extend(flexible.plots.into_iter().flat_map(|p| p.series));
-    data.findings.extend(flexible.findings);
-    data.notes.extend(flexible.notes);
+    let (flexible, finding) = super::flexible::fig10_flexible(ctx, &spins)?;
+    series.extend(flexible);
+    data.findings.push(finding);
     data.plots.push(Plot {
         id: "fig10".into(),
         title: "Fig. 10: inertia-ratio stability boundary, damping in the rotor only".into(),
