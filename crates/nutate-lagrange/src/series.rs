@@ -25,7 +25,7 @@ use nutate_kinematics::Real;
 
 /// A second-order truncated Taylor polynomial in a fixed number of variables (see the module
 /// documentation). Units are those of the quantity it represents.
-#[derive(Clone, Debug, Default)]
+#[derive(Debug, Default)]
 pub struct Series {
     c: f64,
     /// Number of variables with storage (0 for a constant).
@@ -33,6 +33,56 @@ pub struct Series {
     /// Linear coefficients gᵢ (first `n` entries) followed by the quadratic coefficients hᵢⱼ
     /// (i ≤ j) packed row by row; empty for a constant. One allocation per series.
     d: Vec<f64>,
+}
+
+thread_local! {
+    /// Recycled coefficient buffers. A 16-variable series needs 1.2 kB, above glibc's
+    /// thread-cache size, so recycling them here instead of in malloc halves the cost of an
+    /// expansion.
+    static POOL: core::cell::RefCell<Vec<Vec<f64>>> = const { core::cell::RefCell::new(Vec::new()) };
+}
+
+/// Most buffers kept per thread.
+const POOL_LIMIT: usize = 512;
+
+/// A zeroed buffer of `len` coefficients, recycled if possible.
+fn buffer(len: usize) -> Vec<f64> {
+    let recycled = POOL.with(|p| p.borrow_mut().pop());
+    match recycled {
+        Some(mut v) => {
+            v.clear();
+            v.resize(len, 0.0);
+            v
+        }
+        None => vec![0.0; len],
+    }
+}
+
+impl Drop for Series {
+    fn drop(&mut self) {
+        if self.d.capacity() > 0 {
+            let v = core::mem::take(&mut self.d);
+            // `try_with`: during thread teardown the pool may already be gone.
+            let _ = POOL.try_with(|p| {
+                let mut p = p.borrow_mut();
+                if p.len() < POOL_LIMIT {
+                    p.push(v);
+                }
+            });
+        }
+    }
+}
+
+impl Clone for Series {
+    fn clone(&self) -> Self {
+        let mut d = buffer(0);
+        d.extend_from_slice(&self.d);
+        Self {
+            c: self.c,
+            n: self.n,
+            d,
+        }
+    }
 }
 
 /// Index of `(i, j)`, `i ≤ j`, in the packed upper triangle of an `n × n` matrix.
@@ -73,7 +123,7 @@ impl Series {
         Self {
             c: 0.0,
             n: nvars,
-            d: vec![0.0; nvars + nvars * (nvars + 1) / 2],
+            d: buffer(nvars + nvars * (nvars + 1) / 2),
         }
     }
 
@@ -316,16 +366,9 @@ impl Series {
         }
         let n = self.n;
         let (a0, b0) = (self.c, other.c);
-        let mut out = Self {
-            c: a0 * b0,
-            n,
-            d: self
-                .d
-                .iter()
-                .zip(&other.d)
-                .map(|(a, b)| a0 * b + b0 * a)
-                .collect(),
-        };
+        let mut d = buffer(0);
+        d.extend(self.d.iter().zip(&other.d).map(|(a, b)| a0 * b + b0 * a));
+        let mut out = Self { c: a0 * b0, n, d };
         let (_, h) = out.d.split_at_mut(n);
         add_outer(h, n, self.g(), other.g(), 1.0);
         out
