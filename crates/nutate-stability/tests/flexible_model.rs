@@ -4,10 +4,10 @@
 
 use approx::assert_relative_eq;
 use nalgebra::{Complex, DMatrix, Matrix3, Vector3};
-use nutate_lagrange::components::{ModalAppendage, ModalData as LagData, ModeData, RigidBody};
-use nutate_lagrange::{Angle, Axis, EulerSequence, FrameDef, Offset, System};
+use nutate_lagrange::components::RigidBody;
+use nutate_lagrange::{Angle, EulerSequence, FrameDef, System};
 use nutate_modes::ModeClass;
-use nutate_stability::flexible::wing::{wing_frame, wing_modes};
+use nutate_stability::flexible::wing::{wing_frame, wing_mass_properties, wing_modes};
 use nutate_stability::flexible::{
     ArrayPreset, FlexibleConfig, ModeCounts, SatelliteMode, Symmetry, couple_modes, flexible_model,
     satellite_modes,
@@ -214,40 +214,16 @@ fn coupling_matches_the_lagrange_appendage_second_method() {
         .unwrap();
     sys.add(RigidBody::new("platform", p, m0, c0, j0).unwrap());
     let mut cm = m0 * c0;
-    for (tag, positive) in [("a", true), ("b", false)] {
+    for positive in [true, false] {
         let (root, c) = wing_frame(&mount, positive);
         cm += mw * (root + c * Vector3::new(half, 0.0, 0.0));
-        // Wing axes: a: R1(+π/2); b: R3(π) then R1(+π/2) (child axes turned by +angle).
-        let mut def = FrameDef::new(&format!("wing_{tag}"), Some(p))
-            .at(Offset::fixed(root.x, root.y, root.z));
-        if !positive {
-            def = def.rotate(Axis::Three, Angle::Fixed(std::f64::consts::PI));
-        }
-        def = def.rotate(Axis::One, Angle::Fixed(std::f64::consts::FRAC_PI_2));
-        let f = sys.add_frame(def).unwrap();
-        let data = LagData {
-            mass: mw,
-            first_moment: [mw * half, 0.0, 0.0],
-            inertia: [
-                [1.0, 0.0, 0.0],
-                [0.0, mw * half * half, 0.0],
-                [0.0, 0.0, mw * half * half],
-            ],
-            modes: wing
-                .iter()
-                .map(|m| ModeData {
-                    name: format!("{}{}", m.class.name(), m.index),
-                    modal_mass: m.modal_mass,
-                    modal_stiffness: m.modal_mass * m.frequency_rad_s.powi(2),
-                    momentum: m.momentum.into(),
-                    angular_momentum: m.angular_momentum.into(),
-                })
-                .collect(),
-        };
-        let app =
-            ModalAppendage::new(&mut sys, &format!("wing_{tag}"), "appendage", f, data).unwrap();
-        sys.add(app);
     }
+    let modes = nutate_stability::flexible::ArrayModes {
+        array: array.clone(),
+        counts: ModeCounts::new(2, 1, 1),
+        wing: wing.clone(),
+    };
+    nutate_stability::flexible::lagrange::add_wings(&mut sys, p, &mount, &modes).unwrap();
     sys.about_mass_centre(true);
     let lin = sys.linearize().unwrap();
     let cm = cm / (m0 + 2.0 * mw);
@@ -314,4 +290,43 @@ fn coupling_matches_the_lagrange_appendage_second_method() {
             m.angular_momentum.z
         );
     }
+}
+
+/// The rigid wing handed to the Lagrange appendage carries the same mass, mass centre and
+/// inertia as the rigid wing of the satellite model: the whole satellite's inertia about its
+/// mass centre is rebuilt from the platform-side parts plus two placed wings.
+#[test]
+fn lagrange_wing_rigid_part_matches_the_satellite_wing() {
+    let cfg = SatelliteConfig::default();
+    let array = FlexibleConfig::new(ArrayPreset::Low, ModeCounts::new(1, 1, 1), 0.0)
+        .array_config()
+        .unwrap();
+    let synced = nutate_stability::flexible::synced_config(&cfg, &array);
+    let mut no_wings = synced.clone();
+    no_wings.arrays.enabled = false;
+    let (with, without) = (
+        nutate_stability::Satellite::new(&synced).unwrap(),
+        nutate_stability::Satellite::new(&no_wings).unwrap(),
+    );
+    let (mw, s, j) = wing_mass_properties(&array);
+    assert!((with.total_mass - without.total_mass - 2.0 * mw).abs() < 1e-9);
+    // Parallel-axis assembly about the with-wings mass centre.
+    let cm = Vector3::from(with.mass_centre);
+    let shift = |m: f64, r: Vector3<f64>| {
+        Matrix3::identity() * (m * r.norm_squared()) - r * r.transpose() * m
+    };
+    let c0 = Vector3::from(without.mass_centre);
+    let mut total = without.inertia + shift(without.total_mass, c0 - cm);
+    for positive in [true, false] {
+        let (root, c) = wing_frame(&cfg.array_mount, positive);
+        let rc = s / mw; // wing mass centre, wing axes
+        let jc = j - shift(mw, rc); // about the wing's own mass centre
+        total += c * jc * c.transpose() + shift(mw, root + c * rc - cm);
+    }
+    // Same parts, two summation orders: agreement to rounding of O(1e3) kg·m².
+    assert!(
+        (total - with.inertia).abs().max() < 1e-9 * with.inertia.abs().max(),
+        "{total} vs {}",
+        with.inertia
+    );
 }

@@ -99,8 +99,8 @@ impl Evaluator {
         }
     }
 
-    /// Largest Re λ over all modes [1/s] of a resolved satellite with damper coefficient
-    /// `cd` [N·s/m] (`None`: as resolved).
+    /// Largest Re λ over all modes (1/s) of a resolved satellite with damper coefficient
+    /// `cd` (N·s/m) (`None`: as resolved).
     ///
     /// # Errors
     /// Model, reduction or eigenvalue failures.
@@ -118,7 +118,7 @@ impl Evaluator {
     }
 }
 
-/// Largest real part of the eigenvalues of a model's reduced state matrix [1/s].
+/// Largest real part of the eigenvalues of a model's reduced state matrix (1/s).
 ///
 /// # Errors
 /// Reduction or eigenvalue failures.
@@ -134,9 +134,9 @@ pub fn max_growth(model: &MatrixModel) -> Result<f64, StabilityError> {
 /// Scan settings for boundaries.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct ScanOptions {
-    /// The paper's ε [1/s]: stable ⇔ max Re λ ≤ ε.
+    /// The paper's ε (1/s): stable ⇔ max Re λ ≤ ε.
     pub epsilon: f64,
-    /// Damper-coefficient range [N·s/m].
+    /// Damper-coefficient range (N·s/m).
     pub cd_range: (f64, f64),
     /// Scan points per decade of c_d.
     pub cd_per_decade: usize,
@@ -166,15 +166,15 @@ impl Default for ScanOptions {
 pub struct CdBoundaries {
     /// Inertia ratio R.
     pub inertia_ratio: f64,
-    /// Spin rate ω_s [rad/s].
+    /// Spin rate ω_s (rad/s).
     pub spin_rate: f64,
-    /// Eq. 3 rigid nutation frequency [Hz].
+    /// Eq. 3 rigid nutation frequency (Hz).
     pub nutation_frequency_hz: f64,
-    /// Lower boundary c_d1 [N·s/m] (`None`: stable down to the range's end, or never stable).
+    /// Lower boundary c_d1 (N·s/m) (`None`: stable down to the range's end, or never stable).
     pub lower: Option<f64>,
-    /// Upper boundary c_d2 [N·s/m] (`None`: stable up to the range's end, or never stable).
+    /// Upper boundary c_d2 (N·s/m) (`None`: stable up to the range's end, or never stable).
     pub upper: Option<f64>,
-    /// Every crossing found, ascending [N·s/m] (more than two: the stable set is not one
+    /// Every crossing found, ascending (N·s/m) (more than two: the stable set is not one
     /// interval).
     pub crossings: Vec<f64>,
     /// Whether any scanned c_d is stable.

@@ -23,13 +23,13 @@ use nalgebra::{DMatrix, Vector3};
 pub struct MassMover {
     /// Coordinate index in the model.
     pub coordinate: usize,
-    /// ∂(Σ m r)/∂q [kg·m per unit q].
+    /// ∂(Σ m r)/∂q (kg·m per unit q).
     pub first_moment_rate: Vector3<f64>,
 }
 
 /// The model with the modes appended (group [`Group::Appendage`]), coupled through the
 /// attitude coordinates `attitude` (indices of α1, α2 in the model), with modal damping
-/// coefficients `damping[i]` = 2 ζ_i ω_i m_i [N·s/m].
+/// coefficients `damping(i)` = 2 ζ_i ω_i m_i (N·s/m).
 ///
 /// # Errors
 /// [`StabilityError::InvalidParameter`] for a non-positive total mass, unequal lengths or a

@@ -60,7 +60,7 @@ impl ArrayKind {
 pub struct BoundaryCurve {
     /// The array.
     pub array: ArrayKind,
-    /// Spin rate [rad/s].
+    /// Spin rate (rad/s).
     pub spin_rate: f64,
     /// Points in increasing R.
     pub points: Vec<CdBoundaries>,
@@ -69,7 +69,7 @@ pub struct BoundaryCurve {
 /// Settings of the Fig. 6 series.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Fig6Options {
-    /// Spin rates [rad/s] (paper: 7.65 and 9.65).
+    /// Spin rates (rad/s) (paper: 7.65 and 9.65).
     pub spin_rates: Vec<f64>,
     /// Inertia ratios.
     pub ratios: Vec<f64>,
@@ -125,13 +125,13 @@ pub fn fig6(
 pub struct PerformancePoint {
     /// Inertia ratio R.
     pub inertia_ratio: f64,
-    /// Eq. 3 rigid nutation frequency [Hz].
+    /// Eq. 3 rigid nutation frequency (Hz).
     pub eq3_frequency_hz: f64,
-    /// Frequency of the identified nutation mode [Hz].
+    /// Frequency of the identified nutation mode (Hz).
     pub nutation_frequency_hz: f64,
-    /// −Re(N) of the nutation mode [1/s] (positive: decaying).
+    /// −Re(N) of the nutation mode (1/s) (positive: decaying).
     pub minus_re_n: f64,
-    /// Largest Re λ over all modes [1/s].
+    /// Largest Re λ over all modes (1/s).
     pub max_growth_rate: f64,
     /// No mode with Re λ > ε.
     pub stable: bool,
@@ -140,7 +140,7 @@ pub struct PerformancePoint {
 /// A performance curve (−Re(N) vs R at one spin rate).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct PerformanceCurve {
-    /// Spin rate [rad/s].
+    /// Spin rate (rad/s).
     pub spin_rate: f64,
     /// Points in increasing R.
     pub points: Vec<PerformancePoint>,
@@ -199,7 +199,7 @@ pub fn performance_point(
     })
 }
 
-/// The paper's spin rates for Figs. 7–9 [rad/s].
+/// The paper's spin rates for Figs. 7–9 (rad/s).
 pub const PERFORMANCE_SPIN_RATES: [f64; 3] = [5.65, 7.65, 9.65];
 
 /// The default R grid of Figs. 7–9 (0.25 to 1.05 by 0.01).
@@ -235,7 +235,7 @@ pub fn fig9(
 /// One spin rate of Fig. 10.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Fig10Point {
-    /// Spin rate [rad/s].
+    /// Spin rate (rad/s).
     pub spin_rate: f64,
     /// Rigid boundary R_rigid (`None`: stable over the whole range).
     pub rigid: Option<f64>,
@@ -246,7 +246,7 @@ pub struct Fig10Point {
 /// Settings of Fig. 10.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Fig10Options {
-    /// Spin rates [rad/s].
+    /// Spin rates (rad/s).
     pub spin_rates: Vec<f64>,
     /// Inertia-ratio search range.
     pub ratio_range: (f64, f64),

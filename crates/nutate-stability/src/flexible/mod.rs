@@ -26,6 +26,7 @@ pub mod boundary;
 pub mod config;
 pub mod couple;
 pub mod figures;
+pub mod lagrange;
 pub mod wing;
 
 pub use config::{ArrayPreset, FlexibleConfig, ModeCounts};
@@ -74,7 +75,7 @@ impl ArrayModes {
         })
     }
 
-    /// The lowest fixed-base frequency of the retained modes [rad/s].
+    /// The lowest fixed-base frequency of the retained modes (rad/s).
     #[must_use]
     pub fn lowest_frequency(&self) -> f64 {
         self.wing

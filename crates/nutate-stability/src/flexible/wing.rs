@@ -67,16 +67,16 @@ pub struct SatelliteMode {
     pub index: usize,
     /// Wing combination.
     pub symmetry: Symmetry,
-    /// Fixed-base natural frequency ω_i [rad/s].
+    /// Fixed-base natural frequency ω_i (rad/s).
     pub frequency: f64,
-    /// Modal mass m_i [kg] (1 for the mass-normalised shapes of `nutate-modes`).
+    /// Modal mass m_i (kg) (1 for the mass-normalised shapes of `nutate-modes`).
     pub modal_mass: f64,
-    /// Modal stiffness k_i = m_i ω_i² [N/m].
+    /// Modal stiffness k_i = m_i ω_i² (N/m).
     pub modal_stiffness: f64,
-    /// Momentum coefficient P_i = ∫ φ_i dm over both wings, platform axes [kg].
+    /// Momentum coefficient P_i = ∫ φ_i dm over both wings, platform axes (kg).
     pub momentum: Vector3<f64>,
     /// Angular-momentum coefficient H_i = ∫ (r − r_cm) × φ_i dm over both wings, about the
-    /// system mass centre, platform axes [kg·m] (Eq. 7's mass-centre correction applied).
+    /// system mass centre, platform axes (kg·m) (Eq. 7's mass-centre correction applied).
     pub angular_momentum: Vector3<f64>,
 }
 
@@ -175,4 +175,74 @@ pub fn satellite_modes(
         }
     }
     out
+}
+
+/// Rigid mass properties of one undeformed wing in wing axes about its root: mass (kg), first
+/// moment ∫ r dm (kg·m), inertia ∫(|r|²𝟙 − r rᵀ) dm (kg·m²) — the same parts as the rigid wing
+/// of [`crate::satellite`]: blanket plate, two edge booms (thin rods), tip bar across the width.
+#[must_use]
+pub fn wing_mass_properties(array: &ArrayConfig) -> (f64, Vector3<f64>, Matrix3<f64>) {
+    let (l, w) = (array.length, array.width);
+    let blanket = array.blanket_areal_density * l * w;
+    let booms = 2.0 * array.boom_line_density * l;
+    let tip = array.tip_mass;
+    let mass = blanket + booms + tip;
+    let first = Vector3::new((blanket + booms) * l / 2.0 + tip * l, 0.0, 0.0);
+    // About the root: x from 0 to L, y across ±W/2, z = 0 (plane).
+    let x2 = (blanket + booms) * l * l / 3.0 + tip * l * l;
+    let y2 = blanket * w * w / 12.0 + booms * w * w / 4.0 + tip * w * w / 12.0;
+    let inertia = Matrix3::from_diagonal(&Vector3::new(y2, x2, x2 + y2));
+    (mass, first, inertia)
+}
+
+/// One wing as `nutate-lagrange` modal-appendage data (wing axes, about the root): the rigid
+/// wing of [`wing_mass_properties`] and the modes `wing` named `<class><index>` (e.g.
+/// `bending1`). Attach it to the frame of [`wing_frame_def`].
+#[must_use]
+pub fn lagrange_wing(
+    array: &ArrayConfig,
+    wing: &[ModalData],
+) -> nutate_lagrange::components::ModalData {
+    let (mass, first, inertia) = wing_mass_properties(array);
+    nutate_lagrange::components::ModalData {
+        mass,
+        first_moment: first.into(),
+        inertia: [
+            [inertia[(0, 0)], inertia[(0, 1)], inertia[(0, 2)]],
+            [inertia[(1, 0)], inertia[(1, 1)], inertia[(1, 2)]],
+            [inertia[(2, 0)], inertia[(2, 1)], inertia[(2, 2)]],
+        ],
+        modes: wing
+            .iter()
+            .map(|m| nutate_lagrange::components::ModeData {
+                name: format!("{}{}", m.class.name(), m.index),
+                modal_mass: m.modal_mass,
+                modal_stiffness: m.modal_mass * m.frequency_rad_s * m.frequency_rad_s,
+                momentum: m.momentum.into(),
+                angular_momentum: m.angular_momentum.into(),
+            })
+            .collect(),
+    }
+}
+
+/// The wing frame as a `nutate-lagrange` frame definition on the platform frame `platform`
+/// (positions relative to the platform frame origin, which must be the rotor mass centre as in
+/// [`wing_frame`]): origin at the root, axes R1(λ1) (cant), then for wing b R3(π), then R1(π/2)
+/// (child axes turned by +angle), so that its axes are [`wing_frame`]'s.
+#[must_use]
+pub fn wing_frame_def(
+    name: &str,
+    platform: nutate_lagrange::FrameId,
+    mount: &ArrayMountConfig,
+    on_positive_side: bool,
+) -> nutate_lagrange::FrameDef {
+    use nutate_lagrange::{Angle, Axis, FrameDef, Offset};
+    let (root, _) = wing_frame(mount, on_positive_side);
+    let mut def = FrameDef::new(name, Some(platform))
+        .at(Offset::fixed(root.x, root.y, root.z))
+        .rotate(Axis::One, Angle::Fixed(mount.cant_angle));
+    if !on_positive_side {
+        def = def.rotate(Axis::Three, Angle::Fixed(std::f64::consts::PI));
+    }
+    def.rotate(Axis::One, Angle::Fixed(std::f64::consts::FRAC_PI_2))
 }
