@@ -140,15 +140,14 @@ pub fn analyse(
     let d_inv = DMatrix::from_diagonal(&scale.map(|s| 1.0 / s));
     let geq = &d_inv * generators;
     let qg = orthonormal(&geq);
+    let geq_svd = geq.clone().svd(true, true);
     let prior_eq = prior_info.map(|p| &d * p * &d);
     let mut weakest = Vec::new();
     for idx in (dim - n_weak)..dim {
         let v = &vecs[idx];
         let proj = qg.transpose() * v;
         let share = proj.norm().min(1.0);
-        let omega = geq
-            .clone()
-            .svd(true, true)
+        let omega = geq_svd
             .solve(v, 1e-12)
             .unwrap_or_else(|_| DVector::zeros(3));
         let mut axis = Vector3::new(omega[0], omega[1], omega[2]);
@@ -268,22 +267,61 @@ pub fn analyse(
 pub fn best_rotation(estimate: &DVector<f64>, truth: &DVector<f64>) -> Vector3<f64> {
     let mut a = nalgebra::Matrix3::zeros();
     let mut b = Vector3::zeros();
-    let mut o = 0;
-    while o + 6 <= estimate.len() {
-        for off in [0, 3] {
-            let r = Vector3::new(
-                estimate[o + off],
-                estimate[o + off + 1],
-                estimate[o + off + 2],
-            );
-            let dr = Vector3::new(truth[o + off], truth[o + off + 1], truth[o + off + 2]) - r;
-            // ω × r = −[r]× ω; normal equations of min |dr + [r]× ω|².
-            let rx = r.cross_matrix();
-            let w = if off == 0 { 1.0 } else { 0.0 };
-            a += w * rx.transpose() * rx;
-            b -= w * rx.transpose() * dr;
-        }
-        o += 6;
+    for o in (0..estimate.len() / 6).map(|k| 6 * k) {
+        let r = Vector3::new(estimate[o], estimate[o + 1], estimate[o + 2]);
+        let dr = Vector3::new(truth[o], truth[o + 1], truth[o + 2]) - r;
+        // ω × r = −[r]× ω; normal equations of min |dr + [r]× ω|².
+        let rx = r.cross_matrix();
+        a += rx.transpose() * rx;
+        b -= rx.transpose() * dr;
     }
     a.try_inverse().map_or_else(Vector3::zeros, |ai| ai * b)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn best_rotation_recovers_a_known_small_rotation() {
+        let truth = DVector::from_column_slice(&[
+            4.2e7, 1.0e6, -2.0e5, -70.0, 3074.0, 1.0, 1.6e6, -3.8e6, 1.15e7, -4986.0, -2797.0,
+            -194.0,
+        ]);
+        let w = Vector3::new(2e-6, -1e-5, 3e-6);
+        let rot = nalgebra::Rotation3::new(-w);
+        let mut est = truth.clone();
+        for o in [0, 3, 6, 9] {
+            let v = rot * Vector3::new(truth[o], truth[o + 1], truth[o + 2]);
+            est.rows_mut(o, 3).copy_from(&v);
+        }
+        // Small-angle fit of an exact rotation: error O(|ω|²) ≈ 1e-10 rad.
+        assert!((best_rotation(&est, &truth) - w).norm() < 1e-9);
+    }
+
+    #[test]
+    fn exact_null_direction_is_matched_to_its_generator() {
+        // A Jacobian whose rows are all orthogonal to the z-rotation generator of two states.
+        let x = DVector::from_column_slice(&[
+            4.2e7, 0.0, 0.0, 0.0, 3074.0, 0.0, 0.0, 1.2e7, 1.0e6, -5000.0, 0.0, 2000.0,
+        ]);
+        let g = crate::estimate::rotation_generators(&x);
+        let gz = g.column(2).normalize();
+        let mut jac = DMatrix::from_fn(40, 12, |i, j| {
+            ((i * 7 + j * 13) % 17) as f64 - 8.0 + 0.1 * (i as f64)
+        });
+        for mut row in jac.row_iter_mut() {
+            let p = row.dot(&gz.transpose());
+            row -= p * gz.transpose();
+        }
+        let rep = analyse(&jac, &g, None, 1e-9, 1e-5);
+        assert_eq!(rep.rank, 11);
+        assert!(rep.rotation_cosines[0] > 1.0 - 1e-9);
+        assert!(
+            rep.weakest.last().unwrap().label.contains("polar (z) axis"),
+            "{}",
+            rep.weakest.last().unwrap().label
+        );
+        assert!(rep.flagged);
+    }
 }
