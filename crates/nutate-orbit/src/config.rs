@@ -417,6 +417,13 @@ impl OdConfig {
                 "must be >= 0 (0 disables)",
             ));
         }
+        if e.ekf_passes == 0 {
+            out.push(OrbitError::invalid(
+                "estimator.ekf_passes",
+                0.0,
+                "must be >= 1",
+            ));
+        }
         if e.max_iterations == 0 {
             out.push(OrbitError::invalid(
                 "estimator.max_iterations",
