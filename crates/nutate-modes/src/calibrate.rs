@@ -269,6 +269,20 @@ pub fn calibrate_low_frequency_array() -> Result<ArrayConfig, ModesError> {
     Ok(a)
 }
 
+/// The high-frequency array ([`ArrayConfig::high_frequency`]) with its blanket shear
+/// stiffness re-calibrated so the first lateral frequency is the paper's 8.375 Hz: the
+/// "lateral frequency as direct input" variant. (With the blanket unchanged, as the paper
+/// states, the shear-string model gives 5.49 Hz; see docs/modes.md §4.4.)
+///
+/// # Errors
+/// Propagated from [`shear_stiffness_for_lateral`].
+pub fn high_frequency_array_matching_lateral() -> Result<ArrayConfig, ModesError> {
+    let mut a = ArrayConfig::high_frequency();
+    a.blanket_shear_stiffness =
+        shear_stiffness_for_lateral(&a, hz_to_rad_s(PAPER_HIGH_LATERAL_HZ))?;
+    Ok(a)
+}
+
 /// Thickness (m) a blanket of Young's modulus `modulus` (Pa) and Poisson ratio `poisson`
 /// would need for its membrane shear stiffness G·t, G = E/(2(1+ν)), to equal `shear_stiffness`
 /// (N/m): a plausibility check of the lateral calibration.

@@ -41,6 +41,36 @@ fn default_is_the_calibrated_low_frequency_array() {
     assert_relative_eq!(l[0], PAPER_LOW_LATERAL_HZ, max_relative = 1e-10);
 }
 
+/// The high-frequency array doubles the paper's low-array bending/twisting first modes
+/// (1.026 / 1.084 Hz); with the unchanged blanket the lateral mode is 5.49 Hz, not the
+/// paper's 8.375 Hz, and the lateral-matched variant reproduces 8.375 Hz exactly.
+#[test]
+fn high_frequency_array_and_its_lateral() {
+    let h = ArrayConfig::high_frequency();
+    let b = natural_frequencies_hz(&h, ModeClass::Bending, 1).unwrap()[0];
+    let t = natural_frequencies_hz(&h, ModeClass::Twisting, 1).unwrap()[0];
+    assert_relative_eq!(b, 1.026, max_relative = 1e-10);
+    assert_relative_eq!(t, 1.084, max_relative = 1e-10);
+    let l = natural_frequencies_hz(&h, ModeClass::Lateral, 1).unwrap()[0];
+    assert!((5.4..5.6).contains(&l), "{l}");
+    let m = nutate_modes::calibrate::high_frequency_array_matching_lateral().unwrap();
+    let l = natural_frequencies_hz(&m, ModeClass::Lateral, 1).unwrap()[0];
+    assert_relative_eq!(
+        l,
+        nutate_modes::calibrate::PAPER_HIGH_LATERAL_HZ,
+        max_relative = 1e-10
+    );
+    assert_relative_eq!(
+        natural_frequencies_hz(&m, ModeClass::Bending, 1).unwrap()[0],
+        1.026,
+        max_relative = 1e-10
+    );
+    eprintln!(
+        "lateral-matched high array: G·t = {} N/m",
+        m.blanket_shear_stiffness
+    );
+}
+
 /// P_cr = 2π²B/(W L²) = 22.90 lbf/ft for Table 1, and the numerical buckling tension of the
 /// bending class agrees with it to the bisection tolerance.
 #[test]
