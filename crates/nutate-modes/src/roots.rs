@@ -159,7 +159,8 @@ fn isolate(
         return isolate(m, count, probe, j_probe, hi, j_hi, n, out);
     }
     if j_hi - j_lo == 1 {
-        let tol = 0.1 * FREQUENCY_RTOL * hi;
+        // lo < root, so this is below 1e-13 of the root itself.
+        let tol = 0.1 * FREQUENCY_RTOL * lo;
         if let Some(w) = brent(|w| characteristic(m, w), lo, hi, tol, 200) {
             out.push(w);
             return Ok(());

@@ -78,8 +78,8 @@ proptest! {
     #![proptest_config(ProptestConfig::with_cases(96))]
     /// J(ω) from the Wittrick–Williams count equals the number of zeros of the pole-free
     /// characteristic function found by a dense scan (3000 cells up to 1.3× the 15th
-    /// frequency, refined where needed), at every 100th grid point; and the frequencies
-    /// returned by the solver are exactly where J steps.
+    /// frequency, refined where needed), at every 100th grid point; and J steps within
+    /// ±2e-12 relative of every frequency returned by the solver (the 1e-12 accuracy claim).
     #[test]
     fn ww_count_matches_brute_force_scan((a, class) in arb_array()) {
         let m = ClassModel::new(&a, class);
@@ -97,8 +97,8 @@ proptest! {
             w0 = w1;
         }
         for (i, &w) in f.iter().enumerate() {
-            prop_assert_eq!(mode_count(&m, w * (1.0 - 1e-10)).total(), i);
-            prop_assert_eq!(mode_count(&m, w * (1.0 + 1e-10)).total(), i + 1);
+            prop_assert_eq!(mode_count(&m, w * (1.0 - 2e-12)).total(), i);
+            prop_assert_eq!(mode_count(&m, w * (1.0 + 2e-12)).total(), i + 1);
         }
     }
 }
