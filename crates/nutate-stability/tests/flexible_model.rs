@@ -330,3 +330,30 @@ fn lagrange_wing_rigid_part_matches_the_satellite_wing() {
         with.inertia
     );
 }
+
+/// The configuration hooks: `satellite.flexible.enabled` switches `analyze` (and so the sweep)
+/// and the tracked boundary paths to the hybrid-coordinate model.
+#[test]
+fn configuration_switches_every_entry_point_to_the_flexible_model() {
+    let mut cfg = SatelliteConfig::default();
+    cfg.rotor.inertia_ratio = Some(0.42);
+    let flex = FlexibleConfig::new(ArrayPreset::Low, ModeCounts::new(2, 2, 1), 0.0);
+    let direct = nutate_stability::flexible::analyze_flexible(&cfg, &flex).unwrap();
+    let rigid = nutate_stability::analyze(&cfg).unwrap();
+    cfg.flexible = flex;
+    let hooked = nutate_stability::analyze(&cfg).unwrap();
+    assert_eq!(hooked.nutation(), direct.nutation());
+    // 2 + 2 + 2 rigid coordinates and 8 modal ones (5 transverse + 3 uncoupled; the two
+    // antisymmetric bending modes belong to the spin subsystem).
+    assert_eq!(hooked.state_names.len(), rigid.state_names.len() + 2 * 8);
+    let (_, model) = nutate_stability::flexible::model_for(&cfg).unwrap();
+    assert!(model.names.iter().any(|n| n == "mu1_anti"));
+    // Near resonance the tracked lower c_d boundary differs from the rigid one by far more
+    // than its 1e-8 tolerance.
+    let opts = nutate_stability::boundary::BoundaryOptions::default();
+    let b_flex = nutate_stability::boundary::cd_band(&cfg, &opts).unwrap();
+    cfg.flexible.enabled = false;
+    let b_rigid = nutate_stability::boundary::cd_band(&cfg, &opts).unwrap();
+    let (lf, lr) = (b_flex.lower.unwrap(), b_rigid.lower.unwrap());
+    assert!((lf / lr - 1.0).abs() > 0.1, "{lf} vs {lr}");
+}
