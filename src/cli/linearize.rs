@@ -1,15 +1,20 @@
 //! `nutate linearize`: the labelled linearized equations M q̈ + (G + D) q̇ + (K + H) q = f0 of
 //! the rigid dual-spin satellite, with the second-order energies and the decoupling analysis.
 //!
-//! Model: until `nutate-stability` exposes its satellite assembled through `nutate-lagrange`,
-//! this command linearizes the documented built-in example
-//! `nutate_lagrange::example::DualSpinExample` (despun platform, rotor spinning at ω_s, rotor
-//! fuel body in despun tilts ξ by Eq. 11 with the Eq. 12 torque, platform pendulum damper) and
-//! says so in its output; `--config`/`--set` do not affect it yet.
+//! Model: the satellite of the configuration (`--config`, `--set satellite.…`), assembled by
+//! `nutate_stability::assembly::build_system` from `nutate-lagrange` and `nutate-damping`
+//! components (rigid array). With `--example`, the documented built-in example
+//! `nutate_lagrange::example::DualSpinExample` instead (despun platform, rotor spinning at ω_s,
+//! rotor fuel body in despun tilts ξ by Eq. 11 with the Eq. 12 torque, platform pendulum
+//! damper), whose spin rate `--spin-rate` sets.
+//!
+//! If the nominal motion is not a solution, the listing (with f0) is still printed and the
+//! command then fails naming the residual generalized force of each offending coordinate.
 //!
 //! `--json` prints one object:
 //! - `source` (string): which model was linearized;
-//! - `parameters` (object): the example's SI parameters (field names as in `DualSpinExample`);
+//! - `parameters` (object): the satellite configuration section, or the example's SI
+//!   parameters (field names as in `DualSpinExample`);
 //! - `system` (object): `nutate_lagrange::LinearSystem` — `coordinates` [{`name`, `group`,
 //!   `nominal`}], `mass`, `gyroscopic`, `damping`, `stiffness`, `circulatory` (nalgebra
 //!   matrices: `[column-major data, rows, cols]`), `nominal_force` (f0), `kinetic`,
@@ -22,14 +27,19 @@
 use super::{Global, print_json};
 use anyhow::Context;
 use nutate_lagrange::example::DualSpinExample;
-use nutate_lagrange::{CouplingReport, LinearSystem};
+use nutate_lagrange::{CouplingReport, LagrangeError, LinearSystem, System};
+use nutate_stability::Satellite;
+use nutate_stability::assembly::build_system;
 use serde::Serialize;
 use std::path::PathBuf;
 
 /// Arguments of `nutate linearize`.
 #[derive(clap::Args, Debug)]
 pub struct Args {
-    /// Rotor spin rate ω_s of the built-in example (rad/s).
+    /// Linearize the built-in dual-spin example instead of the configured satellite.
+    #[arg(long)]
+    pub example: bool,
+    /// Rotor spin rate ω_s of the built-in example (rad/s; with --example only).
     #[arg(long, value_name = "RAD_PER_S")]
     pub spin_rate: Option<f64>,
     /// Entries below this fraction of their matrix's largest entry count as zero in the
@@ -44,43 +54,74 @@ pub struct Args {
 #[derive(Serialize)]
 struct Output<'a> {
     source: &'static str,
-    parameters: &'a DualSpinExample,
+    parameters: serde_json::Value,
     system: &'a LinearSystem,
     coupling: &'a CouplingReport,
 }
 
-const SOURCE: &str = "built-in example nutate_lagrange::example::DualSpinExample (the satellite \
-                      configuration is not yet assembled through nutate-lagrange; --config/--set \
-                      are not used by this command)";
+const SATELLITE: &str =
+    "satellite configuration, assembled by nutate_stability::assembly::build_system";
+const EXAMPLE: &str = "built-in example nutate_lagrange::example::DualSpinExample";
+
+/// The model to linearize, its description and its parameters as JSON.
+fn model(args: &Args, g: &Global) -> anyhow::Result<(System, &'static str, serde_json::Value)> {
+    if args.example {
+        let mut params = DualSpinExample::default();
+        if let Some(w) = args.spin_rate {
+            anyhow::ensure!(w.is_finite(), "--spin-rate must be finite, got {w}");
+            params.spin_rate = w;
+        }
+        let sys = params
+            .build()
+            .context("building the built-in dual-spin example")?;
+        return Ok((sys, EXAMPLE, serde_json::to_value(&params)?));
+    }
+    anyhow::ensure!(
+        args.spin_rate.is_none(),
+        "--spin-rate applies to --example; set the satellite's spin with --set satellite.…"
+    );
+    let cfg = g.config()?;
+    let sat = Satellite::new(&cfg.satellite).context("resolving the satellite configuration")?;
+    let sys = build_system(&cfg.satellite, &sat).context("assembling the satellite")?;
+    Ok((sys, SATELLITE, serde_json::to_value(&cfg.satellite)?))
+}
 
 /// Runs `nutate linearize`.
 pub fn run(args: &Args, g: &Global) -> anyhow::Result<()> {
-    if !g.quiet && (g.config.is_some() || !g.set.is_empty()) {
-        eprintln!("note: `nutate linearize` uses the built-in example; --config/--set ignored");
-    }
-    let mut params = DualSpinExample::default();
-    if let Some(w) = args.spin_rate {
-        anyhow::ensure!(w.is_finite(), "--spin-rate must be finite, got {w}");
-        params.spin_rate = w;
-    }
-    let lin = params
-        .build()
-        .and_then(|s| s.linearize())
-        .context("linearizing the built-in dual-spin example")?;
+    let (sys, source, parameters) = model(args, g)?;
+    // A residual is reported after the output, never dropped: linearize without the check
+    // and test the residual here.
+    let (lin, residual) = match sys.linearize() {
+        Ok(l) => (l, None),
+        Err(e @ LagrangeError::NominalNotSolution { .. }) => (
+            sys.linearize_with_residual().context("linearizing")?,
+            Some(e),
+        ),
+        Err(e) => return Err(e).context("linearizing"),
+    };
     let coupling = lin.coupling(args.coupling_tolerance);
     if let Some(path) = &args.csv {
         std::fs::write(path, lin.to_csv_long())
             .with_context(|| format!("writing {}", path.display()))?;
     }
     if g.json {
-        return print_json(&Output {
-            source: SOURCE,
-            parameters: &params,
+        print_json(&Output {
+            source,
+            parameters,
             system: &lin,
             coupling: &coupling,
-        });
+        })?;
+    } else {
+        print_human(source, &lin, &coupling);
     }
-    println!("Model: {SOURCE}\n");
+    match residual {
+        Some(e) => Err(anyhow::anyhow!(e)),
+        None => Ok(()),
+    }
+}
+
+fn print_human(source: &str, lin: &LinearSystem, coupling: &CouplingReport) {
+    println!("Model: {source}\n");
     print!("{}", lin.listing());
     println!(
         "\nDecoupling (relative tolerance {:e}):",
@@ -97,5 +138,4 @@ pub fn run(args: &Args, g: &Global) -> anyhow::Result<()> {
             .collect();
         println!("  {} – {}: {}", link.a, link.b, entries.join(" "));
     }
-    Ok(())
 }
