@@ -230,19 +230,33 @@ fn undamped_appendage_modes_are_neutral_not_unstable() {
     assert!(rep.verdict.is_stable());
 }
 
-/// (d) Fig. 10: high array, (1,1,1), damping in the rotor only. The model's R*(ω_s) stays within
-/// 2 % of the rigid R_rigid — it does not confirm the paper's R* ≥ 1 = R_rigid (the rigid
-/// boundary itself is below 1 for this asymmetric platform, physics notes §4.2).
+/// (d) Fig. 10: high array, (1,1,1), ζ = 0, damping in the rotor only. At the paper's ε = 1e-6
+/// the flexible boundary R* stays within 2 % of the rigid one; counting slower growth
+/// (ε = 1e-8) the undamped array destabilizes the satellite above R = 1 once ω_s exceeds the
+/// array's first frequencies (6.45, 6.81 rad/s): R* > 1 > R_rigid, the paper's R* ≥ 1, while
+/// below them (ω_s = 3.65) R* stays within 1 % of R_rigid. The growth rates responsible are
+/// 1e-9–3e-7 s⁻¹, below the paper's ε.
 #[test]
-fn fig10_flexible_boundary_stays_near_the_rigid_one() {
-    let opts = Fig10Options {
-        spin_rates: vec![5.65, 7.65, 9.65],
+fn fig10_flexible_boundary_rises_above_one_for_fast_spin() {
+    let mut opts = Fig10Options {
+        spin_rates: vec![3.65, 7.65, 9.65],
+        ratio_range: (0.6, 1.95),
         ..Fig10Options::default()
     };
-    let pts = fig10(&SatelliteConfig::fig10_rigid(), &opts).unwrap();
-    for p in &pts {
+    for p in &fig10(&SatelliteConfig::fig10_rigid(), &opts).unwrap() {
         let (r, f) = (p.rigid.unwrap(), p.flexible.unwrap());
-        println!("(d) ω_s {}: R_rigid {r:.5}, R* {f:.5}", p.spin_rate);
+        println!("(d) ε 1e-6 ω_s {}: R_rigid {r:.5}, R* {f:.5}", p.spin_rate);
         assert!(r < 1.0 && rel(f, r) < 0.02);
+    }
+    opts.scan.epsilon = 1e-8;
+    for p in &fig10(&SatelliteConfig::fig10_rigid(), &opts).unwrap() {
+        let (r, f) = (p.rigid.unwrap(), p.flexible.unwrap());
+        println!("(d) ε 1e-8 ω_s {}: R_rigid {r:.5}, R* {f:.5}", p.spin_rate);
+        assert!(r < 1.0);
+        if p.spin_rate > 7.0 {
+            assert!(f > 1.1, "R* = {f}");
+        } else {
+            assert!(rel(f, r) < 0.01);
+        }
     }
 }
