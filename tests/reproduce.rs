@@ -201,8 +201,17 @@ fn a_rerun_replaces_the_previous_output_whole() {
     let o = nutate(&args);
     assert!(o.status.success(), "{}", text(&o.stderr));
     std::fs::write(out.join("stale.txt"), "from an older run").unwrap();
-    let o = nutate(&args);
+    // Without --quiet: stderr is a pipe here, not a terminal, so no progress is drawn.
+    let o = Command::new(env!("CARGO_BIN_EXE_nutate"))
+        .args(args)
+        .output()
+        .unwrap();
     assert!(o.status.success(), "{}", text(&o.stderr));
+    assert!(
+        o.stderr.is_empty(),
+        "progress drawn on a pipe: {}",
+        text(&o.stderr)
+    );
     assert!(!out.join("stale.txt").exists());
     let m: Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("manifest.json")).unwrap()).unwrap();

@@ -192,6 +192,16 @@ fn band_findings(series: &[sweep::Fig5Series]) -> Vec<Finding> {
         .iter()
         .filter(|p| p.band.lower.is_some() && p.band.upper.is_some())
         .count();
+    let open: Vec<String> = below
+        .iter()
+        .filter(|p| p.band.lower.is_none() || p.band.upper.is_none())
+        .map(|p| {
+            format!(
+                "R = {:.3} at ω_s = {}",
+                p.band.inertia_ratio, p.band.spin_rate
+            )
+        })
+        .collect();
     let mut widening = (0, 0);
     for s in series {
         let widths: Vec<f64> = s
@@ -227,15 +237,25 @@ fn band_findings(series: &[sweep::Fig5Series]) -> Vec<Finding> {
         Finding {
             claim: "cd-band",
             computed: format!(
-                "finite band (both c_d1 and c_d2) at {} stabilizable grid points with R < 1",
-                ratio(finite, below.len())
+                "finite band (both c_d1 and c_d2) at {} stabilizable grid points with R < 1{}",
+                ratio(finite, below.len()),
+                if open.is_empty() {
+                    String::new()
+                } else {
+                    format!(
+                        "; a limit lies outside the searched c_d range at {}",
+                        open.join(", ")
+                    )
+                }
             ),
             verdict: if finite == below.len() && finite > 0 {
                 Verdict::Agrees
             } else {
                 Verdict::Partly
             },
-            why: "c_d limits found by root finding on the nutation growth rate at each (R, ω_s)"
+            why: "c_d limits found by root finding on the nutation growth rate at each (R, ω_s); \
+                  near R = 1 the band outgrows any finite search range, so such points confirm \
+                  the claim only in part"
                 .into(),
         },
         Finding {
