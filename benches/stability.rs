@@ -1,14 +1,87 @@
-//! Criterion benches: stability (scaffold; the stability issue adds the real measurements).
+//! Criterion benches of the rigid dual-spin stability analysis: one eigen-analysis, the
+//! eigen-solvers on the same 10×10 state matrix, one c_d boundary to 1e-8 relative, and the
+//! full Fig. 5 set (3 spin rates × 100 inertia ratios) on one core.
 #![allow(missing_docs)]
 
-use criterion::{Criterion, criterion_group, criterion_main};
+use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
+use nutate_stability::analysis::{Assembly, analyze_with};
+use nutate_stability::boundary::{BoundaryOptions, cd_band};
+use nutate_stability::eigen::{Solver, eigenpairs, faer_eigenvalues, schur_eigenvalues};
+use nutate_stability::reference::rigid_model;
+use nutate_stability::sweep::{fig5, linspace, no_progress};
+use nutate_stability::{Satellite, SatelliteConfig, analyze, config::PAPER_SPIN_RATES};
 use std::hint::black_box;
 
-fn scaffold(c: &mut Criterion) {
-    c.bench_function("stability_scaffold_sum", |b| {
-        b.iter(|| black_box((0..100u64).sum::<u64>()))
-    });
+fn state_matrix() -> nalgebra::DMatrix<f64> {
+    let sat = Satellite::new(&SatelliteConfig::default()).unwrap();
+    rigid_model(&sat).unwrap().reduce().unwrap().a
 }
 
-criterion_group!(benches, scaffold);
+fn eigen(c: &mut Criterion) {
+    faer::set_global_parallelism(faer::Par::Seq);
+    let cfg = SatelliteConfig::default();
+    let a = state_matrix();
+    if let Ok(path) = std::env::var("NUTATE_DUMP_STATE_MATRIX") {
+        let rows: Vec<String> = (0..a.nrows())
+            .map(|i| {
+                (0..a.ncols())
+                    .map(|j| format!("{:e}", a[(i, j)]))
+                    .collect::<Vec<_>>()
+                    .join(",")
+            })
+            .collect();
+        std::fs::write(path, rows.join("\n")).unwrap();
+    }
+    let mut g = c.benchmark_group("rigid_eigen");
+    g.bench_function("analyze_reference_model", |b| {
+        b.iter(|| black_box(analyze(black_box(&cfg)).unwrap()))
+    });
+    g.bench_function("analyze_lagrange_assembly", |b| {
+        b.iter(|| {
+            black_box(analyze_with(black_box(&cfg), Assembly::Lagrange, Solver::Auto).unwrap())
+        })
+    });
+    g.bench_function("values_nalgebra_try_schur", |b| {
+        b.iter_batched(
+            || a.clone(),
+            |m| black_box(schur_eigenvalues(&m)),
+            BatchSize::SmallInput,
+        )
+    });
+    g.bench_function("values_faer", |b| {
+        b.iter(|| black_box(faer_eigenvalues(black_box(&a)).unwrap()))
+    });
+    g.bench_function("pairs_nalgebra_inverse_iteration", |b| {
+        b.iter(|| black_box(eigenpairs(black_box(&a), Solver::Nalgebra, 1e-9).unwrap()))
+    });
+    g.bench_function("pairs_faer", |b| {
+        b.iter(|| black_box(eigenpairs(black_box(&a), Solver::Faer, 1e-9).unwrap()))
+    });
+    g.finish();
+}
+
+fn boundaries(c: &mut Criterion) {
+    let cfg = SatelliteConfig::default();
+    let opts = BoundaryOptions::default();
+    let mut g = c.benchmark_group("rigid_boundary");
+    g.bench_function("cd_band_both_limits_1e-8", |b| {
+        b.iter(|| black_box(cd_band(black_box(&cfg), &opts).unwrap()))
+    });
+    g.sample_size(10);
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap();
+    let ratios = linspace(0.2, 1.1, 100);
+    g.bench_function("fig5_3_spins_x_100_ratios_one_core", |b| {
+        b.iter(|| {
+            pool.install(|| {
+                black_box(fig5(&cfg, &ratios, &PAPER_SPIN_RATES, &opts, &no_progress).unwrap())
+            })
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, eigen, boundaries);
 criterion_main!(benches);
