@@ -10,12 +10,13 @@ enum Block {
     Table(Vec<String>, Vec<Vec<String>>),
     Image(String, String),
     Links(Vec<(String, String)>),
+    List(Vec<String>),
     Code(String),
 }
 
 /// Builds the report's blocks from the run record and the configuration text (TOML).
 fn blocks(run: &RunRecord, config_toml: &str) -> Vec<Block> {
-    use Block::{Code, Heading, Image, Links, Para, Table};
+    use Block::{Code, Heading, Image, Links, List, Para, Table};
     let mut b = vec![
         Heading(1, "Nutate: reproduction of the papers' figures".into()),
         Para(format!(
@@ -37,6 +38,31 @@ fn blocks(run: &RunRecord, config_toml: &str) -> Vec<Block> {
         count(Verdict::Disagrees),
         count(Verdict::NotComputed)
     )));
+
+    // One line per distinct result; the claims it answers are named together.
+    let mut disagreements: Vec<(String, String)> = Vec::new();
+    for c in run
+        .claims
+        .iter()
+        .filter(|c| c.verdict == Verdict::Disagrees)
+    {
+        let text = format!("{} — {}", c.computed, c.why);
+        match disagreements.iter_mut().find(|d| d.1 == text) {
+            Some(d) => d.0 = format!("{}; {}", d.0, c.place),
+            None => disagreements.push((c.place.to_string(), text)),
+        }
+    }
+    let disagreements: Vec<String> = disagreements
+        .into_iter()
+        .map(|(places, text)| format!("{places}: {text}"))
+        .collect();
+    if !disagreements.is_empty() {
+        b.push(Heading(
+            2,
+            "Where the computation disagrees with the paper".into(),
+        ));
+        b.push(List(disagreements));
+    }
 
     b.push(Heading(2, "Claims and computed results".into()));
     let mut section = "";
@@ -78,6 +104,25 @@ fn blocks(run: &RunRecord, config_toml: &str) -> Vec<Block> {
             Status::Computed => {
                 for plot in &p.data.plots {
                     b.push(Image(format!("{}.png", plot.id), plot.title.clone()));
+                }
+                // The claims this figure checks (each once, though several sections repeat).
+                let mut seen = Vec::new();
+                let rows: Vec<Vec<String>> = run
+                    .claims
+                    .iter()
+                    .filter(|c| c.recipe == p.id)
+                    .filter(|c| {
+                        let new = !seen.contains(&c.computed);
+                        seen.push(c.computed.clone());
+                        new
+                    })
+                    .map(|c| vec![c.place.into(), c.computed.clone(), c.verdict.text().into()])
+                    .collect();
+                if !rows.is_empty() {
+                    b.push(Table(
+                        vec!["claim at".into(), "computed".into(), "verdict".into()],
+                        rows,
+                    ));
                 }
                 for t in &p.data.tables {
                     b.push(Para(t.title.clone()));
@@ -182,6 +227,12 @@ pub fn markdown(run: &RunRecord, config_toml: &str) -> String {
                 let items: Vec<String> = links.iter().map(|(t, h)| format!("[{t}]({h})")).collect();
                 out.push_str(&format!("Files: {}\n\n", items.join(", ")));
             }
+            Block::List(items) => {
+                for item in items {
+                    out.push_str(&format!("- {}\n", item.replace('\n', " ")));
+                }
+                out.push('\n');
+            }
             Block::Code(text) => out.push_str(&format!("```toml\n{}\n```\n\n", text.trim_end())),
         }
     }
@@ -254,6 +305,13 @@ pub fn html(run: &RunRecord, config_toml: &str) -> String {
                     .map(|(t, h)| format!("<a href=\"{}\">{}</a>", esc(h), esc(t)))
                     .collect();
                 out.push_str(&format!("<p>Files: {}</p>\n", items.join(", ")));
+            }
+            Block::List(items) => {
+                out.push_str("<ul>\n");
+                for item in items {
+                    out.push_str(&format!("<li>{}</li>\n", inline(&item)));
+                }
+                out.push_str("</ul>\n");
             }
             Block::Code(text) => out.push_str(&format!("<pre>{}</pre>\n", esc(&text))),
         }
