@@ -32,7 +32,7 @@ pub struct Mode {
     pub im: f64,
     /// |Im λ| [rad/s].
     pub frequency: f64,
-    /// Decay time −1/Re λ [s] (negative for a growing mode, infinite for a neutral one).
+    /// Decay time −1/Re λ \[s\] (negative for a growing mode, infinite for a neutral one).
     pub decay_time: f64,
     /// Group with the largest participation.
     pub label: Group,

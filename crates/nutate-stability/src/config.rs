@@ -51,11 +51,11 @@ pub enum FuelBodyModel {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct RotorConfig {
-    /// Rotor mass without fuel [kg].
+    /// Rotor mass without fuel \[kg\].
     pub mass: f64,
-    /// Cylinder height [m].
+    /// Cylinder height \[m\].
     pub height: f64,
-    /// Cylinder radius [m] (ignored when `inertia_ratio` is set).
+    /// Cylinder radius \[m\] (ignored when `inertia_ratio` is set).
     pub radius: f64,
     /// Target inertia ratio R = I_s/√(I1 I2); when set the radius is solved for it.
     pub inertia_ratio: Option<f64>,
@@ -63,7 +63,7 @@ pub struct RotorConfig {
     pub spin_inertia: Option<f64>,
     /// Explicit transverse inertia about the rotor mass centre [kg·m²] (overrides the cylinder).
     pub transverse_inertia: Option<f64>,
-    /// Static imbalance: transverse offset of the rotor mass centre from the spin axis [m].
+    /// Static imbalance: transverse offset of the rotor mass centre from the spin axis \[m\].
     /// Must be zero (a spinning imbalance makes the nominal motion a non-equilibrium).
     pub imbalance: [f64; 2],
     /// Dynamic imbalance: products of inertia J13, J23 in rotor axes [kg·m²]. Must be zero.
@@ -89,12 +89,12 @@ impl Default for RotorConfig {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct PlatformConfig {
-    /// Platform mass [kg].
+    /// Platform mass \[kg\].
     pub mass: f64,
     /// Inertia tensor about the platform mass centre in platform axes [kg·m²], rows of
     /// J = ∫(|r|²𝟙 − r rᵀ) dm (off-diagonals are minus the products of inertia).
     pub inertia: [[f64; 3]; 3],
-    /// Mass centre relative to the rotor mass centre (x_ac, y_ac, z) [m]; x_ac = y_ac = 0 for
+    /// Mass centre relative to the rotor mass centre (x_ac, y_ac, z) \[m\]; x_ac = y_ac = 0 for
     /// the paper's decoupling.
     pub cm_position: [f64; 3],
 }
@@ -114,13 +114,13 @@ impl Default for PlatformConfig {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct ArrayMountConfig {
-    /// Distance of each wing root from the mount reference point along ±a1 [m].
+    /// Distance of each wing root from the mount reference point along ±a1 \[m\].
     pub root_radius: f64,
-    /// Height of the mount reference point above the rotor mass centre [m].
+    /// Height of the mount reference point above the rotor mass centre \[m\].
     pub height: f64,
-    /// Transverse offset (x_pc, y_pc) of the mount reference point [m]; zero for decoupling.
+    /// Transverse offset (x_pc, y_pc) of the mount reference point \[m\]; zero for decoupling.
     pub offset: [f64; 2],
-    /// Cant angle λ1 of the array plane about a1 [rad]; zero for decoupling.
+    /// Cant angle λ1 of the array plane about a1 \[rad\]; zero for decoupling.
     pub cant_angle: f64,
 }
 
@@ -142,9 +142,9 @@ impl Default for ArrayMountConfig {
 pub struct RigidArrayConfig {
     /// Whether the arrays are mounted.
     pub enabled: bool,
-    /// Wing length L [m] (Table 1: 18.2 ft).
+    /// Wing length L \[m\] (Table 1: 18.2 ft).
     pub length: f64,
-    /// Wing width b [m] (Table 1: 6 ft).
+    /// Wing width b \[m\] (Table 1: 6 ft).
     pub width: f64,
     /// Blanket areal density σ [kg/m²] (Table 1: 0.25 lb/ft²).
     pub blanket_areal_density: f64,
@@ -152,7 +152,7 @@ pub struct RigidArrayConfig {
     pub boom_line_density: f64,
     /// Booms per wing, spread evenly across the width (edges for two).
     pub boom_count: u32,
-    /// Tip-piece mass [kg] (a uniform bar across the width at the tip).
+    /// Tip-piece mass \[kg\] (a uniform bar across the width at the tip).
     pub tip_mass: f64,
 }
 
@@ -176,11 +176,11 @@ impl Default for RigidArrayConfig {
 pub struct DamperConfig {
     /// Active, locked ("damping efficiency zero") or absent.
     pub mode: BodyMode,
-    /// Particle mass m_d [kg].
+    /// Particle mass m_d \[kg\].
     pub mass: f64,
-    /// Arm length b_d [m].
+    /// Arm length b_d \[m\].
     pub arm_length: f64,
-    /// Hinge height above the rotor mass centre [m].
+    /// Hinge height above the rotor mass centre \[m\].
     pub hinge_height: f64,
     /// Dashpot coefficient c_d [N·s/m]; torque c_d b_d² δ̇ (Eq. 9).
     pub damping_coefficient: f64,
@@ -208,7 +208,7 @@ impl Default for DamperConfig {
 pub struct FuelConfig {
     /// Active, locked to the rotor, or absent.
     pub mode: BodyMode,
-    /// Cavity radius R_f [m].
+    /// Cavity radius R_f \[m\].
     pub cavity_radius: f64,
     /// Hollow ratio c = r_f/R_f in [0, 1).
     pub hollow_ratio: f64,
@@ -223,7 +223,7 @@ pub struct FuelConfig {
     pub skin_friction: Option<f64>,
     /// Inertia model of the fuel body.
     pub body: FuelBodyModel,
-    /// Height of the cavity centre above the rotor mass centre [m] (on the spin axis).
+    /// Height of the cavity centre above the rotor mass centre \[m\] (on the spin axis).
     pub centre_height: f64,
 }
 

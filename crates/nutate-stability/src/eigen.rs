@@ -31,7 +31,7 @@ pub enum Solver {
 pub struct Eigenpairs {
     /// Eigenvalues λ (1/s; real part a growth rate, imaginary part a frequency in rad/s).
     pub values: Vec<C64>,
-    /// Right eigenvectors, `vectors[k]` for `values[k]`, unit 2-norm.
+    /// Right eigenvectors, `vectors\[k\]` for `values\[k\]`, unit 2-norm.
     pub vectors: Vec<Vec<C64>>,
     /// Largest relative residual ‖Av − λv‖/(‖A‖_F‖v‖) over the pairs.
     pub max_residual: f64,

@@ -3,13 +3,13 @@
 use crate::error::{StabilityError, invalid};
 use nalgebra::{Matrix3, Vector3};
 
-/// A rigid part: mass [kg], mass-centre position [m] and inertia tensor about its own mass
+/// A rigid part: mass \[kg\], mass-centre position \[m\] and inertia tensor about its own mass
 /// centre [kg·m²], all in platform axes.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Part {
-    /// Mass [kg].
+    /// Mass \[kg\].
     pub mass: f64,
-    /// Mass centre [m].
+    /// Mass centre \[m\].
     pub position: Vector3<f64>,
     /// Inertia tensor about the part's mass centre [kg·m²].
     pub inertia: Matrix3<f64>,
@@ -33,13 +33,13 @@ impl Part {
     }
 }
 
-/// The parallel-axis term m(|d|²𝟙 − d dᵀ) [kg·m²] for an offset `d` [m].
+/// The parallel-axis term m(|d|²𝟙 − d dᵀ) [kg·m²] for an offset `d` \[m\].
 #[must_use]
 pub fn parallel_axis(mass: f64, d: &Vector3<f64>) -> Matrix3<f64> {
     mass * (Matrix3::identity() * d.norm_squared() - d * d.transpose())
 }
 
-/// Total mass [kg] and mass centre [m] of a set of parts.
+/// Total mass \[kg\] and mass centre \[m\] of a set of parts.
 #[must_use]
 pub fn mass_centre(parts: &[Part]) -> (f64, Vector3<f64>) {
     let m: f64 = parts.iter().map(|p| p.mass).sum();
@@ -66,7 +66,7 @@ pub fn cylinder(mass: f64, radius: f64, height: f64) -> (f64, f64) {
     (transverse, axial)
 }
 
-/// Thin uniform rod of length `l` [m] along axis `axis` (0, 1 or 2), about its centre.
+/// Thin uniform rod of length `l` \[m\] along axis `axis` (0, 1 or 2), about its centre.
 #[must_use]
 pub fn rod(mass: f64, l: f64, axis: usize) -> Matrix3<f64> {
     let i = mass * l * l / 12.0;
@@ -86,7 +86,7 @@ pub fn plate_13(mass: f64, l: f64, b: f64) -> Matrix3<f64> {
     ))
 }
 
-/// Rotation matrix (vector rotation) by `angle` [rad] about a1.
+/// Rotation matrix (vector rotation) by `angle` \[rad\] about a1.
 #[must_use]
 pub fn rot1(angle: f64) -> Matrix3<f64> {
     let (s, c) = angle.sin_cos();

@@ -28,7 +28,7 @@ use nalgebra::{Matrix3, Quaternion, SMatrix, SVector, UnitQuaternion, Vector3};
 pub struct State {
     /// Carrier angular velocity in carrier (platform) axes [rad/s].
     pub omega: Vector3<f64>,
-    /// Damper angles [rad] and rates [rad/s].
+    /// Damper angles \[rad\] and rates [rad/s].
     pub delta: [f64; 4],
     /// Fuel attitude relative to the carrier, quaternion (w, x, y, z).
     pub fuel_attitude: Quaternion<f64>,
@@ -229,7 +229,7 @@ fn axpy(s: &State, h: f64, d: &State) -> State {
     }
 }
 
-/// One classical RK4 step of length `h` [s] (the quaternion renormalized after the step).
+/// One classical RK4 step of length `h` \[s\] (the quaternion renormalized after the step).
 #[must_use]
 pub fn rk4_step(m: &NonlinearModel, s: &State, h: f64) -> State {
     let k1 = m.derivative(s);
@@ -255,8 +255,8 @@ pub struct EnvelopeFit {
     pub steps: usize,
 }
 
-/// Integrates from a transverse rate `omega1` [rad/s] for `duration` [s] with step `h` [s] and
-/// fits ½ ln E(t) = σ t + c by least squares over t ≥ `settle` [s], where
+/// Integrates from a transverse rate `omega1` [rad/s] for `duration` \[s\] with step `h` \[s\] and
+/// fits ½ ln E(t) = σ t + c by least squares over t ≥ `settle` \[s\], where
 /// E = ωᵀ J_tt ω is the carrier's transverse kinetic energy (constant for a pure rigid nutation
 /// of an asymmetric body, so its logarithm is a straight line of slope 2σ).
 ///

@@ -24,13 +24,13 @@ use std::f64::consts::PI;
 pub struct Damper {
     /// Active or locked.
     pub mode: BodyMode,
-    /// Particle mass m_d [kg].
+    /// Particle mass m_d \[kg\].
     pub mass: f64,
-    /// Arm length b_d [m].
+    /// Arm length b_d \[m\].
     pub arm_length: f64,
-    /// Hinge height above the system mass centre [m].
+    /// Hinge height above the system mass centre \[m\].
     pub hinge_lever: f64,
-    /// Particle height above the system mass centre, L1 = hinge lever + b_d [m].
+    /// Particle height above the system mass centre, L1 = hinge lever + b_d \[m\].
     pub particle_lever: f64,
     /// Spring k_d [N·m/rad].
     pub stiffness: f64,
@@ -45,15 +45,15 @@ pub struct Damper {
 pub struct Fuel {
     /// Active or locked.
     pub mode: BodyMode,
-    /// Mass m_f [kg].
+    /// Mass m_f \[kg\].
     pub mass: f64,
     /// Spin-axis inertia I_fa [kg·m²].
     pub axial_inertia: f64,
     /// Transverse inertia I_ft [kg·m²].
     pub transverse_inertia: f64,
-    /// Cavity-centre height above the system mass centre [m].
+    /// Cavity-centre height above the system mass centre \[m\].
     pub lever: f64,
-    /// Wetted-area moments (I_s1, I_s3) [m⁴] (paper, after Eq. 10).
+    /// Wetted-area moments (I_s1, I_s3) \[m⁴\] (paper, after Eq. 10).
     pub wetted_moments: (f64, f64),
     /// Skin-friction coefficient c_f [N·s/m³].
     pub skin_friction: f64,
@@ -78,15 +78,15 @@ pub struct DecouplingReport {
 pub struct Satellite {
     /// Rotor spin rate ω_s [rad/s].
     pub spin_rate: f64,
-    /// Rotor radius used [m] (solved when a target inertia ratio was given).
+    /// Rotor radius used \[m\] (solved when a target inertia ratio was given).
     pub rotor_radius: f64,
     /// Rotor spin inertia I_r [kg·m²].
     pub rotor_spin_inertia: f64,
     /// Rotor transverse inertia about its mass centre [kg·m²].
     pub rotor_transverse_inertia: f64,
-    /// Total mass [kg].
+    /// Total mass \[kg\].
     pub total_mass: f64,
-    /// System mass centre relative to the rotor mass centre [m].
+    /// System mass centre relative to the rotor mass centre \[m\].
     pub mass_centre: [f64; 3],
     /// Whole-satellite inertia about the system mass centre, all bodies rigid [kg·m²].
     pub inertia: Matrix3<f64>,
@@ -143,7 +143,7 @@ pub fn fuel_body(cfg: &SatelliteConfig) -> (f64, f64, f64) {
     }
 }
 
-/// The wetted-area moments (I_s1, I_s3) [m⁴] (paper, after Eq. 10).
+/// The wetted-area moments (I_s1, I_s3) \[m⁴\] (paper, after Eq. 10).
 #[must_use]
 pub fn wetted_moments(cavity_radius: f64, hollow_ratio: f64) -> (f64, f64) {
     let c2 = hollow_ratio * hollow_ratio;
@@ -345,7 +345,7 @@ impl Satellite {
     }
 }
 
-/// The inertia ratio a configuration would have with rotor radius `radius` [m].
+/// The inertia ratio a configuration would have with rotor radius `radius` \[m\].
 #[must_use]
 pub fn inertia_ratio_at_radius(cfg: &SatelliteConfig, radius: f64) -> f64 {
     ratio_at(cfg, radius).0

@@ -128,7 +128,7 @@ pub struct Fig7Point {
     pub growth_rate: f64,
     /// −Re N [1/s] (the plotted performance).
     pub decay_rate: f64,
-    /// −1/Re N [s].
+    /// −1/Re N \[s\].
     pub decay_time: f64,
     /// Im N [rad/s].
     pub frequency: f64,
