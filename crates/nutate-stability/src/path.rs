@@ -13,10 +13,11 @@ use crate::analysis::participation;
 use crate::config::{BodyMode, SatelliteConfig};
 use crate::eigen::{Solver, eigenpairs};
 use crate::error::{StabilityError, invalid};
-use crate::linalg::C64;
+use crate::linalg::{C64, dot_h, mat_vec};
 use crate::model::{Group, StateSystem};
 use crate::satellite::Satellite;
 use crate::track::{Tracked, left_vector, refine};
+use nalgebra::DMatrix;
 use serde::{Deserialize, Serialize};
 
 /// A scalar parameter of the satellite.
@@ -53,7 +54,7 @@ pub struct NutationPath {
     param: Parameter,
     /// Satellite resolved once when only the damper coefficient varies.
     fixed: Option<Satellite>,
-    points: Vec<(f64, Vec<Tracked>)>,
+    points: Vec<(f64, Vec<Tracked>, DMatrix<f64>)>,
     /// Parameter evaluations so far.
     pub evaluations: usize,
     /// Full eigendecompositions so far.
@@ -160,13 +161,21 @@ impl NutationPath {
             .points
             .iter()
             .min_by(|a, b| (a.0 - x).abs().total_cmp(&(b.0 - x).abs()))
-            .map(|p| p.1.clone());
+            .map(|p| (p.1.clone(), &p.2));
         let tracked = match nearest {
-            Some(prev) => {
+            Some((prev, a_prev)) => {
                 let mut out = Vec::with_capacity(prev.len());
                 let mut ok = true;
+                let da = &sys.a - a_prev;
                 for t in &prev {
-                    match refine(&sys.a, t, tol) {
+                    // First-order predictor λ + wᴴ ΔA v / wᴴ v (no factorization), so that one
+                    // Rayleigh step usually suffices.
+                    let mut t0 = t.clone();
+                    let den = dot_h(&t.left, &t.right);
+                    if den.norm() > 1e-8 {
+                        t0.lambda += dot_h(&t.left, &mat_vec(&da, &t.right)) / den;
+                    }
+                    match refine(&sys.a, &t0, tol) {
                         Ok(r) => {
                             self.factorizations += r.factorizations;
                             out.push(r);
@@ -196,7 +205,7 @@ impl NutationPath {
             .collect();
         shares.sort_by(|a, b| b.0.total_cmp(&a.0));
         let (s, t): (Vec<f64>, Vec<Tracked>) = shares.into_iter().unzip();
-        self.points.push((x, t.clone()));
+        self.points.push((x, t.clone(), sys.a.clone()));
         Ok((t, s))
     }
 

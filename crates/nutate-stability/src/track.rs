@@ -21,7 +21,8 @@ pub struct Tracked {
 }
 
 /// Refines an eigen-triple of `a` from a nearby estimate (the triple of a neighbouring
-/// parameter value), to |Δμ| ≤ 1e-13 (|μ| + 1) and residual ≤ `tolerance`.
+/// parameter value): Rayleigh steps until one corrects μ by ≤ 1e-6 (|μ| + 1) (cubic
+/// convergence then leaves ~1e-18), with residual ≤ `tolerance`.
 ///
 /// # Errors
 /// [`StabilityError::NoConvergence`] after 40 steps; [`StabilityError::Eigen`] for a residual
@@ -49,7 +50,11 @@ pub fn refine(
         };
         let step = (next - mu).norm();
         mu = next;
-        if step <= 1e-13 * (mu.norm() + 1.0) {
+        // Two-sided Rayleigh iteration converges cubically for a simple eigenvalue: once a
+        // step corrects the shift by ≤ 1e-6 (|μ| + 1), the remaining error is O(1e-18) × the
+        // eigenvector conditioning, below the 1e-13 the boundaries need; the residual test
+        // below guards the assumption.
+        if step <= 1e-6 * (mu.norm() + 1.0) {
             let res = relative_residual(a, mu, &v);
             if res > tolerance {
                 return Err(StabilityError::Eigen(format!("tracked residual {res:e}")));
