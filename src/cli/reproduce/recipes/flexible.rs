@@ -545,9 +545,25 @@ pub fn fig10_flexible(ctx: &Ctx, spins: &[f64]) -> anyhow::Result<(Vec<Series>, 
         spin_rates: spins.to_vec(),
         ..Fig10Options::default()
     };
-    let bar = ctx.progress.bar(1, "fig10 flexible R*");
+    let bar = ctx.progress.bar(2, "fig10 flexible R*");
     let points = figures::fig10(&base, &opts)?;
+    bar.inc(1);
+    // The array-driven instabilities above R = 1 grow at 1e-9 – 3e-7 1/s, under the caption's
+    // ε = 1e-6: the same boundary with ε = 1e-8 shows them (docs/flexible.md, 2.2 (d)).
+    let mut fine = opts.clone();
+    fine.scan.epsilon = 1e-8;
+    let fine_points = figures::fig10(&base, &fine)?;
     bar.finish_and_clear();
+    let fine_star: Vec<f64> = fine_points
+        .iter()
+        .map(|p| p.flexible.unwrap_or(f64::NAN))
+        .collect();
+    let fine_range = fine_star
+        .iter()
+        .filter(|v| v.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+            (a.min(v), b.max(v))
+        });
     let get = |f: fn(&figures::Fig10Point) -> Option<f64>| -> Vec<f64> {
         points.iter().map(|p| f(p).unwrap_or(f64::NAN)).collect()
     };
@@ -566,6 +582,13 @@ pub fn fig10_flexible(ctx: &Ctx, spins: &[f64]) -> anyhow::Result<(Vec<Series>, 
             get(|p| p.rigid),
         )
         .color(4),
+        Series::new(
+            "flexible R*, Re(N) > 10⁻⁸",
+            Style::Dashed,
+            spins.to_vec(),
+            fine_star,
+        )
+        .color(1),
     ];
     let pairs: Vec<(f64, f64, f64)> = points
         .iter()
@@ -592,15 +615,25 @@ pub fn fig10_flexible(ctx: &Ctx, spins: &[f64]) -> anyhow::Result<(Vec<Series>, 
     let finding = Finding {
         claim: "flex-ratio-boundary",
         computed: format!(
-            "R* − R_rigid between {min_gap:.4} and {max_gap:.4} over {} spin rates; smallest R* \
-             {min_star:.4}",
-            pairs.len()
+            "with the caption's ε = 10⁻⁶: R* − R_rigid between {min_gap:.4} and {max_gap:.4} \
+             over {} spin rates, smallest R* {min_star:.4}; with ε = 10⁻⁸: R* from {:.4} to \
+             {:.4}",
+            pairs.len(),
+            fine_range.0,
+            fine_range.1
         ),
         verdict,
-        why: "boundaries by scan and Brent in R with the damper locked, the high-frequency \
-              array undamped, one mode per class; agrees when R* ≥ R_rigid and R* ≥ 1 (the \
-              paper's statement), partly when only R* ≥ R_rigid holds"
-            .into(),
+        why: format!(
+            "boundaries by scan and Brent in R with the damper locked, the high-frequency array \
+             undamped, one mode per class; verdict at the caption's ε: agrees when R* ≥ R_rigid \
+             and R* ≥ 1 (the paper's statement), partly when only R* ≥ R_rigid{}",
+            if fine_range.1 > 1.0 && min_star < 1.0 {
+                "; R* > 1 appears only at ε = 10⁻⁸: the array-driven instabilities above R = 1 \
+                 grow more slowly than the caption's ε in this model"
+            } else {
+                ""
+            }
+        ),
     };
     Ok((series, finding))
 }
