@@ -146,7 +146,11 @@ fn crossing(
 /// Configuration or eigen failures.
 pub fn cd_band(cfg: &SatelliteConfig, opts: &BoundaryOptions) -> Result<CdBand, StabilityError> {
     let mut path = NutationPath::new(cfg, Parameter::DamperCoefficient)?;
-    let sat = Satellite::new(cfg)?;
+    // Resolved once by the path (the rotor-radius solve for a target R is the costly part).
+    let sat = match path.fixed_satellite() {
+        Some(s) => s.clone(),
+        None => Satellite::new(cfg)?,
+    };
     let (lo, hi) = (opts.cd_min.ln(), opts.cd_max.ln());
     let x0 = optimal_cd_estimate(&sat).map_or(0.5 * (lo + hi), |c| c.ln().clamp(lo, hi));
     let mut best = (x0, path.growth(x0.exp())?);
@@ -239,7 +243,11 @@ pub fn best_growth(
     opts: &BoundaryOptions,
 ) -> Result<(f64, f64), StabilityError> {
     let mut path = NutationPath::new(cfg, Parameter::DamperCoefficient)?;
-    let sat = Satellite::new(cfg)?;
+    // Resolved once by the path (the rotor-radius solve for a target R is the costly part).
+    let sat = match path.fixed_satellite() {
+        Some(s) => s.clone(),
+        None => Satellite::new(cfg)?,
+    };
     let (lo, hi) = (opts.cd_min.ln(), opts.cd_max.ln());
     let x0 = optimal_cd_estimate(&sat).map_or(0.5 * (lo + hi), |c| c.ln().clamp(lo, hi));
     let (x, g) = golden_min(

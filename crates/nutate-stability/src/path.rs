@@ -95,6 +95,12 @@ impl NutationPath {
         })
     }
 
+    /// The satellite resolved once for a damper-coefficient path (`None` for other paths).
+    #[must_use]
+    pub fn fixed_satellite(&self) -> Option<&Satellite> {
+        self.fixed.as_ref()
+    }
+
     /// The resolved satellite and reduced state system at parameter value `x`.
     ///
     /// # Errors
