@@ -53,12 +53,24 @@ pub struct EquinoctialElements {
     pub retrograde: bool,
 }
 
-fn finite_state(x: &State6, what: &str) -> Result<(), OrbitError> {
-    if x.iter().all(|v| v.is_finite()) {
+fn finite(vals: &[f64], what: &str) -> Result<(), OrbitError> {
+    if vals.iter().all(|v| v.is_finite()) {
         Ok(())
     } else {
         Err(OrbitError::NonFinite { what: what.into() })
     }
+}
+
+fn finite_state(x: &State6, what: &str) -> Result<(), OrbitError> {
+    finite(x.as_slice(), what)
+}
+
+/// The semi-major axis of an ellipse, a > 0.
+fn check_semi_major_axis(a: f64) -> Result<(), OrbitError> {
+    if a <= 0.0 {
+        return Err(OrbitError::invalid("semi_major_axis", a, "must be > 0"));
+    }
+    Ok(())
 }
 
 fn check_mu(mu: f64) -> Result<(), OrbitError> {
@@ -91,18 +103,8 @@ impl EquinoctialElements {
     /// [`OrbitError::NonFinite`], [`OrbitError::InvalidParameter`] (a ≤ 0, e ≥ 1).
     pub fn validate(&self) -> Result<(), OrbitError> {
         let vals = [self.a, self.h, self.k, self.p, self.q, self.mean_longitude];
-        if vals.iter().any(|v| !v.is_finite()) {
-            return Err(OrbitError::NonFinite {
-                what: "equinoctial elements".into(),
-            });
-        }
-        if self.a <= 0.0 {
-            return Err(OrbitError::invalid(
-                "semi_major_axis",
-                self.a,
-                "must be > 0",
-            ));
-        }
+        finite(&vals, "equinoctial elements")?;
+        check_semi_major_axis(self.a)?;
         let e = self.h.hypot(self.k);
         if e >= 1.0 {
             return Err(OrbitError::invalid(
@@ -282,18 +284,8 @@ impl ClassicalElements {
             self.arg_perigee,
             self.time_of_perigee,
         ];
-        if vals.iter().any(|v| !v.is_finite()) {
-            return Err(OrbitError::NonFinite {
-                what: "classical elements".into(),
-            });
-        }
-        if self.semi_major_axis <= 0.0 {
-            return Err(OrbitError::invalid(
-                "semi_major_axis",
-                self.semi_major_axis,
-                "must be > 0",
-            ));
-        }
+        finite(&vals, "classical elements")?;
+        check_semi_major_axis(self.semi_major_axis)?;
         if !(0.0..1.0).contains(&self.eccentricity) {
             return Err(OrbitError::invalid(
                 "eccentricity",

@@ -11,11 +11,12 @@
 
 use crate::OdConfig;
 use crate::config::{EstimatorKind, GaugeKind, SolveFor};
+use crate::estimate::ekf::FilterRun;
 use crate::estimate::{Problem, dimension, rotation_generators, whitened_jacobian};
 use crate::force::ForceModel;
 use crate::observability::analyse;
-use crate::simulate::Scenario;
-use crate::solve::estimate;
+use crate::simulate::{Scenario, Simulation};
+use crate::solve::{Outcome, estimate};
 use crate::{OrbitError, State6};
 use serde::{Deserialize, Serialize};
 
@@ -83,31 +84,39 @@ pub struct NeesReport {
     pub consistent: bool,
 }
 
+/// The configured scenario, its simulated data, and the target-only EKF and batch fits from
+/// the configured initial guess.
+struct TargetFits {
+    sc: Scenario,
+    sim: Simulation,
+    ekf: Outcome,
+    bat: Outcome,
+}
+
+fn target_fits(cfg: &OdConfig) -> Result<TargetFits, OrbitError> {
+    let sc = Scenario::new(cfg)?;
+    let sim = sc.simulate(cfg.measurements.seed)?;
+    let guess = sc.initial_guess(6, cfg.estimator.guess_seed);
+    let fit = |kind| estimate(&sc, &sim.observations, kind, SolveFor::Target, &guess);
+    let ekf = fit(EstimatorKind::Ekf)?;
+    let bat = fit(EstimatorKind::Batch)?;
+    Ok(TargetFits { sc, sim, ekf, bat })
+}
+
+/// The filter run of an EKF outcome.
+fn filter_run(ekf: &Outcome) -> Result<&FilterRun, OrbitError> {
+    ekf.filter.as_ref().ok_or_else(|| OrbitError::Unsupported {
+        reason: "no filter run".into(),
+    })
+}
+
 /// Target position error against time for the configured scenario (target-only estimation).
 ///
 /// # Errors
 /// Simulation and estimation errors.
 pub fn position_error_series(cfg: &OdConfig) -> Result<ErrorSeries, OrbitError> {
-    let sc = Scenario::new(cfg)?;
-    let sim = sc.simulate(cfg.measurements.seed)?;
-    let guess = sc.initial_guess(6, cfg.estimator.guess_seed);
-    let ekf = estimate(
-        &sc,
-        &sim.observations,
-        EstimatorKind::Ekf,
-        SolveFor::Target,
-        &guess,
-    )?;
-    let bat = estimate(
-        &sc,
-        &sim.observations,
-        EstimatorKind::Batch,
-        SolveFor::Target,
-        &guess,
-    )?;
-    let run = ekf.filter.as_ref().ok_or_else(|| OrbitError::Unsupported {
-        reason: "no filter run".into(),
-    })?;
+    let TargetFits { sc, ekf, bat, .. } = target_fits(cfg)?;
+    let run = filter_run(&ekf)?;
     let sm = ekf
         .smoothed
         .as_ref()
@@ -153,26 +162,8 @@ pub fn position_error_series(cfg: &OdConfig) -> Result<ErrorSeries, OrbitError> 
 /// # Errors
 /// Simulation and estimation errors.
 pub fn residual_series(cfg: &OdConfig) -> Result<ResidualSeries, OrbitError> {
-    let sc = Scenario::new(cfg)?;
-    let sim = sc.simulate(cfg.measurements.seed)?;
-    let guess = sc.initial_guess(6, cfg.estimator.guess_seed);
-    let ekf = estimate(
-        &sc,
-        &sim.observations,
-        EstimatorKind::Ekf,
-        SolveFor::Target,
-        &guess,
-    )?;
-    let bat = estimate(
-        &sc,
-        &sim.observations,
-        EstimatorKind::Batch,
-        SolveFor::Target,
-        &guess,
-    )?;
-    let run = ekf.filter.as_ref().ok_or_else(|| OrbitError::Unsupported {
-        reason: "no filter run".into(),
-    })?;
+    let TargetFits { sim, ekf, bat, .. } = target_fits(cfg)?;
+    let run = filter_run(&ekf)?;
     Ok(ResidualSeries {
         t: sim.observations.iter().map(|o| o.t).collect(),
         ekf_innovation: run.steps[1..].iter().map(|s| s.innovation).collect(),

@@ -108,18 +108,11 @@ fn solve_step(
     let mut rows = jw.nrows();
     let prior_rows = match (&opts.gauge, &opts.prior) {
         (GaugeKind::APriori, Some((mean, cov))) => {
-            let chol = cov
-                .clone()
-                .cholesky()
-                .ok_or_else(|| OrbitError::NotPositiveDefinite {
-                    what: "a-priori covariance".into(),
-                })?;
-            let l_inv = chol
-                .l()
-                .try_inverse()
-                .ok_or_else(|| OrbitError::NotPositiveDefinite {
-                    what: "a-priori covariance".into(),
-                })?;
+            let not_pd = || OrbitError::NotPositiveDefinite {
+                what: "a-priori covariance".into(),
+            };
+            let chol = cov.clone().cholesky().ok_or_else(not_pd)?;
+            let l_inv = chol.l().try_inverse().ok_or_else(not_pd)?;
             rows += dim;
             Some((l_inv.clone(), &l_inv * (mean - x)))
         }
