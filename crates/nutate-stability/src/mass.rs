@@ -1,7 +1,13 @@
 //! Rigid-body mass properties: parts, standard solids and the parallel-axis theorem.
+//!
+//! The mechanics (parallel-axis shift, composite mass centre and inertia, the solid cylinder)
+//! is [`nutate_kinematics`]'s [`MassProperties`] and [`InertiaTensor`]; this module keeps the
+//! crate's [`Part`] (which, unlike [`MassProperties`], may be massless, as an empty array
+//! blanket or boom is) and thin wrappers over them.
 
 use crate::error::{StabilityError, invalid};
 use nalgebra::{Matrix3, Vector3};
+use nutate_kinematics::{InertiaTensor, MassProperties};
 
 /// A rigid part: mass \[kg\], mass-centre position \[m\] and inertia tensor about its own mass
 /// centre [kg·m²], all in platform axes.
@@ -31,39 +37,77 @@ impl Part {
     pub fn inertia_about(&self, point: &Vector3<f64>) -> Matrix3<f64> {
         self.inertia + parallel_axis(self.mass, &(self.position - point))
     }
-}
 
-/// The parallel-axis term m(|d|²𝟙 − d dᵀ) [kg·m²] for an offset `d` \[m\].
-#[must_use]
-pub fn parallel_axis(mass: f64, d: &Vector3<f64>) -> Matrix3<f64> {
-    mass * (Matrix3::identity() * d.norm_squared() - d * d.transpose())
-}
-
-/// Total mass \[kg\] and mass centre \[m\] of a set of parts.
-#[must_use]
-pub fn mass_centre(parts: &[Part]) -> (f64, Vector3<f64>) {
-    let m: f64 = parts.iter().map(|p| p.mass).sum();
-    let first: Vector3<f64> = parts.iter().map(|p| p.mass * p.position).sum();
-    if m > 0.0 {
-        (m, first / m)
-    } else {
-        (0.0, Vector3::zeros())
+    /// The part as validated [`MassProperties`].
+    ///
+    /// # Errors
+    /// As [`MassProperties::new`] and [`InertiaTensor::new`] (a massless part is refused).
+    pub fn mass_properties(&self) -> nutate_kinematics::Result<MassProperties> {
+        MassProperties::new(self.mass, self.position, InertiaTensor::new(self.inertia)?)
     }
 }
 
-/// Inertia of a set of parts about `point` [kg·m²].
+/// The parallel-axis term m(|d|²𝟙 − d dᵀ) [kg·m²] for an offset `d` \[m\]
+/// ([`InertiaTensor::point_mass_term`]).
+#[must_use]
+pub fn parallel_axis(mass: f64, d: &Vector3<f64>) -> Matrix3<f64> {
+    InertiaTensor::point_mass_term(mass, d)
+}
+
+/// The composite ([`MassProperties::composite`]) of the massive parts, and the summed inertia
+/// of the massless ones (which no shift changes); `Ok(None)` composite if every part is
+/// massless.
+fn composite(parts: &[Part]) -> nutate_kinematics::Result<(Option<MassProperties>, Matrix3<f64>)> {
+    let massless = parts
+        .iter()
+        .filter(|p| p.mass == 0.0)
+        .map(|p| p.inertia)
+        .sum();
+    let massive = parts
+        .iter()
+        .filter(|p| p.mass != 0.0)
+        .map(Part::mass_properties)
+        .collect::<nutate_kinematics::Result<Vec<_>>>()?;
+    if massive.is_empty() {
+        return Ok((None, massless));
+    }
+    Ok((Some(MassProperties::composite(&massive)?), massless))
+}
+
+/// Total mass \[kg\] and mass centre \[m\] of a set of parts: zero and the origin if they are
+/// all massless, NaN for parts that are not valid mass properties.
+#[must_use]
+pub fn mass_centre(parts: &[Part]) -> (f64, Vector3<f64>) {
+    match composite(parts) {
+        Ok((Some(c), _)) => (c.mass, c.centre),
+        Ok((None, _)) => (0.0, Vector3::zeros()),
+        Err(_) => (f64::NAN, Vector3::repeat(f64::NAN)),
+    }
+}
+
+/// Inertia of a set of parts about `point` [kg·m²] (NaN for parts that are not valid mass
+/// properties or a non-finite point).
 #[must_use]
 pub fn inertia_about(parts: &[Part], point: &Vector3<f64>) -> Matrix3<f64> {
-    parts.iter().map(|p| p.inertia_about(point)).sum()
+    let nan = || Matrix3::repeat(f64::NAN);
+    match composite(parts) {
+        Ok((Some(c), massless)) => c
+            .inertia_about(point)
+            .map_or_else(|_| nan(), |j| j.matrix() + massless),
+        Ok((None, massless)) => massless,
+        Err(_) => nan(),
+    }
 }
 
 /// Homogeneous solid cylinder about its mass centre, axis along a3: (I_t, I_t, I_a) with
-/// I_a = m a²/2, I_t = m(3a² + h²)/12 [kg·m²].
+/// I_a = m a²/2, I_t = m(3a² + h²)/12 [kg·m²] ([`MassProperties::solid_cylinder`]; NaN for a
+/// mass ≤ 0 or a negative or non-finite dimension).
 #[must_use]
 pub fn cylinder(mass: f64, radius: f64, height: f64) -> (f64, f64) {
-    let axial = 0.5 * mass * radius * radius;
-    let transverse = mass * (3.0 * radius * radius + height * height) / 12.0;
-    (transverse, axial)
+    MassProperties::solid_cylinder(mass, radius, height).map_or((f64::NAN, f64::NAN), |c| {
+        let j = c.inertia.matrix();
+        (j[(0, 0)], j[(2, 2)])
+    })
 }
 
 /// Thin uniform rod of length `l` \[m\] along axis `axis` (0, 1 or 2), about its centre.
