@@ -125,13 +125,17 @@ impl NutateConfig {
             origin: "default".into(),
             message: e.to_string(),
         })?;
+        let mut cfg = base;
         for expr in overrides {
             apply_override(&mut tree, expr)?;
+            // Parse after each override so that a value of the wrong type is blamed on the
+            // expression that brought it in.
+            cfg = Self::deserialize(tree.clone()).map_err(|e| ConfigError::Override {
+                expr: expr.clone(),
+                reason: e.to_string(),
+            })?;
         }
-        serde_json::from_value(tree).map_err(|e| ConfigError::Parse {
-            origin: "--set overrides".into(),
-            message: e.to_string(),
-        })
+        Ok(cfg)
     }
 
     /// The configuration as pretty TOML.
@@ -201,6 +205,15 @@ mod tests {
         assert!(e.to_string().contains("no_such_key"), "{e}");
         let e = NutateConfig::load(None, &["novalue".into()]).unwrap_err();
         assert!(matches!(e, ConfigError::Override { .. }));
+    }
+
+    #[test]
+    fn override_of_wrong_type_names_the_expression() {
+        let e = NutateConfig::load(None, &["satellite.spin_rate=fast".into()]).unwrap_err();
+        let text = e.to_string();
+        assert!(text.contains("satellite.spin_rate=fast"), "{text}");
+        let ok = NutateConfig::load(None, &["satellite.spin_rate=9.65".into()]).unwrap();
+        assert!((ok.satellite.spin_rate - 9.65).abs() < 1e-15);
     }
 
     #[test]

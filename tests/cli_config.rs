@@ -40,38 +40,9 @@ fn default_prints_the_embedded_configuration_as_toml_and_json() {
     for section in ["array", "satellite", "od"] {
         assert!(v[section].is_object(), "no {section} section in {v}");
     }
+    // serde_json's `float_roundtrip` feature is on, so JSON round-trips to the last bit too.
     let from_json = NutateConfig::from_text(&stdout(&o), false, "stdout").unwrap();
-    // serde_json's default float parser is not correctly rounded (its `float_roundtrip`
-    // feature is), so JSON may come back one or two ulps off; TOML round-trips exactly.
-    let back = serde_json::to_value(&from_json).unwrap();
-    let default = serde_json::to_value(NutateConfig::default()).unwrap();
-    assert_close(&back, &default, "");
-}
-
-/// Equal trees, numbers within 4 ulps (4 ε relative).
-fn assert_close(a: &Value, b: &Value, at: &str) {
-    match (a, b) {
-        (Value::Object(x), Value::Object(y)) => {
-            assert_eq!(x.len(), y.len(), "{at}");
-            for (k, v) in x {
-                assert_close(v, &y[k], &format!("{at}.{k}"));
-            }
-        }
-        (Value::Array(x), Value::Array(y)) => {
-            assert_eq!(x.len(), y.len(), "{at}");
-            for (i, (u, v)) in x.iter().zip(y).enumerate() {
-                assert_close(u, v, &format!("{at}.{i}"));
-            }
-        }
-        (Value::Number(x), Value::Number(y)) => {
-            let (x, y) = (x.as_f64().unwrap(), y.as_f64().unwrap());
-            assert!(
-                (x - y).abs() <= 4.0 * f64::EPSILON * x.abs().max(y.abs()),
-                "{at}: {x} vs {y}"
-            );
-        }
-        _ => assert_eq!(a, b, "{at}"),
-    }
+    assert_eq!(from_json, NutateConfig::default());
 }
 
 #[test]
