@@ -4,7 +4,7 @@
 mod common;
 
 use approx::assert_relative_eq;
-use common::{Gyrostat, eigenvalues, gyrostat, has_eigenvalue, spinning_body};
+use common::{Gyrostat, base_gyrostat, eigenvalues, gyrostat, has_eigenvalue, spinning_body};
 use nalgebra::{Complex, Vector3};
 use nutate_lagrange::components::{CoordinateSpring, Particle, PointSpring};
 use nutate_lagrange::{Angle, Axis, FrameDef, LagrangeError, MatrixKind, Offset, System};
@@ -54,13 +54,8 @@ fn torque_free_body_each_principal_axis() {
 #[test]
 fn gyrostat_nutation_frequency_eq3() {
     let g = Gyrostat {
-        platform: [120.0, 150.0, 90.0],
-        rotor_transverse: 40.0,
-        rotor_axial: 70.0,
-        spin: 7.65,
         rotor_offset: 0.0,
-        masses: [300.0, 200.0],
-        attitude: [0.0, 0.0, 0.0],
+        ..base_gyrostat()
     };
     let lin = gyrostat(&g).linearize().unwrap();
     let i1 = g.platform[0] + g.rotor_transverse;

@@ -5,65 +5,20 @@
 mod common;
 
 use approx::assert_relative_eq;
-use common::{Gyrostat, eigenvalues, gyrostat, has_eigenvalue};
-use nalgebra::{Complex, Matrix3, Vector3};
-use nutate_lagrange::components::{
-    ModalAppendage, ModalData, ModeData, Particle, RigidBody, despun_to_rotor,
+use common::{
+    FuelTorque, Gyrostat, base_gyrostat, despun_tilts, eigenvalues, gyrostat, has_eigenvalue,
 };
+use nalgebra::{Complex, Matrix3, Vector3};
+use nutate_lagrange::components::{ModalAppendage, ModalData, ModeData, Particle, RigidBody};
 use nutate_lagrange::{
-    Angle, Axis, Component, Context, Contribution, CoordId, FrameDef, Jet, LagrangeError,
-    MatrixKind, Offset, System,
+    Angle, Axis, Context, FrameDef, FrameId, LagrangeError, MatrixKind, Offset, System,
 };
 use std::sync::Arc;
-
-fn base() -> Gyrostat {
-    Gyrostat {
-        platform: [120.0, 150.0, 90.0],
-        rotor_transverse: 40.0,
-        rotor_axial: 70.0,
-        spin: 7.65,
-        rotor_offset: 0.2,
-        masses: [300.0, 200.0],
-        attitude: [0.0, 0.0, 0.0],
-    }
-}
-
-/// The fuel tilts φ (rotor axes) from despun tilts ξ through Eq. 11.
-fn phi(
-    ctx: &Context<'_>,
-    spin: f64,
-    beta: CoordId,
-    xi: [CoordId; 2],
-) -> Result<[Jet; 2], LagrangeError> {
-    let psi = ctx.spinning(spin, 0.0, Some(beta))?;
-    let (x1, x2) = (ctx.coordinate(xi[0])?, ctx.coordinate(xi[1])?);
-    Ok(despun_to_rotor(&psi, [&x1, &x2]))
-}
-
-/// The paper's fuel torque τ = −I_s1 c_f φ̇ (fuel axes) by virtual work through φ.
-struct FuelTorque {
-    d_f: f64,
-    spin: f64,
-    beta: CoordId,
-    xi: [CoordId; 2],
-}
-
-impl Component for FuelTorque {
-    fn name(&self) -> &str {
-        "fuel torque"
-    }
-    fn contribute(&self, ctx: &Context<'_>, out: &mut Contribution) -> Result<(), LagrangeError> {
-        let [p1, p2] = phi(ctx, self.spin, self.beta, self.xi)?;
-        let forces = [p1.rate.scale(-self.d_f), p2.rate.scale(-self.d_f)];
-        out.add_virtual_work(&forces, &[p1.value, p2.value]);
-        Ok(())
-    }
-}
 
 /// Gyrostat plus a symmetric fuel body tilting relative to the rotor, by `(φ2, φ1)` angles
 /// that are either coordinates (`despun = false`) or Eq. 11 functions of ξ.
 fn with_fuel(despun: bool, d_f: f64) -> System {
-    let g = base();
+    let g = base_gyrostat();
     let mut sys = gyrostat(&g);
     let rotor = sys.frame_id("rotor").unwrap();
     let beta = sys.registry().find("beta").unwrap();
@@ -71,8 +26,8 @@ fn with_fuel(despun: bool, d_f: f64) -> System {
     let x2 = sys.add_coordinate("xi2", "fuel").unwrap();
     let spin = g.spin;
     let (a1, a2) = if despun {
-        let f1 = move |ctx: &Context<'_>| Ok(phi(ctx, spin, beta, [x1, x2])?[0].clone());
-        let f2 = move |ctx: &Context<'_>| Ok(phi(ctx, spin, beta, [x1, x2])?[1].clone());
+        let f1 = move |ctx: &Context<'_>| Ok(despun_tilts(ctx, spin, beta, [x1, x2])?[0].clone());
+        let f2 = move |ctx: &Context<'_>| Ok(despun_tilts(ctx, spin, beta, [x1, x2])?[1].clone());
         (Angle::Custom(Arc::new(f1)), Angle::Custom(Arc::new(f2)))
     } else {
         (Angle::Coordinate(x1), Angle::Coordinate(x2))
@@ -205,7 +160,7 @@ fn one_mode(h_coef: f64, p: [f64; 3], m_eta: f64, omega_n: f64) -> ModalData {
 fn one_flexible_mode_on_a_gyrostat() {
     let g = Gyrostat {
         rotor_offset: 0.0,
-        ..base()
+        ..base_gyrostat()
     };
     let (hc, m_eta, wn) = (3.0, 2.0, 3.4);
     let mut sys = gyrostat(&g);
@@ -248,11 +203,9 @@ fn one_flexible_mode_on_a_gyrostat() {
     );
 }
 
-#[test]
-fn mass_centre_correction_rigid_and_modal() {
-    // A platform turning about 3 carrying a particle at radius r: about the combined mass
-    // centre the inertia is I_p + μ r², μ = m M/(m + M).
-    let (ip, mp, m, r) = (20.0, 100.0, 5.0, 1.3);
+/// A rigid platform of inertia `ip` about axis 3 and mass `mp`, turning about 3 by the
+/// coordinate `theta`; returns the system and the platform frame.
+fn turning_platform(ip: f64, mp: f64) -> (System, FrameId) {
     let mut sys = System::new();
     let th = sys.add_coordinate("theta", "spin").unwrap();
     let f = sys
@@ -268,6 +221,15 @@ fn mass_centre_correction_rigid_and_modal() {
         )
         .unwrap(),
     );
+    (sys, f)
+}
+
+#[test]
+fn mass_centre_correction_rigid_and_modal() {
+    // A platform turning about 3 carrying a particle at radius r: about the combined mass
+    // centre the inertia is I_p + μ r², μ = m M/(m + M).
+    let (ip, mp, m, r) = (20.0, 100.0, 5.0, 1.3);
+    let (mut sys, f) = turning_platform(ip, mp);
     sys.add(Particle::new("mass", f, m, Offset::fixed(r, 0.0, 0.0)).unwrap());
     let inertial = sys.linearize().unwrap();
     assert_relative_eq!(inertial.mass[(0, 0)], ip + m * r * r, max_relative = 1e-14);
@@ -281,21 +243,7 @@ fn mass_centre_correction_rigid_and_modal() {
 
     // Appendage modal mass about the system mass centre: mη − |P|²/m_total (notes §5.3).
     let pvec = [0.0, 1.5, 0.4];
-    let mut sys = System::new();
-    let th = sys.add_coordinate("theta", "spin").unwrap();
-    let f = sys
-        .add_frame(FrameDef::new("platform", None).rotate(Axis::Three, Angle::Coordinate(th)))
-        .unwrap();
-    sys.add(
-        RigidBody::new(
-            "platform",
-            f,
-            mp,
-            Vector3::zeros(),
-            Matrix3::identity() * ip,
-        )
-        .unwrap(),
-    );
+    let (mut sys, f) = turning_platform(ip, mp);
     let app =
         ModalAppendage::new(&mut sys, "array", "array", f, one_mode(0.0, pvec, 2.0, 1.0)).unwrap();
     sys.add(app);

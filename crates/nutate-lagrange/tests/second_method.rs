@@ -4,13 +4,13 @@
 
 mod common;
 
-use common::rot;
+use common::{eps, matches_fd, platform_and_rotor, re, rot};
 use nalgebra::{DMatrix, Matrix3, Rotation3, Vector3};
 use nutate_kinematics::{Dual, Real};
 use nutate_lagrange::components::{
     CoordinateDamper, CoordinateSpring, LinearForce, Particle, RigidBody,
 };
-use nutate_lagrange::{Angle, Axis, EulerSequence, FrameDef, LinearSystem, Offset, System};
+use nutate_lagrange::{LinearSystem, Offset, System};
 use proptest::prelude::*;
 
 const N: usize = 7; // alpha3, alpha2, alpha1, beta, x, y, z
@@ -59,13 +59,6 @@ fn velocities<S: Real>(m: &Model, q: &[S; N], u: &[S; N], t: &S) -> [Vector3<S>;
     [w, w_r, v_r, v_p]
 }
 
-fn re(v: &Vector3<Dual>) -> Vector3<f64> {
-    v.map(|d| d.re)
-}
-fn eps(v: &Vector3<Dual>) -> Vector3<f64> {
-    v.map(|d| d.eps)
-}
-
 /// Kane's residual Σ_b [∂ω_b/∂q̇_j·(Iω̇ + ω×Iω) + m ∂v_b/∂q̇_j·a_b] + ∂U/∂q_j + ∂R/∂q̇_j.
 fn residual(m: &Model, q: &[f64; N], u: &[f64; N], udot: &[f64; N], t: f64) -> [f64; N] {
     // Rates along the trajectory q + u τ + ½ u̇ τ², exact by dual numbers in τ.
@@ -112,33 +105,7 @@ fn fd_matrices(m: &Model) -> [DMatrix<f64>; 3] {
         0.0,
         0.0,
     ];
-    let z = [0.0; N];
-    let h = 1e-3;
-    let mut mats = [
-        DMatrix::zeros(N, N),
-        DMatrix::zeros(N, N),
-        DMatrix::zeros(N, N),
-    ];
-    for (which, mat) in mats.iter_mut().enumerate() {
-        for k in 0..N {
-            let eval = |s: f64| {
-                let (mut q, mut u, mut a) = (q0, z, z);
-                match which {
-                    0 => a[k] += s,
-                    1 => u[k] += s,
-                    _ => q[k] += s,
-                }
-                residual(m, &q, &u, &a, 0.37)
-            };
-            let (p1, m1, p2, m2) = (eval(h), eval(-h), eval(h / 2.0), eval(-h / 2.0));
-            for j in 0..N {
-                let d1 = (p1[j] - m1[j]) / (2.0 * h);
-                let d2 = (p2[j] - m2[j]) / h;
-                mat[(j, k)] = (4.0 * d2 - d1) / 3.0;
-            }
-        }
-    }
-    mats
+    common::fd_matrices(q0, |q, u, a| residual(m, q, u, a, 0.37))
 }
 
 fn build(m: &Model) -> System {
@@ -155,26 +122,7 @@ fn build(m: &Model) -> System {
         .iter()
         .map(|n| sys.add_coordinate(n, "particle").unwrap())
         .collect();
-    let p = sys
-        .add_frame(FrameDef::new("platform", None).euler(
-            EulerSequence::S321,
-            [
-                Angle::Coordinate(ids[0]),
-                Angle::Coordinate(ids[1]),
-                Angle::Coordinate(ids[2]),
-            ],
-        ))
-        .unwrap();
-    let r = sys
-        .add_frame(FrameDef::new("rotor", Some(p)).rotate(
-            Axis::Three,
-            Angle::Spinning {
-                rate: m.spin,
-                phase: 0.0,
-                perturbation: Some(beta),
-            },
-        ))
-        .unwrap();
+    let (p, r) = platform_and_rotor(&mut sys, [ids[0], ids[1], ids[2]], m.spin, beta);
     sys.add(RigidBody::new("platform", p, m.m_platform, Vector3::zeros(), m.platform).unwrap());
     let ir = Matrix3::from_diagonal(&Vector3::new(m.rotor_t, m.rotor_t, m.rotor_s));
     sys.add(RigidBody::new("rotor", r, m.m_rotor, Vector3::new(0.0, 0.0, m.offset), ir).unwrap());
@@ -192,10 +140,6 @@ fn build(m: &Model) -> System {
         sys.add(CoordinateDamper::new(*id, m.c).unwrap());
     }
     sys
-}
-
-fn rel_err(a: &DMatrix<f64>, b: &DMatrix<f64>) -> f64 {
-    (a - b).amax() / a.amax().max(b.amax())
 }
 
 fn model_strategy() -> impl Strategy<Value = Model> {
@@ -267,11 +211,9 @@ proptest! {
     #[test]
     fn extracted_matrices_match_newton_euler(m in model_strategy()) {
         let lin = build(&m).linearize().unwrap();
-        let [fm, fc, fk] = fd_matrices(&m);
+        let fd = fd_matrices(&m);
         // 1e-8 relative (the bar); the FD error budget above is ~1e-11.
-        prop_assert!(rel_err(&lin.mass, &fm) < 1e-8, "M: {}", rel_err(&lin.mass, &fm));
-        prop_assert!(rel_err(&lin.velocity_matrix(), &fc) < 1e-8, "C: {}", rel_err(&lin.velocity_matrix(), &fc));
-        prop_assert!(rel_err(&lin.displacement_matrix(), &fk) < 1e-8, "K: {}", rel_err(&lin.displacement_matrix(), &fk));
+        matches_fd(&lin, &fd, 1e-8)?;
         check_invariants(&lin);
     }
 

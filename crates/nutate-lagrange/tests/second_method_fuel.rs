@@ -5,14 +5,11 @@
 
 mod common;
 
-use common::rot;
+use common::{FuelTorque, despun_tilts, eps, matches_fd, platform_and_rotor, re, rot};
 use nalgebra::{DMatrix, Matrix3, Vector3};
 use nutate_kinematics::{Dual, Real};
-use nutate_lagrange::components::{RigidBody, despun_to_rotor};
-use nutate_lagrange::{
-    Angle, Axis, Component, Context, Contribution, CoordId, EulerSequence, FrameDef, Jet,
-    LagrangeError, System,
-};
+use nutate_lagrange::components::RigidBody;
+use nutate_lagrange::{Angle, Axis, Context, CoordId, FrameDef, System};
 use proptest::prelude::*;
 use std::sync::Arc;
 
@@ -54,13 +51,6 @@ fn kinematics<S: Real>(m: &Model, q: &[S; N], u: &[S; N], t: &S) -> [Vector3<S>;
     [w, wr, wf, Vector3::new(p1d, p2d, S::zero())]
 }
 
-fn re(v: &Vector3<Dual>) -> Vector3<f64> {
-    v.map(|d| d.re)
-}
-fn eps(v: &Vector3<Dual>) -> Vector3<f64> {
-    v.map(|d| d.eps)
-}
-
 fn residual(m: &Model, q: &[f64; N], u: &[f64; N], a: &[f64; N], t: f64) -> [f64; N] {
     let qt: [Dual; N] = core::array::from_fn(|i| Dual::new(q[i], u[i]));
     let ut: [Dual; N] = core::array::from_fn(|i| Dual::new(u[i], a[i]));
@@ -92,61 +82,7 @@ fn residual(m: &Model, q: &[f64; N], u: &[f64; N], a: &[f64; N], t: f64) -> [f64
 
 /// Central differences with one Richardson step (see second_method.rs for the error budget).
 fn fd_matrices(m: &Model) -> [DMatrix<f64>; 3] {
-    let h = 1e-3;
-    let z = [0.0; N];
-    let mut mats = [
-        DMatrix::zeros(N, N),
-        DMatrix::zeros(N, N),
-        DMatrix::zeros(N, N),
-    ];
-    for (which, mat) in mats.iter_mut().enumerate() {
-        for k in 0..N {
-            let eval = |s: f64| {
-                let (mut q, mut u, mut a) = (z, z, z);
-                [&mut a, &mut u, &mut q][which][k] += s;
-                residual(m, &q, &u, &a, 0.37)
-            };
-            let (p1, m1, p2, m2) = (eval(h), eval(-h), eval(h / 2.0), eval(-h / 2.0));
-            for j in 0..N {
-                let d1 = (p1[j] - m1[j]) / (2.0 * h);
-                let d2 = (p2[j] - m2[j]) / h;
-                mat[(j, k)] = (4.0 * d2 - d1) / 3.0;
-            }
-        }
-    }
-    mats
-}
-
-fn tilts(
-    ctx: &Context<'_>,
-    spin: f64,
-    beta: CoordId,
-    xi: [CoordId; 2],
-) -> Result<[Jet; 2], LagrangeError> {
-    let psi = ctx.spinning(spin, 0.0, Some(beta))?;
-    let (a, b) = (ctx.coordinate(xi[0])?, ctx.coordinate(xi[1])?);
-    Ok(despun_to_rotor(&psi, [&a, &b]))
-}
-
-struct FuelTorque {
-    d_f: f64,
-    spin: f64,
-    beta: CoordId,
-    xi: [CoordId; 2],
-}
-
-impl Component for FuelTorque {
-    fn name(&self) -> &str {
-        "fuel torque"
-    }
-    fn contribute(&self, ctx: &Context<'_>, out: &mut Contribution) -> Result<(), LagrangeError> {
-        let [p1, p2] = tilts(ctx, self.spin, self.beta, self.xi)?;
-        out.add_virtual_work(
-            &[p1.rate.scale(-self.d_f), p2.rate.scale(-self.d_f)],
-            &[p1.value, p2.value],
-        );
-        Ok(())
-    }
+    common::fd_matrices([0.0; N], |q, u, a| residual(m, q, u, a, 0.37))
 }
 
 fn build(m: &Model) -> System {
@@ -156,30 +92,11 @@ fn build(m: &Model) -> System {
         .map(|n| sys.add_coordinate(n, "q").unwrap())
         .collect();
     let (beta, xi) = (ids[3], [ids[4], ids[5]]);
-    let p = sys
-        .add_frame(FrameDef::new("platform", None).euler(
-            EulerSequence::S321,
-            [
-                Angle::Coordinate(ids[0]),
-                Angle::Coordinate(ids[1]),
-                Angle::Coordinate(ids[2]),
-            ],
-        ))
-        .unwrap();
     let spin = m.spin;
-    let r = sys
-        .add_frame(FrameDef::new("rotor", Some(p)).rotate(
-            Axis::Three,
-            Angle::Spinning {
-                rate: spin,
-                phase: 0.0,
-                perturbation: Some(beta),
-            },
-        ))
-        .unwrap();
+    let (p, r) = platform_and_rotor(&mut sys, [ids[0], ids[1], ids[2]], spin, beta);
     let tilt = |k: usize| {
         Angle::Custom(Arc::new(move |ctx: &Context<'_>| {
-            Ok(tilts(ctx, spin, beta, xi)?[k].clone())
+            Ok(despun_tilts(ctx, spin, beta, xi)?[k].clone())
         }))
     };
     let f = sys
@@ -229,10 +146,6 @@ fn build(m: &Model) -> System {
     sys
 }
 
-fn rel_err(a: &DMatrix<f64>, b: &DMatrix<f64>) -> f64 {
-    (a - b).amax() / a.amax().max(b.amax())
-}
-
 fn strategy() -> impl Strategy<Value = Model> {
     (
         (50.0..200.0f64, 50.0..200.0f64, 0.1..0.9f64),
@@ -255,11 +168,9 @@ proptest! {
     #[test]
     fn eq11_fuel_matches_kane_equations(m in strategy()) {
         let lin = build(&m).linearize().unwrap();
-        let [fm, fc, fk] = fd_matrices(&m);
+        let fd = fd_matrices(&m);
         // 1e-8 relative, as for the time-independent model; the explicit-time differences add
         // ~1e-12 (System::time_step) to the FD budget of ~1e-11.
-        prop_assert!(rel_err(&lin.mass, &fm) < 1e-8, "M: {}", rel_err(&lin.mass, &fm));
-        prop_assert!(rel_err(&lin.velocity_matrix(), &fc) < 1e-8, "C: {}", rel_err(&lin.velocity_matrix(), &fc));
-        prop_assert!(rel_err(&lin.displacement_matrix(), &fk) < 1e-8, "K: {}", rel_err(&lin.displacement_matrix(), &fk));
+        matches_fd(&lin, &fd, 1e-8)?;
     }
 }

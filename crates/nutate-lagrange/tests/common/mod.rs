@@ -1,10 +1,14 @@
 //! Shared helpers for the integration tests: model builders and eigenvalues.
 #![allow(dead_code)]
 
-use nalgebra::{Complex, Matrix3, Vector3};
-use nutate_kinematics::Real;
-use nutate_lagrange::components::RigidBody;
-use nutate_lagrange::{Angle, Axis, EulerSequence, FrameDef, LinearSystem, System};
+use nalgebra::{Complex, DMatrix, Matrix3, Vector3};
+use nutate_kinematics::{Dual, Real};
+use nutate_lagrange::components::{RigidBody, despun_to_rotor};
+use nutate_lagrange::{
+    Angle, Axis, Component, Context, Contribution, CoordId, EulerSequence, FrameDef, FrameId, Jet,
+    LagrangeError, LinearSystem, System,
+};
+use proptest::prelude::{TestCaseError, prop_assert};
 
 /// Eigenvalues of the state matrix, sorted by (imaginary part, real part).
 pub fn eigenvalues(lin: &LinearSystem) -> Vec<Complex<f64>> {
@@ -65,6 +69,19 @@ pub struct Gyrostat {
     pub attitude: [f64; 3],
 }
 
+/// The tests' gyrostat: rotor spin 7.65 rad/s, rotor mass centre 0.2 m up the spin axis.
+pub fn base_gyrostat() -> Gyrostat {
+    Gyrostat {
+        platform: [120.0, 150.0, 90.0],
+        rotor_transverse: 40.0,
+        rotor_axial: 70.0,
+        spin: 7.65,
+        rotor_offset: 0.2,
+        masses: [300.0, 200.0],
+        attitude: [0.0, 0.0, 0.0],
+    }
+}
+
 /// The gyrostat as a system: platform frame by 3-2-1 Euler angles (alpha3, alpha2, alpha1),
 /// rotor frame = platform rotated about 3 by ω_s t + β.
 pub fn gyrostat(g: &Gyrostat) -> System {
@@ -79,26 +96,7 @@ pub fn gyrostat(g: &Gyrostat) -> System {
         .add_coordinate_at("alpha1", "nutation", g.attitude[2])
         .unwrap();
     let beta = sys.add_coordinate("beta", "spin").unwrap();
-    let p = sys
-        .add_frame(FrameDef::new("platform", None).euler(
-            EulerSequence::S321,
-            [
-                Angle::Coordinate(a3),
-                Angle::Coordinate(a2),
-                Angle::Coordinate(a1),
-            ],
-        ))
-        .unwrap();
-    let r = sys
-        .add_frame(FrameDef::new("rotor", Some(p)).rotate(
-            Axis::Three,
-            Angle::Spinning {
-                rate: g.spin,
-                phase: 0.0,
-                perturbation: Some(beta),
-            },
-        ))
-        .unwrap();
+    let (p, r) = platform_and_rotor(&mut sys, [a3, a2, a1], g.spin, beta);
     let ip = Matrix3::from_diagonal(&Vector3::from(g.platform));
     let ir = Matrix3::from_diagonal(&Vector3::new(
         g.rotor_transverse,
@@ -117,6 +115,37 @@ pub fn gyrostat(g: &Gyrostat) -> System {
         .unwrap(),
     );
     sys
+}
+
+/// The despun platform frame by 3-2-1 Euler angles `alpha` = (α3, α2, α1) and the rotor frame
+/// turned from it about 3 by ω_s t + β (`spin` = ω_s); returns (platform, rotor).
+pub fn platform_and_rotor(
+    sys: &mut System,
+    alpha: [CoordId; 3],
+    spin: f64,
+    beta: CoordId,
+) -> (FrameId, FrameId) {
+    let p = sys
+        .add_frame(FrameDef::new("platform", None).euler(
+            EulerSequence::S321,
+            [
+                Angle::Coordinate(alpha[0]),
+                Angle::Coordinate(alpha[1]),
+                Angle::Coordinate(alpha[2]),
+            ],
+        ))
+        .unwrap();
+    let r = sys
+        .add_frame(FrameDef::new("rotor", Some(p)).rotate(
+            Axis::Three,
+            Angle::Spinning {
+                rate: spin,
+                phase: 0.0,
+                perturbation: Some(beta),
+            },
+        ))
+        .unwrap();
+    (p, r)
 }
 
 /// Hand-written passive elementary rotation about axis 1, 2 or 3 (independent of the crate's
@@ -159,4 +188,115 @@ pub fn rot<S: Real>(axis: usize, a: &S) -> Matrix3<S> {
             o,
         ),
     }
+}
+
+/// The fuel tilts φ (rotor axes) from despun tilts ξ through Eq. 11.
+pub fn despun_tilts(
+    ctx: &Context<'_>,
+    spin: f64,
+    beta: CoordId,
+    xi: [CoordId; 2],
+) -> Result<[Jet; 2], LagrangeError> {
+    let psi = ctx.spinning(spin, 0.0, Some(beta))?;
+    let (x1, x2) = (ctx.coordinate(xi[0])?, ctx.coordinate(xi[1])?);
+    Ok(despun_to_rotor(&psi, [&x1, &x2]))
+}
+
+/// The paper's fuel torque τ = −I_s1 c_f φ̇ (fuel axes) by virtual work through φ.
+pub struct FuelTorque {
+    /// Fuel damping D_f = I_s1 c_f (N m s).
+    pub d_f: f64,
+    /// Rotor spin rate relative to the platform (rad/s).
+    pub spin: f64,
+    /// Rotor spin perturbation coordinate.
+    pub beta: CoordId,
+    /// Despun fuel tilts ξ.
+    pub xi: [CoordId; 2],
+}
+
+impl Component for FuelTorque {
+    fn name(&self) -> &str {
+        "fuel torque"
+    }
+    fn contribute(&self, ctx: &Context<'_>, out: &mut Contribution) -> Result<(), LagrangeError> {
+        let [p1, p2] = despun_tilts(ctx, self.spin, self.beta, self.xi)?;
+        let forces = [p1.rate.scale(-self.d_f), p2.rate.scale(-self.d_f)];
+        out.add_virtual_work(&forces, &[p1.value, p2.value]);
+        Ok(())
+    }
+}
+
+/// Real parts of a dual vector.
+pub fn re(v: &Vector3<Dual>) -> Vector3<f64> {
+    v.map(|d| d.re)
+}
+
+/// Derivative (ε) parts of a dual vector.
+pub fn eps(v: &Vector3<Dual>) -> Vector3<f64> {
+    v.map(|d| d.eps)
+}
+
+/// Largest entry of `a − b` relative to the largest entry of either.
+pub fn rel_err(a: &DMatrix<f64>, b: &DMatrix<f64>) -> f64 {
+    (a - b).amax() / a.amax().max(b.amax())
+}
+
+/// (M, C, K) of `residual(q, u, u̇)` about (q0, 0, 0) by central differences with one
+/// Richardson step (see second_method.rs for the error budget).
+pub fn fd_matrices<const N: usize>(
+    q0: [f64; N],
+    residual: impl Fn(&[f64; N], &[f64; N], &[f64; N]) -> [f64; N],
+) -> [DMatrix<f64>; 3] {
+    let z = [0.0; N];
+    let h = 1e-3;
+    let mut mats = [
+        DMatrix::zeros(N, N),
+        DMatrix::zeros(N, N),
+        DMatrix::zeros(N, N),
+    ];
+    for (which, mat) in mats.iter_mut().enumerate() {
+        for k in 0..N {
+            let eval = |s: f64| {
+                let (mut q, mut u, mut a) = (q0, z, z);
+                match which {
+                    0 => a[k] += s,
+                    1 => u[k] += s,
+                    _ => q[k] += s,
+                }
+                residual(&q, &u, &a)
+            };
+            let (p1, m1, p2, m2) = (eval(h), eval(-h), eval(h / 2.0), eval(-h / 2.0));
+            for j in 0..N {
+                let d1 = (p1[j] - m1[j]) / (2.0 * h);
+                let d2 = (p2[j] - m2[j]) / h;
+                mat[(j, k)] = (4.0 * d2 - d1) / 3.0;
+            }
+        }
+    }
+    mats
+}
+
+/// Property check that the extracted M, C, K of `lin` agree with finite-difference
+/// matrices `[fm, fc, fk]` to `tol` relative ([`rel_err`]).
+pub fn matches_fd(
+    lin: &LinearSystem,
+    [fm, fc, fk]: &[DMatrix<f64>; 3],
+    tol: f64,
+) -> Result<(), TestCaseError> {
+    prop_assert!(
+        rel_err(&lin.mass, fm) < tol,
+        "M: {}",
+        rel_err(&lin.mass, fm)
+    );
+    prop_assert!(
+        rel_err(&lin.velocity_matrix(), fc) < tol,
+        "C: {}",
+        rel_err(&lin.velocity_matrix(), fc)
+    );
+    prop_assert!(
+        rel_err(&lin.displacement_matrix(), fk) < tol,
+        "K: {}",
+        rel_err(&lin.displacement_matrix(), fk)
+    );
+    Ok(())
 }
