@@ -140,19 +140,48 @@ fn crossing(
     }
 }
 
+/// A search over c_d at the configuration's R and ω_s: the path, its satellite, the ln c_d
+/// range and the starting ln c_d (the optimal-c_d estimate, clamped, else mid-range).
+struct CdSearch {
+    path: NutationPath,
+    sat: Satellite,
+    lo: f64,
+    hi: f64,
+    x0: f64,
+}
+
+impl CdSearch {
+    fn new(cfg: &SatelliteConfig, opts: &BoundaryOptions) -> Result<Self, StabilityError> {
+        let path = NutationPath::new(cfg, Parameter::DamperCoefficient)?;
+        // Resolved once by the path (the rotor-radius solve for a target R is the costly part).
+        let sat = match path.fixed_satellite() {
+            Some(s) => s.clone(),
+            None => Satellite::new(cfg)?,
+        };
+        let (lo, hi) = (opts.cd_min.ln(), opts.cd_max.ln());
+        let x0 = optimal_cd_estimate(&sat).map_or(0.5 * (lo + hi), |c| c.ln().clamp(lo, hi));
+        Ok(Self {
+            path,
+            sat,
+            lo,
+            hi,
+            x0,
+        })
+    }
+}
+
 /// The c_d band at the configuration's R and ω_s (every other parameter as configured).
 ///
 /// # Errors
 /// Configuration or eigen failures.
 pub fn cd_band(cfg: &SatelliteConfig, opts: &BoundaryOptions) -> Result<CdBand, StabilityError> {
-    let mut path = NutationPath::new(cfg, Parameter::DamperCoefficient)?;
-    // Resolved once by the path (the rotor-radius solve for a target R is the costly part).
-    let sat = match path.fixed_satellite() {
-        Some(s) => s.clone(),
-        None => Satellite::new(cfg)?,
-    };
-    let (lo, hi) = (opts.cd_min.ln(), opts.cd_max.ln());
-    let x0 = optimal_cd_estimate(&sat).map_or(0.5 * (lo + hi), |c| c.ln().clamp(lo, hi));
+    let CdSearch {
+        mut path,
+        sat,
+        lo,
+        hi,
+        x0,
+    } = CdSearch::new(cfg, opts)?;
     let mut best = (x0, path.growth(x0.exp())?);
     if best.1 >= opts.threshold {
         best = golden_min(
@@ -242,14 +271,13 @@ pub fn best_growth(
     cfg: &SatelliteConfig,
     opts: &BoundaryOptions,
 ) -> Result<(f64, f64), StabilityError> {
-    let mut path = NutationPath::new(cfg, Parameter::DamperCoefficient)?;
-    // Resolved once by the path (the rotor-radius solve for a target R is the costly part).
-    let sat = match path.fixed_satellite() {
-        Some(s) => s.clone(),
-        None => Satellite::new(cfg)?,
-    };
-    let (lo, hi) = (opts.cd_min.ln(), opts.cd_max.ln());
-    let x0 = optimal_cd_estimate(&sat).map_or(0.5 * (lo + hi), |c| c.ln().clamp(lo, hi));
+    let CdSearch {
+        mut path,
+        lo,
+        hi,
+        x0,
+        ..
+    } = CdSearch::new(cfg, opts)?;
     let (x, g) = golden_min(
         |y| path.growth(y.exp()),
         (x0 - 8.0).max(lo),

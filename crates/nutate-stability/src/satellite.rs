@@ -381,35 +381,40 @@ fn solve_radius(cfg: &SatelliteConfig, target: f64) -> Result<f64, StabilityErro
     )
 }
 
+/// [`StabilityError::NotEquilibrium`] for the first nonzero value, named `names[i]`.
+fn require_zero(names: [&str; 2], values: [f64; 2], reason: &str) -> Result<(), StabilityError> {
+    for (n, v) in names.iter().zip(values) {
+        if v != 0.0 {
+            return Err(StabilityError::NotEquilibrium {
+                term: (*n).to_string(),
+                value: v,
+                reason: reason.into(),
+            });
+        }
+    }
+    Ok(())
+}
+
 fn check_equilibrium(cfg: &SatelliteConfig) -> Result<(), StabilityError> {
     let r = &cfg.rotor;
     let names = [
         "satellite.rotor.imbalance[0]",
         "satellite.rotor.imbalance[1]",
     ];
-    for (n, v) in names.iter().zip(r.imbalance) {
-        if v != 0.0 {
-            return Err(StabilityError::NotEquilibrium {
-                term: (*n).to_string(),
-                value: v,
-                reason: "a rotor mass centre off the spin axis whirls at ω_s: the nominal motion needs a rotating force".into(),
-            });
-        }
-    }
+    require_zero(
+        names,
+        r.imbalance,
+        "a rotor mass centre off the spin axis whirls at ω_s: the nominal motion needs a rotating force",
+    )?;
     let names = [
         "satellite.rotor.products_of_inertia[0]",
         "satellite.rotor.products_of_inertia[1]",
     ];
-    for (n, v) in names.iter().zip(r.products_of_inertia) {
-        if v != 0.0 {
-            return Err(StabilityError::NotEquilibrium {
-                term: (*n).to_string(),
-                value: v,
-                reason: "a rotor spin axis that is not principal needs a rotating torque ω_s² J_i3"
-                    .into(),
-            });
-        }
-    }
+    require_zero(
+        names,
+        r.products_of_inertia,
+        "a rotor spin axis that is not principal needs a rotating torque ω_s² J_i3",
+    )?;
     Ok(())
 }
 
