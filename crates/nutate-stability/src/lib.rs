@@ -18,8 +18,8 @@ pub mod assembly;
 pub mod boundary;
 pub mod config;
 pub mod eigen;
-pub mod flexible;
 mod error;
+pub mod flexible;
 pub mod linalg;
 pub mod mass;
 pub mod model;
@@ -31,7 +31,7 @@ pub mod satellite;
 pub mod sweep;
 pub mod track;
 
-pub use analysis::{analyze, analyze_model, EigenReport, Mode, Verdict};
+pub use analysis::{EigenReport, Mode, Verdict, analyze, analyze_model};
 pub use config::{BodyMode, FuelBodyModel, SatelliteConfig};
 pub use error::StabilityError;
 pub use model::{Group, MatrixModel, StateSystem};
