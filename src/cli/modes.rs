@@ -47,6 +47,11 @@ pub struct Args {
     /// about the wing root, stiffness) of every configured mode.
     #[arg(long)]
     pub modal: bool,
+    /// First lateral frequency as direct input, Hz: the blanket's in-plane shear stiffness
+    /// G·t is solved for it (`nutate_modes::calibrate::shear_stiffness_for_lateral`) before
+    /// anything is computed, so lateral frequencies, shapes and modal data stay consistent.
+    #[arg(long, value_name = "HZ")]
+    pub lateral_hz: Option<f64>,
 }
 
 #[derive(Serialize)]
@@ -69,7 +74,13 @@ struct Report<'a> {
 
 /// Runs `nutate modes`.
 pub fn run(args: &Args, g: &Global) -> anyhow::Result<()> {
-    let cfg = g.config()?;
+    let mut cfg = g.config()?;
+    if let Some(hz) = args.lateral_hz {
+        let target = nutate_units::hz_to_rad_s(hz);
+        cfg.array.blanket_shear_stiffness =
+            nutate_modes::calibrate::shear_stiffness_for_lateral(&cfg.array, target)
+                .with_context(|| format!("--lateral-hz {hz}"))?;
+    }
     let a = &cfg.array;
     if args.sweep_tension {
         return sweep(args, g, a);
