@@ -295,8 +295,7 @@ impl FrameChain {
         coords: &ChainCoordinates<S>,
         rates: &ChainCoordinates<S>,
     ) -> Result<Vector3<S>> {
-        check_finite("chain coordinate", &coords.to_array())?;
-        check_finite("chain rate", &rates.to_array())?;
+        check_chain(coords, rates)?;
         Ok(Self::link_angular_velocity(frame, coords, rates))
     }
 
@@ -324,8 +323,7 @@ impl FrameChain {
         coords: &ChainCoordinates<S>,
         rates: &ChainCoordinates<S>,
     ) -> Result<Vector3<S>> {
-        check_finite("chain coordinate", &coords.to_array())?;
-        check_finite("chain rate", &rates.to_array())?;
+        check_chain(coords, rates)?;
         Ok(self.angular_velocity_unchecked(frame, coords, rates))
     }
 
@@ -344,4 +342,10 @@ impl FrameChain {
             }
         }
     }
+}
+
+/// Both the coordinates (rad) and their rates (rad/s) of the chain must be finite.
+fn check_chain<S: Real>(coords: &ChainCoordinates<S>, rates: &ChainCoordinates<S>) -> Result<()> {
+    check_finite("chain coordinate", &coords.to_array())?;
+    check_finite("chain rate", &rates.to_array())
 }
