@@ -19,12 +19,13 @@ fn eigen_221(c: &mut Criterion) {
     let modes = ArrayModes::new(&flex).expect("modes");
     let cfg = synced_config(&SatelliteConfig::default(), &modes.array);
     let sat = Satellite::new(&cfg).expect("satellite");
+    let zeta = flex.wing_damping_ratios(&modes.wing);
     c.bench_function("flexible_modes_221", |b| {
         b.iter(|| black_box(ArrayModes::new(black_box(&flex)).expect("modes")))
     });
     c.bench_function("flexible_build_and_eigen_221", |b| {
         b.iter(|| {
-            let fm = FlexibleModel::build(&cfg, &sat, &modes, 0.0).expect("model");
+            let fm = FlexibleModel::build(&cfg, &sat, &modes, &zeta).expect("model");
             black_box(analyze_model(&fm.satellite, &fm.model, &cfg, Solver::Auto).expect("eigen"))
         })
     });

@@ -357,3 +357,68 @@ fn configuration_switches_every_entry_point_to_the_flexible_model() {
     let (lf, lr) = (b_flex.lower.unwrap(), b_rigid.lower.unwrap());
     assert!((lf / lr - 1.0).abs() > 0.1, "{lf} vs {lr}");
 }
+
+/// Per-mode structural damping (`satellite.flexible.mode_damping`) reaches each modal
+/// coordinate, and a purely appendage mode (coupled to nothing, no momentum) keeps the
+/// closed-form eigenvalue of a damped oscillator, −ζω ± iω√(1 − ζ²), with *its own* ζ.
+#[test]
+fn per_mode_damping_reaches_each_mode_and_its_eigenvalue() {
+    let mut cfg = SatelliteConfig::default();
+    cfg.rotor.inertia_ratio = Some(0.42);
+    let mut flex = FlexibleConfig::new(ArrayPreset::Low, ModeCounts::new(2, 2, 1), 0.002);
+    flex.mode_damping.bending = vec![0.01, 0.03];
+    flex.mode_damping.twisting = vec![0.05];
+    let fm = flexible_model(&cfg, &flex).unwrap();
+    let n0 = fm.model.dof() - fm.modes.len();
+    for (k, m) in fm.modes.iter().enumerate() {
+        let zeta = match (m.class, m.index) {
+            (ModeClass::Bending, 1) => 0.01,
+            (ModeClass::Bending, 2) => 0.03,
+            (ModeClass::Twisting, 1) => 0.05,
+            _ => 0.002,
+        };
+        let c = fm.model.damping[(n0 + k, n0 + k)];
+        // 2ζωm formed once from the same numbers: equal to a few ulps.
+        assert_relative_eq!(
+            c,
+            2.0 * zeta * m.frequency * m.modal_mass,
+            max_relative = 1e-14
+        );
+    }
+    let ev = eigenvalues(&fm.model);
+    let mut checked = 0;
+    for name in &fm.decoupling.uncoupled {
+        let m = fm.modes.iter().find(|m| &m.name == name).unwrap();
+        if m.momentum.norm() > 1e-12 {
+            continue;
+        }
+        let zeta = flex.mode_damping_ratio(m.class, m.index);
+        let want = Complex::new(
+            -zeta * m.frequency,
+            m.frequency * (1.0 - zeta * zeta).sqrt(),
+        );
+        let best = ev
+            .iter()
+            .map(|l| (l - want).norm())
+            .fold(f64::INFINITY, f64::min);
+        // The state matrix is solved to a relative residual ~1e-12 of its largest entries
+        // (ω² of the stiffest mode ~1e3 s⁻²): 1e-8 s⁻¹ is far below the ζω ≥ 6e-3 s⁻¹ tested.
+        assert!(best < 1e-8, "{name}: nearest eigenvalue {best} from {want}");
+        checked += 1;
+    }
+    assert!(checked >= 1, "no momentum-free uncoupled mode to check");
+}
+
+/// Bad per-mode ratios are refused with the offending key and value.
+#[test]
+fn negative_per_mode_damping_is_named() {
+    let mut flex = FlexibleConfig::new(ArrayPreset::Low, ModeCounts::new(1, 1, 1), 0.0);
+    flex.mode_damping.lateral = vec![0.001, -0.5];
+    let problems = flex.validate();
+    assert_eq!(problems.len(), 1);
+    let text = problems[0].to_string();
+    assert!(
+        text.contains("mode_damping.lateral[1]") && text.contains("-0.5"),
+        "{text}"
+    );
+}

@@ -6,7 +6,7 @@
 //! eigenvalue computation (no mode tracking: near an array resonance the nutation mode and an
 //! array mode exchange identity, and the boundary is where *any* mode crosses).
 
-use super::{ArrayModes, FlexibleModel};
+use super::{ArrayModes, FlexibleConfig, FlexibleModel};
 use crate::config::SatelliteConfig;
 use crate::eigen::{faer_eigenvalues, schur_eigenvalues};
 use crate::error::StabilityError;
@@ -22,8 +22,9 @@ pub struct Evaluator {
     pub base: SatelliteConfig,
     /// The wing modes; `None` for the rigid array.
     pub modes: Option<ArrayModes>,
-    /// Modal damping ratio ζ.
-    pub damping_ratio: f64,
+    /// Structural damping ratio ζ of each wing mode (fraction of critical), in the order of
+    /// `modes.wing`; empty for the rigid array.
+    pub damping_ratios: Vec<f64>,
 }
 
 impl Evaluator {
@@ -33,18 +34,38 @@ impl Evaluator {
         Self {
             base: base.clone(),
             modes: None,
-            damping_ratio: 0.0,
+            damping_ratios: Vec::new(),
         }
     }
 
-    /// A flexible family: `base` with its wings synced to the modes' array.
+    /// A flexible family: `base` with its wings synced to the modes' array, every wing mode
+    /// damped at ζ = `damping_ratio` (fraction of critical).
     #[must_use]
     pub fn flexible(base: &SatelliteConfig, modes: ArrayModes, damping_ratio: f64) -> Self {
+        let damping_ratios = vec![damping_ratio; modes.wing.len()];
         Self {
             base: super::synced_config(base, &modes.array),
             modes: Some(modes),
-            damping_ratio,
+            damping_ratios,
         }
+    }
+
+    /// The flexible family a configuration section names, with its per-mode damping
+    /// ([`FlexibleConfig::wing_damping_ratios`]).
+    ///
+    /// # Errors
+    /// An invalid section or `nutate-modes` failures.
+    pub fn from_config(
+        base: &SatelliteConfig,
+        flex: &FlexibleConfig,
+    ) -> Result<Self, StabilityError> {
+        let modes = ArrayModes::new(flex)?;
+        let damping_ratios = flex.wing_damping_ratios(&modes.wing);
+        Ok(Self {
+            base: super::synced_config(base, &modes.array),
+            modes: Some(modes),
+            damping_ratios,
+        })
     }
 
     /// The same family with rigid wings of the same geometry (for rigid/flexible comparisons).
@@ -53,7 +74,7 @@ impl Evaluator {
         Self {
             base: self.base.clone(),
             modes: None,
-            damping_ratio: 0.0,
+            damping_ratios: Vec::new(),
         }
     }
 
@@ -95,7 +116,7 @@ impl Evaluator {
     ) -> Result<MatrixModel, StabilityError> {
         match &self.modes {
             None => crate::reference::rigid_model(sat),
-            Some(m) => Ok(FlexibleModel::build(cfg, sat, m, self.damping_ratio)?.model),
+            Some(m) => Ok(FlexibleModel::build(cfg, sat, m, &self.damping_ratios)?.model),
         }
     }
 

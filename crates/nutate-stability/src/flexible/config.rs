@@ -1,7 +1,8 @@
 //! The flexible-array section of the satellite configuration (`satellite.flexible`).
 
 use crate::error::{StabilityError, invalid};
-use nutate_modes::ArrayConfig;
+use nutate_modes::shapes::ModalData;
+use nutate_modes::{ArrayConfig, ModeClass};
 use serde::{Deserialize, Serialize};
 
 /// Which array the flexible model uses.
@@ -56,6 +57,36 @@ impl ModeCounts {
     }
 }
 
+/// Structural damping ratios of individual wing modes (serde section
+/// `satellite.flexible.mode_damping`), fraction of critical, per class and 1-based mode index:
+/// `bending = [0.002, 0.004]` gives the first bending mode ζ = 0.2 % and the second 0.4 %.
+/// A mode without an entry takes [`FlexibleConfig::damping_ratio`]; entries beyond the
+/// retained mode count are unused (so one list serves (1,1,1) and (3,3,2) runs). Both wings
+/// carry the same ζ for the same wing mode (the wings are identical structures), so the
+/// symmetric and antisymmetric combinations of a wing mode share it.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct ModeDamping {
+    /// ζ of bending modes 1, 2, … (fraction of critical).
+    pub bending: Vec<f64>,
+    /// ζ of twisting modes 1, 2, … (fraction of critical).
+    pub twisting: Vec<f64>,
+    /// ζ of lateral modes 1, 2, … (fraction of critical).
+    pub lateral: Vec<f64>,
+}
+
+impl ModeDamping {
+    /// The list of one class.
+    #[must_use]
+    pub fn class(&self, class: ModeClass) -> &[f64] {
+        match class {
+            ModeClass::Bending => &self.bending,
+            ModeClass::Twisting => &self.twisting,
+            ModeClass::Lateral => &self.lateral,
+        }
+    }
+}
+
 /// The flexible solar array (serde section `satellite.flexible`). `Default`: disabled (the
 /// rigid array of `satellite.arrays`), low-frequency array, (1,1,1) modes, 0 % damping.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -71,8 +102,11 @@ pub struct FlexibleConfig {
     pub custom: Option<ArrayConfig>,
     /// Modes per class and wing.
     pub modes: ModeCounts,
-    /// Structural damping ζ of every array mode, fraction of critical (paper: 0 and 0.002).
+    /// Structural damping ζ of every array mode without its own entry in `mode_damping`,
+    /// fraction of critical (paper: 0 and 0.002).
     pub damping_ratio: f64,
+    /// Per-mode structural damping overrides.
+    pub mode_damping: ModeDamping,
 }
 
 impl Default for FlexibleConfig {
@@ -83,6 +117,7 @@ impl Default for FlexibleConfig {
             custom: None,
             modes: ModeCounts::default(),
             damping_ratio: 0.0,
+            mode_damping: ModeDamping::default(),
         }
     }
 }
@@ -100,7 +135,26 @@ impl FlexibleConfig {
             custom: None,
             modes,
             damping_ratio,
+            mode_damping: ModeDamping::default(),
         }
+    }
+
+    /// ζ of wing mode `index` (1-based) of `class`: its `mode_damping` entry, else
+    /// `damping_ratio` (fraction of critical).
+    #[must_use]
+    pub fn mode_damping_ratio(&self, class: ModeClass, index: usize) -> f64 {
+        index
+            .checked_sub(1)
+            .and_then(|i| self.mode_damping.class(class).get(i).copied())
+            .unwrap_or(self.damping_ratio)
+    }
+
+    /// ζ of each of the wing modes `wing` (in their order), by [`Self::mode_damping_ratio`].
+    #[must_use]
+    pub fn wing_damping_ratios(&self, wing: &[ModalData]) -> Vec<f64> {
+        wing.iter()
+            .map(|m| self.mode_damping_ratio(m.class, m.index))
+            .collect()
     }
 
     /// The array the model uses, with the mode counts of this section.
@@ -135,6 +189,17 @@ impl FlexibleConfig {
                 self.damping_ratio,
                 "must be finite and >= 0",
             ));
+        }
+        for class in ModeClass::ALL {
+            for (i, &z) in self.mode_damping.class(class).iter().enumerate() {
+                if !(z.is_finite() && z >= 0.0) {
+                    out.push(invalid(
+                        &format!("satellite.flexible.mode_damping.{}[{i}]", class.name()),
+                        z,
+                        "must be finite and >= 0",
+                    ));
+                }
+            }
         }
         let counts = [
             ("bending", self.modes.bending),

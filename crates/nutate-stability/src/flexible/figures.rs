@@ -158,7 +158,7 @@ pub fn performance(
     ratios: &[f64],
 ) -> Result<Vec<PerformanceCurve>, StabilityError> {
     let ev = match flex.filter(|f| f.enabled) {
-        Some(f) => Evaluator::flexible(base, ArrayModes::new(f)?, f.damping_ratio),
+        Some(f) => Evaluator::from_config(base, f)?,
         None => ArrayKind::Rigid.evaluator(base, ModeCounts::default(), 0.0)?,
     };
     spin_rates
@@ -308,5 +308,5 @@ pub fn model_at(ev: &Evaluator, ratio: f64, spin: f64) -> Result<FlexibleModel, 
         .modes
         .as_ref()
         .ok_or_else(|| StabilityError::Assembly("a rigid evaluator has no modal model".into()))?;
-    FlexibleModel::build(&cfg, &sat, m, ev.damping_ratio)
+    FlexibleModel::build(&cfg, &sat, m, &ev.damping_ratios)
 }

@@ -29,7 +29,7 @@ pub mod figures;
 pub mod lagrange;
 pub mod wing;
 
-pub use config::{ArrayPreset, FlexibleConfig, ModeCounts};
+pub use config::{ArrayPreset, FlexibleConfig, ModeCounts, ModeDamping};
 pub use couple::{MassMover, couple_modes};
 pub use wing::{SatelliteMode, Symmetry, satellite_modes, wing_modes};
 
@@ -134,17 +134,26 @@ const COUPLING_TOL: f64 = 1e-12;
 impl FlexibleModel {
     /// Builds the hybrid-coordinate model of a satellite resolved from `cfg` (rigid wings
     /// synced with [`synced_config`]; `cfg.array_mount` gives the mount geometry) with the
-    /// wing modes `modes` and modal damping ratio ζ.
+    /// wing modes `modes` and one structural damping ratio ζ (fraction of critical) per wing
+    /// mode, in the order of `modes.wing` (see [`FlexibleConfig::wing_damping_ratios`]).
     ///
     /// # Errors
     /// [`StabilityError::NotDecoupled`] if a mode couples both to the spin axis and to the
-    /// transverse variables (unbalanced mount or cant); rigid-model failures.
+    /// transverse variables (unbalanced mount or cant); [`StabilityError::InvalidParameter`]
+    /// for a wrong number of damping ratios; rigid-model failures.
     pub fn build(
         cfg: &SatelliteConfig,
         sat: &Satellite,
         modes: &ArrayModes,
-        damping_ratio: f64,
+        damping_ratios: &[f64],
     ) -> Result<Self, StabilityError> {
+        if damping_ratios.len() != modes.wing.len() {
+            return Err(crate::error::invalid(
+                "modal damping ratios",
+                damping_ratios.len() as f64,
+                &format!("need one per wing mode ({})", modes.wing.len()),
+            ));
+        }
         let rigid = crate::reference::rigid_model(sat)?;
         let cm = Vector3::from(sat.mass_centre);
         let mount = &cfg.array_mount;
@@ -160,9 +169,20 @@ impl FlexibleModel {
         let names: Vec<&str> = kept.iter().map(|m| m.name.as_str()).collect();
         let masses: Vec<f64> = kept.iter().map(|m| m.modal_mass).collect();
         let freqs: Vec<f64> = kept.iter().map(|m| m.frequency).collect();
+        // Each combination takes the ζ of its wing mode.
+        let per_mode: Vec<f64> = kept
+            .iter()
+            .map(|k| {
+                modes
+                    .wing
+                    .iter()
+                    .position(|w| w.class == k.class && w.index == k.index)
+                    .map_or(0.0, |i| damping_ratios[i])
+            })
+            .collect();
         let damping = ModalDampingConfig {
-            damping_ratio,
-            per_mode: Vec::new(),
+            damping_ratio: 0.0,
+            per_mode,
         }
         .damper(&names, &masses, &freqs)
         .map_err(|e| StabilityError::Assembly(format!("modal damping: {e}")))?;
@@ -288,7 +308,12 @@ pub fn flexible_model(
     let modes = ArrayModes::new(flex)?;
     let synced = synced_config(cfg, &modes.array);
     let sat = Satellite::new(&synced)?;
-    FlexibleModel::build(&synced, &sat, &modes, flex.damping_ratio)
+    FlexibleModel::build(
+        &synced,
+        &sat,
+        &modes,
+        &flex.wing_damping_ratios(&modes.wing),
+    )
 }
 
 /// Eigen-analysis with the flexible array (the rigid analysis when `flex.enabled` is false).
@@ -342,7 +367,8 @@ pub fn cached_modes(flex: &FlexibleConfig) -> Result<ArrayModes, StabilityError>
 pub fn model_of(cfg: &SatelliteConfig, sat: &Satellite) -> Result<MatrixModel, StabilityError> {
     if cfg.flexible.enabled {
         let modes = cached_modes(&cfg.flexible)?;
-        Ok(FlexibleModel::build(cfg, sat, &modes, cfg.flexible.damping_ratio)?.model)
+        let zeta = cfg.flexible.wing_damping_ratios(&modes.wing);
+        Ok(FlexibleModel::build(cfg, sat, &modes, &zeta)?.model)
     } else {
         crate::reference::rigid_model(sat)
     }
@@ -359,7 +385,8 @@ pub fn model_for(cfg: &SatelliteConfig) -> Result<(Satellite, MatrixModel), Stab
         let modes = cached_modes(&cfg.flexible)?;
         let synced = synced_config(cfg, &modes.array);
         let sat = Satellite::new(&synced)?;
-        let model = FlexibleModel::build(&synced, &sat, &modes, cfg.flexible.damping_ratio)?.model;
+        let zeta = cfg.flexible.wing_damping_ratios(&modes.wing);
+        let model = FlexibleModel::build(&synced, &sat, &modes, &zeta)?.model;
         Ok((sat, model))
     } else {
         let sat = Satellite::new(cfg)?;
