@@ -1,0 +1,78 @@
+//! `nutate eigen` with the flexible array: mode counts and per-mode structural damping from the
+//! configuration (issue 7, items 2 and 6).
+
+use std::process::{Command, Output};
+
+fn nutate(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_nutate"))
+        .args(args)
+        .output()
+        .expect("run nutate")
+}
+
+fn json(o: &Output) -> serde_json::Value {
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    serde_json::from_slice(&o.stdout).expect("JSON on stdout")
+}
+
+/// (re, im) of every eigenvalue in an `eigen --json` answer.
+fn eigenvalues(v: &serde_json::Value) -> Vec<(f64, f64)> {
+    v["eigenvalues"]
+        .as_array()
+        .expect("eigenvalues")
+        .iter()
+        .map(|e| (e["re"].as_f64().unwrap(), e["im"].as_f64().unwrap()))
+        .collect()
+}
+
+#[test]
+fn per_mode_damping_on_the_command_line_moves_its_own_mode() {
+    let flex = ["--set", "satellite.flexible.enabled=true"];
+    let base = json(&nutate(&[&["eigen", "--json"][..], &flex].concat()));
+    let damped = json(&nutate(
+        &[
+            &["eigen", "--json"][..],
+            &flex,
+            &["--set", "satellite.flexible.mode_damping.twisting=[0.05]"],
+        ]
+        .concat(),
+    ));
+    // (1,1,1): six modal coordinates less the antisymmetric bending (spin subsystem) = 5 more
+    // second-order coordinates than the rigid model, each two states.
+    let rigid = json(&nutate(&["eigen", "--json"]));
+    assert_eq!(
+        base["state_names"].as_array().unwrap().len(),
+        rigid["state_names"].as_array().unwrap().len() + 2 * 5
+    );
+    // The first twisting frequency of the default (low) array, from `nutate modes`.
+    let modes = json(&nutate(&["modes", "--json"]));
+    let w = std::f64::consts::TAU * modes["twisting"][0].as_f64().unwrap();
+    // The counter-rotating twisting combination couples to nothing and has no momentum: with
+    // ζ = 0.05 it is the damped oscillator −ζω ± iω√(1−ζ²). The JSON carries full f64
+    // precision; the eigen-solver's residual (~1e-12 relative) bounds the distance.
+    let want = (-0.05 * w, w * (1.0 - 0.05f64 * 0.05).sqrt());
+    let near = |ev: &[(f64, f64)]| {
+        ev.iter()
+            .map(|&(r, i)| ((r - want.0).powi(2) + (i - want.1).powi(2)).sqrt())
+            .fold(f64::INFINITY, f64::min)
+    };
+    assert!(near(&eigenvalues(&damped)) < 1e-8);
+    assert!(near(&eigenvalues(&base)) > 1e-2, "undamped: no such eigenvalue");
+}
+
+#[test]
+fn bad_per_mode_damping_is_refused_with_its_key() {
+    let o = nutate(&[
+        "eigen",
+        "--set",
+        "satellite.flexible.enabled=true",
+        "--set",
+        "satellite.flexible.mode_damping.bending=[0.002,-1]",
+    ]);
+    assert!(!o.status.success());
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("satellite.flexible.mode_damping.bending[1]") && err.contains("-1"),
+        "{err}"
+    );
+}
