@@ -57,7 +57,10 @@ fn per_mode_damping_on_the_command_line_moves_its_own_mode() {
             .fold(f64::INFINITY, f64::min)
     };
     assert!(near(&eigenvalues(&damped)) < 1e-8);
-    assert!(near(&eigenvalues(&base)) > 1e-2, "undamped: no such eigenvalue");
+    assert!(
+        near(&eigenvalues(&base)) > 1e-2,
+        "undamped: no such eigenvalue"
+    );
 }
 
 #[test]
