@@ -27,6 +27,7 @@ pub mod config;
 pub mod couple;
 pub mod figures;
 pub mod lagrange;
+pub mod nonlinear;
 pub mod wing;
 
 pub use config::{ArrayPreset, FlexibleConfig, ModeCounts, ModeDamping};

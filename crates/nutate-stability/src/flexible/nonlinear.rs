@@ -1,0 +1,800 @@
+//! An independent second method for the flexible satellite: the *nonlinear* equations of motion
+//! of a lumped-mass model (platform + rotor carrier, active pendulum damper, fuel body, and the
+//! two wings as particles moving with their fixed-base mode shapes), integrated by fixed-step
+//! RK4 from a small nutation and fitted for the nutation growth rate and frequency, to compare
+//! with Re N and Im N of the hybrid-coordinate eigen-analysis. It shares with the linear model
+//! only the configuration, the resolved rotor/damper/fuel numbers of [`Satellite`] and the
+//! continuum mode shapes φ_i(r), frequencies ω_i and modal masses m_i of `nutate-modes`; the
+//! coupling coefficients (H_i, P_i, the mass block) are *not* taken from it but arise from sums
+//! over particles, re-evaluated at every step in the deformed configuration.
+//!
+//! # Model (derived here; Kane's method about the system mass centre)
+//!
+//! **Bodies.** The *carrier* C: platform, the rotor (axisymmetric, spinning relative to the
+//! platform at the prescribed Ω = ω_s about a3, so its inertia in platform axes is constant and
+//! it adds the internal momentum h_s a3 = I_r Ω a3), the fuel mass as a point at the cavity
+//! centre, a locked damper as a point; mass M_0, mass centre r_0, inertia J_0 about r_0. A
+//! locked fuel body adds diag(I_ft, I_ft, I_fa) to J_0 and I_fa Ω to h_s (it spins with the
+//! rotor); an active fuel body is a separate rigid body exactly as in [`crate::nonlinear`]
+//! (quaternion C_BF, rate ω_f, friction torque τ_f, reaction −C_BF τ_f on the carrier). The
+//! *damper particle* m_d at r_d = r_h + b_d u(δ), u = (sin δ2 cos δ1, −sin δ1, cos δ2 cos δ1),
+//! with its exact kinematics. The *wings*: each wing (booms, blanket, tip bar) is cut into
+//! `segments` strips along its length; every boom strip is two particles at the two
+//! Gauss–Legendre points of the strip, every blanket strip four (two along × two across the
+//! width at ±W/(2√3)), the tip bar two (at ±W/(2√3)); the lumped wing then has *exactly* the
+//! continuum wing's mass, first and second moments (the rule is exact for cubics), so its rigid
+//! limit is the rigid wing of [`crate::satellite`], and only the modal integrals (∫φ_i·φ_j dm,
+//! ∫φ_i dm, ∫r×φ_i dm, which involve the transcendental shapes) carry a lumping error, O(h⁴).
+//! Particle k sits at r_k = r_k⁰ + Σ_i φ_i(r_k⁰) η_i (platform axes, from the rotor mass
+//! centre O), η_i the modal coordinate of mode i *of its own wing* (coordinates per wing a/b;
+//! the symmetric/antisymmetric combinations of the linear model are not used here).
+//!
+//! **Kinematics.** All points share ω (platform rates). With S = M_0 r_0 + m_d r_d + Σ m_k r_k
+//! and M the total mass, c = S/M is the system mass centre; with no external force it is
+//! inertial, which fixes the velocity of O. For any point, with ρ = r − c and ρ̇ = ṙ − ċ the
+//! platform-frame rates,
+//!
+//! ```text
+//! v = ω × ρ + ρ̇,     a = ω̇ × ρ + ρ̈ + ω × (ω × ρ) + 2 ω × ρ̇.
+//! ```
+//!
+//! Generalized speeds u = (ω, δ̇1, δ̇2, η̇_a, η̇_b); for coordinate q_j a point moves with
+//! ∂ṙ/∂q̇_j = w_j (φ_j for a wing particle of that wing, b_d ∂u/∂δ_j for the damper, 0 else), so
+//! its partial velocities are ∂v/∂ω = −\[ρ\]× and ∂v/∂q̇_j = w_j − P_j/M (P_j = Σ m w_j). Kane's
+//! equations Σ m (∂v/∂u)·a = Q, using Σ m ρ = Σ m ρ̇ = Σ m ρ̈ = 0, give M(q) u̇ = b(q, u) with
+//!
+//! ```text
+//! M_ωω = J(q) = J_0 + Σ m (|ρ|²𝟙 − ρ ρᵀ)     (all points, about the current mass centre)
+//! M_ωj = H_j(q) = Σ m ρ × w_j                (configuration-dependent H_i)
+//! M_ij = Σ m w_i·w_j − P_i·P_j / M             (lumped modal masses, not δ_ij m_i)
+//! b_ω  = −ω × (J_0 ω + h_s a3) − Σ m ρ × a⁰ − C_BF τ_f
+//! b_j  = Q_j − Σ m w_j · a⁰,    a⁰ = ω × (ω × ρ) + 2 ω × ρ̇ + r̈⁰ − c̈⁰
+//! ```
+//!
+//! (a⁰ the velocity-dependent acceleration; r̈⁰ = b_d Σ_kl ∂²u/∂δ_k∂δ_l δ̇_k δ̇_l for the damper,
+//! 0 else; c̈⁰ = m_d r̈⁰_d/M). Generalized forces Q_δ = −k_d δ − c_d b_d² δ̇ (Eq. 9, as in the rigid
+//! model) and Q_η = −k_i η_i − 2 ζ ω_i m_i η̇_i with the *continuum* m_i and k_i = m_i ω_i².
+//! M is assembled from the particle sums at every evaluation and solved by Cholesky
+//! ([`StabilityError::SingularMass`] if it is not positive definite). Nothing is linearized:
+//! ω × (ω × ρ), 2ω × ρ̇, J(η, δ), H(η, δ) and the mass-centre shift c(η, δ) are all kept.
+//!
+//! **Invariants** (tested): the angular momentum about the mass centre
+//! H = J_0 ω + h_s a3 + Σ m ρ × v (+ C_BF J_f ω_f) is constant in inertial space, so |H| is
+//! conserved; with the rotor's relative rate prescribed the Jacobi integral
+//! E = ½ ωᵀJ_0ω + ½ Σ m |v|² + ½ Σ k_i η_i² + ½ k_d |δ|² (+ ½ ω_fᵀJ_fω_f) is conserved when
+//! every damping is zero (the motor's work I_r Ω ω̇3 is exactly the h_s·ω part of the kinetic
+//! energy, which E leaves out).
+//!
+//! **Reading the result.** [`LumpedModel::linear_start`] starts on the real part of the linear
+//! nutation eigenvector (α̇ → ω, δ, and the symmetric/antisymmetric η_s, η_n → per-wing
+//! η_a = (η_s + η_n)/√2, η_b = s_c (η_s − η_n)/√2 of [`super::wing`]); the fuel body starts in
+//! its nominal spin. [`fit_nutation`] fits the carrier rates ω1, ω2 by the two-term linear
+//! prediction s_{n+1} = 2 e^{σΔ} cos(ω_NΔ) s_n − e^{2σΔ} s_{n−1}, exact for one damped
+//! oscillation, so the elliptical polarisation of the mode leaves no ripple in the estimate.
+//!
+//! ```
+//! use nutate_stability::flexible::nonlinear::{LumpedModel, SimulationOptions};
+//! use nutate_stability::SatelliteConfig;
+//! let mut cfg = SatelliteConfig::default();
+//! cfg.flexible.enabled = true; // low-frequency array, (1,1,1) modes
+//! cfg.flexible.damping_ratio = 0.002;
+//! let model = LumpedModel::new(&cfg, 2).unwrap();
+//! let start = model.linear_start(&cfg, 1e-4).unwrap();
+//! let opts = SimulationOptions { step: 0.02, duration: 20.0, settle: 0.0, sample_interval: 0.2 };
+//! let sim = model.simulate(&start.state, &opts, |_| {}).unwrap();
+//! // Over 20 s the fitted frequency is within a few per mille of Im N.
+//! assert!((sim.fit.frequency / start.frequency - 1.0).abs() < 5e-3);
+//! ```
+
+use super::wing::{class_symbol, wing_frame};
+use crate::SatelliteConfig;
+use crate::config::BodyMode;
+use crate::error::{StabilityError, invalid};
+use crate::mass::{Part, inertia_about, mass_centre};
+use crate::satellite::Satellite;
+use nalgebra::{DMatrix, DVector, Matrix3, Quaternion, UnitQuaternion, Vector3};
+use nutate_modes::ModeClass;
+use nutate_modes::shapes::{ModeShape, mode_shapes};
+use serde::Serialize;
+
+mod run;
+pub use run::{LinearStart, NutationFit, Sample, Simulation, SimulationOptions, fit_nutation};
+
+/// Half-spacing of the two Gauss–Legendre points of a unit interval, 1/(2√3).
+const GAUSS: f64 = 0.288_675_134_594_812_9;
+
+/// One wing mode as a coordinate of the lumped model.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct WingMode {
+    /// Coordinate name, e.g. `eps1_a` (wing a, first bending mode), `mu2_b`.
+    pub name: String,
+    /// Wing: 0 = a (on +a1), 1 = b (on −a1).
+    pub wing: usize,
+    /// Mode class.
+    pub class: ModeClass,
+    /// 1-based index within the class.
+    pub index: usize,
+    /// Fixed-base natural frequency ω_i [rad/s].
+    pub frequency: f64,
+    /// Continuum modal mass m_i \[kg\] (1 for the mass-normalised shapes, up to quadrature).
+    pub modal_mass: f64,
+    /// Modal stiffness k_i = m_i ω_i² [N/m].
+    pub stiffness: f64,
+    /// Modal damping coefficient 2 ζ_i ω_i m_i [N·s/m] (ζ_i of
+    /// [`crate::flexible::FlexibleConfig::mode_damping_ratio`]).
+    pub damping: f64,
+}
+
+/// A wing particle: mass, undeformed position and the mode shapes of its wing at that point.
+#[derive(Debug, Clone, PartialEq)]
+struct Particle {
+    mass: f64,
+    /// Undeformed position from the rotor mass centre, platform axes \[m\].
+    position: Vector3<f64>,
+    /// Wing 0 or 1.
+    wing: usize,
+    /// φ_i at the particle for the modes of its wing, platform axes (dimensionless).
+    shapes: Vec<Vector3<f64>>,
+}
+
+/// The active pendulum damper.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Pendulum {
+    mass: f64,
+    hinge: Vector3<f64>,
+    arm: f64,
+    stiffness: f64,
+    damping: f64,
+}
+
+/// The active fuel body: inertia diag and friction coefficients diag(I_s1, I_s1, I_s3) c_f.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct FuelBody {
+    inertia: Vector3<f64>,
+    friction: Vector3<f64>,
+}
+
+/// The lumped-mass nonlinear model of the (rigid or flexible) satellite.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LumpedModel {
+    carrier_mass: f64,
+    carrier_centre: Vector3<f64>,
+    carrier_inertia: Matrix3<f64>,
+    spin_momentum: f64,
+    spin_rate: f64,
+    total_mass: f64,
+    damper: Option<Pendulum>,
+    fuel: Option<FuelBody>,
+    particles: Vec<Particle>,
+    modes: Vec<WingMode>,
+    per_wing: usize,
+    /// Σ m w_i·w_j over the wing particles (constant) \[kg\].
+    gram: DMatrix<f64>,
+    /// Σ m w_i over the wing particles (constant) \[kg\].
+    momentum: Vec<Vector3<f64>>,
+    nutation_frequency: f64,
+}
+
+/// The integration state.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LumpedState {
+    /// Carrier (platform) angular velocity, platform axes [rad/s].
+    pub omega: Vector3<f64>,
+    /// Damper angles δ1, δ2 \[rad\] and rates [rad/s] (zero without an active damper).
+    pub delta: [f64; 4],
+    /// Modal coordinates η, wing a's modes then wing b's \[m\].
+    pub eta: DVector<f64>,
+    /// Modal rates η̇ [m/s].
+    pub eta_rate: DVector<f64>,
+    /// Fuel attitude relative to the carrier, quaternion (w, x, y, z).
+    pub fuel_attitude: Quaternion<f64>,
+    /// Fuel inertial angular velocity in fuel axes [rad/s].
+    pub fuel_rate: Vector3<f64>,
+}
+
+/// The rigid carrier parts other than the wings, the active damper particle and the active
+/// fuel body's rotational inertia: rotor, platform, fuel mass, locked damper.
+fn carrier_parts(cfg: &SatelliteConfig, sat: &Satellite) -> Vec<Part> {
+    let (rt, ra) = (sat.rotor_transverse_inertia, sat.rotor_spin_inertia);
+    let p = &cfg.platform;
+    let mut parts = vec![
+        Part {
+            mass: cfg.rotor.mass,
+            position: Vector3::zeros(),
+            inertia: Matrix3::from_diagonal(&Vector3::new(rt, rt, ra)),
+        },
+        Part {
+            mass: p.mass,
+            position: Vector3::from(p.cm_position),
+            inertia: Matrix3::from_fn(|r, c| p.inertia[r][c]),
+        },
+    ];
+    if let Some(f) = &sat.fuel {
+        let mut part = Part::point(f.mass, Vector3::new(0.0, 0.0, cfg.fuel.centre_height));
+        if f.mode == BodyMode::Locked {
+            part.inertia = Matrix3::from_diagonal(&Vector3::new(
+                f.transverse_inertia,
+                f.transverse_inertia,
+                f.axial_inertia,
+            ));
+        }
+        parts.push(part);
+    }
+    if let Some(d) = sat.damper.as_ref().filter(|d| d.mode == BodyMode::Locked) {
+        let h = cfg.damper.hinge_height + d.arm_length;
+        parts.push(Part::point(d.mass, Vector3::new(0.0, 0.0, h)));
+    }
+    parts
+}
+
+/// Where a lumped point sits on the wing and which shape function applies there.
+#[derive(Debug, Clone, Copy)]
+enum Site {
+    Boom(f64),
+    Blanket,
+    Tip,
+}
+
+/// The lumped points of one wing in wing axes (x along, y across): (mass, x, y, site).
+fn lump_wing(cfg: &SatelliteConfig, segments: usize) -> Vec<(f64, f64, f64, Site)> {
+    let a = &cfg.arrays;
+    let (l, w) = (a.length, a.width);
+    let h = l / segments as f64;
+    let mut out = Vec::new();
+    let n = a.boom_count;
+    for j in 0..segments {
+        let mid = (j as f64 + 0.5) * h;
+        for x in [mid - GAUSS * h, mid + GAUSS * h] {
+            for k in 0..n {
+                let y = if n == 1 {
+                    0.0
+                } else {
+                    w * (f64::from(k) / f64::from(n - 1) - 0.5)
+                };
+                out.push((0.5 * a.boom_line_density * h, x, y, Site::Boom(y)));
+            }
+            for y in [-GAUSS * w, GAUSS * w] {
+                let m = 0.25 * a.blanket_areal_density * w * h;
+                out.push((m, x, y, Site::Blanket));
+            }
+        }
+    }
+    if a.tip_mass > 0.0 {
+        for y in [-GAUSS * w, GAUSS * w] {
+            out.push((0.5 * a.tip_mass, l, y, Site::Tip));
+        }
+    }
+    out
+}
+
+/// Displacement (wing axes) of a mode at a lumped point.
+fn shape_at(shape: &ModeShape, x: f64, y: f64, site: Site) -> Vector3<f64> {
+    match site {
+        Site::Boom(side) => shape.boom_displacement(x, side),
+        Site::Blanket => shape.blanket_displacement(x, y),
+        Site::Tip => {
+            shape.tip_displacement() + shape.tip_rotation().cross(&Vector3::new(0.0, y, 0.0))
+        }
+    }
+}
+
+/// The modes of one wing (class order bending, twisting, lateral) for a flexible section.
+fn wing_shapes(cfg: &SatelliteConfig) -> Result<Vec<ModeShape>, StabilityError> {
+    let flex = &cfg.flexible;
+    if !flex.enabled {
+        return Ok(Vec::new());
+    }
+    let array = flex.array_config()?;
+    // The lumped tip bar is the rigid wing's uniform rod across the width: the continuum
+    // modes must carry the same tip inertias for the two models to describe one wing.
+    let rod = array.tip_mass * array.width * array.width / 12.0;
+    if (array.tip_roll_inertia - rod).abs() > 1e-9 * rod.max(1e-300) && array.tip_mass > 0.0
+        || array.tip_mass == 0.0 && array.tip_roll_inertia != 0.0
+    {
+        return Err(invalid(
+            "satellite.flexible array tip_roll_inertia",
+            array.tip_roll_inertia,
+            "the lumped tip bar is a uniform rod: must equal tip_mass·width²/12",
+        ));
+    }
+    if array.tip_pitch_inertia != 0.0 {
+        return Err(invalid(
+            "satellite.flexible array tip_pitch_inertia",
+            array.tip_pitch_inertia,
+            "the lumped tip bar carries no pitch inertia: must be 0",
+        ));
+    }
+    let counts = [flex.modes.bending, flex.modes.twisting, flex.modes.lateral];
+    let mut out = Vec::new();
+    for (class, n) in ModeClass::ALL.into_iter().zip(counts) {
+        if n > 0 {
+            let s = mode_shapes(&array, class, n)
+                .map_err(|e| StabilityError::Assembly(format!("array {class} modes: {e}")))?;
+            out.extend(s);
+        }
+    }
+    Ok(out)
+}
+
+impl LumpedModel {
+    /// Builds the model of a configuration with `segments` strips per wing (≥ 1): flexible
+    /// wings (per-wing modes of `cfg.flexible`) when `cfg.flexible.enabled`, else rigid wings
+    /// (no modal coordinates). The rigid wing geometry is synced to the flexible array as
+    /// [`super::prepared`] does, so both models carry the same wing.
+    ///
+    /// # Errors
+    /// Configuration, modes or satellite failures; [`StabilityError::InvalidParameter`] for
+    /// `segments` = 0, a flexible array whose tip inertias the lumped rod cannot carry, or a
+    /// flexible array with other than two booms.
+    pub fn new(cfg: &SatelliteConfig, segments: usize) -> Result<Self, StabilityError> {
+        if segments == 0 {
+            return Err(invalid("segments", 0.0, "must be at least 1"));
+        }
+        let cfg = super::prepared(cfg)?;
+        let sat = Satellite::new(&cfg)?;
+        let shapes = wing_shapes(&cfg)?;
+        if !shapes.is_empty() && cfg.arrays.boom_count != 2 {
+            return Err(invalid(
+                "satellite.arrays.boom_count",
+                f64::from(cfg.arrays.boom_count),
+                "the mode shapes are those of a two-boom wing",
+            ));
+        }
+        let parts = carrier_parts(&cfg, &sat);
+        let (carrier_mass, carrier_centre) = mass_centre(&parts);
+        let carrier_inertia = inertia_about(&parts, &carrier_centre);
+        let mut spin_momentum = sat.rotor_momentum();
+        let mut fuel = None;
+        if let Some(f) = &sat.fuel {
+            match f.mode {
+                BodyMode::Locked => spin_momentum += f.axial_inertia * sat.spin_rate,
+                BodyMode::Active => {
+                    let (is1, is3) = f.wetted_moments;
+                    fuel = Some(FuelBody {
+                        inertia: Vector3::new(
+                            f.transverse_inertia,
+                            f.transverse_inertia,
+                            f.axial_inertia,
+                        ),
+                        friction: Vector3::new(is1, is1, is3) * f.skin_friction,
+                    });
+                }
+                BodyMode::Absent => {}
+            }
+        }
+        let damper = sat
+            .damper
+            .as_ref()
+            .filter(|d| d.mode == BodyMode::Active)
+            .map(|d| Pendulum {
+                mass: d.mass,
+                hinge: Vector3::new(0.0, 0.0, cfg.damper.hinge_height),
+                arm: d.arm_length,
+                stiffness: d.stiffness,
+                damping: d.damping_coefficient,
+            });
+        let per_wing = shapes.len();
+        let mut modes = Vec::with_capacity(2 * per_wing);
+        let mut particles = Vec::new();
+        if cfg.arrays.enabled {
+            let local = lump_wing(&cfg, segments);
+            for (wing, positive) in [(0, true), (1, false)] {
+                let (root, axes) = wing_frame(&cfg.array_mount, positive);
+                for s in &shapes {
+                    let m = s.modal_mass();
+                    let w = s.frequency_rad_s;
+                    modes.push(WingMode {
+                        name: format!("{}{}_{}", class_symbol(s.class), s.index, ["a", "b"][wing]),
+                        wing,
+                        class: s.class,
+                        index: s.index,
+                        frequency: w,
+                        modal_mass: m,
+                        stiffness: m * w * w,
+                        damping: 2.0 * cfg.flexible.mode_damping_ratio(s.class, s.index) * w * m,
+                    });
+                }
+                for &(mass, x, y, site) in &local {
+                    particles.push(Particle {
+                        mass,
+                        position: root + axes * Vector3::new(x, y, 0.0),
+                        wing,
+                        shapes: shapes
+                            .iter()
+                            .map(|s| axes * shape_at(s, x, y, site))
+                            .collect(),
+                    });
+                }
+            }
+        }
+        let n = modes.len();
+        let mut gram = DMatrix::zeros(n, n);
+        let mut momentum = vec![Vector3::zeros(); n];
+        for p in &particles {
+            let off = p.wing * per_wing;
+            for (i, wi) in p.shapes.iter().enumerate() {
+                momentum[off + i] += wi * p.mass;
+                for (j, wj) in p.shapes.iter().enumerate() {
+                    gram[(off + i, off + j)] += p.mass * wi.dot(wj);
+                }
+            }
+        }
+        let total_mass = carrier_mass
+            + damper.map_or(0.0, |d| d.mass)
+            + particles.iter().map(|p| p.mass).sum::<f64>();
+        let finite = carrier_inertia
+            .iter()
+            .chain(gram.iter())
+            .all(|x| x.is_finite());
+        if !(finite && total_mass.is_finite() && total_mass > 0.0) {
+            return Err(invalid(
+                "lumped model mass",
+                total_mass,
+                "must be finite and > 0",
+            ));
+        }
+        Ok(Self {
+            carrier_mass,
+            carrier_centre,
+            carrier_inertia,
+            spin_momentum,
+            spin_rate: sat.spin_rate,
+            total_mass,
+            damper,
+            fuel,
+            particles,
+            modes,
+            per_wing,
+            gram,
+            momentum,
+            nutation_frequency: sat.nutation_frequency,
+        })
+    }
+
+    /// The modal coordinates, wing a's modes then wing b's.
+    #[must_use]
+    pub fn modes(&self) -> &[WingMode] {
+        &self.modes
+    }
+
+    /// Number of wing particles.
+    #[must_use]
+    pub fn particle_count(&self) -> usize {
+        self.particles.len()
+    }
+
+    /// Total mass \[kg\].
+    #[must_use]
+    pub fn total_mass(&self) -> f64 {
+        self.total_mass
+    }
+
+    /// The lumped modal mass matrix Σ m φ_i·φ_j over the wing particles \[kg\] (the continuum
+    /// value is diag(m_i); the difference is the lumping error).
+    #[must_use]
+    pub fn lumped_modal_mass(&self) -> &DMatrix<f64> {
+        &self.gram
+    }
+
+    /// The lumped momentum coefficients Σ m φ_i over the wing particles, platform axes \[kg\].
+    #[must_use]
+    pub fn lumped_momentum(&self) -> &[Vector3<f64>] {
+        &self.momentum
+    }
+
+    /// The nominal state perturbed by a carrier rate `omega` [rad/s].
+    #[must_use]
+    pub fn nominal(&self, omega: Vector3<f64>) -> LumpedState {
+        let n = self.modes.len();
+        LumpedState {
+            omega,
+            delta: [0.0; 4],
+            eta: DVector::zeros(n),
+            eta_rate: DVector::zeros(n),
+            fuel_attitude: Quaternion::identity(),
+            fuel_rate: Vector3::new(0.0, 0.0, self.spin_rate),
+        }
+    }
+
+    fn check_state(&self, s: &LumpedState) -> Result<(), StabilityError> {
+        let n = self.modes.len();
+        if s.eta.len() != n || s.eta_rate.len() != n {
+            return Err(invalid(
+                "state modal coordinates",
+                s.eta.len() as f64,
+                "one per mode",
+            ));
+        }
+        let finite = s
+            .omega
+            .iter()
+            .chain(&s.delta)
+            .chain(s.eta.iter())
+            .chain(s.eta_rate.iter());
+        let finite = finite
+            .chain(s.fuel_attitude.coords.iter())
+            .chain(s.fuel_rate.iter())
+            .all(|x| x.is_finite());
+        if finite {
+            Ok(())
+        } else {
+            Err(invalid("state", f64::NAN, "must be finite"))
+        }
+    }
+
+    /// Every moving point with its kinematics for a state.
+    fn kinematics(&self, s: &LumpedState) -> Kinematics {
+        let mut points = Vec::with_capacity(self.particles.len() + 2);
+        points.push(Point {
+            mass: self.carrier_mass,
+            r: self.carrier_centre,
+            rd: Vector3::zeros(),
+            rdd0: Vector3::zeros(),
+            partials: Vec::new(),
+        });
+        let nd = if self.damper.is_some() { 2 } else { 0 };
+        if let Some(d) = &self.damper {
+            let (s1, c1) = s.delta[0].sin_cos();
+            let (s2, c2) = s.delta[1].sin_cos();
+            let (r1, r2) = (s.delta[2], s.delta[3]);
+            let u = Vector3::new(s2 * c1, -s1, c2 * c1);
+            let u1 = Vector3::new(-s2 * s1, -c1, -c2 * s1);
+            let u2 = Vector3::new(c2 * c1, 0.0, -s2 * c1);
+            let u11 = Vector3::new(-s2 * c1, s1, -c2 * c1);
+            let u12 = Vector3::new(-c2 * s1, 0.0, s2 * s1);
+            let u22 = Vector3::new(-s2 * c1, 0.0, -c2 * c1);
+            points.push(Point {
+                mass: d.mass,
+                r: d.hinge + u * d.arm,
+                rd: (u1 * r1 + u2 * r2) * d.arm,
+                rdd0: (u11 * (r1 * r1) + u12 * (2.0 * r1 * r2) + u22 * (r2 * r2)) * d.arm,
+                partials: vec![(3, u1 * d.arm), (4, u2 * d.arm)],
+            });
+        }
+        for p in &self.particles {
+            let off = p.wing * self.per_wing;
+            let (mut d, mut dd) = (Vector3::zeros(), Vector3::zeros());
+            for (i, phi) in p.shapes.iter().enumerate() {
+                d += phi * s.eta[off + i];
+                dd += phi * s.eta_rate[off + i];
+            }
+            points.push(Point {
+                mass: p.mass,
+                r: p.position + d,
+                rd: dd,
+                rdd0: Vector3::zeros(),
+                partials: p
+                    .shapes
+                    .iter()
+                    .enumerate()
+                    .map(|(i, phi)| (3 + nd + off + i, *phi))
+                    .collect(),
+            });
+        }
+        let m = self.total_mass;
+        let (mut first, mut first_rate, mut first_acc) =
+            (Vector3::zeros(), Vector3::zeros(), Vector3::zeros());
+        for p in &points {
+            first += p.r * p.mass;
+            first_rate += p.rd * p.mass;
+            first_acc += p.rdd0 * p.mass;
+        }
+        Kinematics {
+            points,
+            centre: first / m,
+            centre_rate: first_rate / m,
+            centre_acc0: first_acc / m,
+            damper_coordinates: nd,
+        }
+    }
+
+    /// Time derivative of the state (the module's equations).
+    ///
+    /// # Errors
+    /// [`StabilityError::InvalidParameter`] for a non-finite or mis-sized state;
+    /// [`StabilityError::SingularMass`] if the assembled mass matrix is not positive definite.
+    pub fn derivative(&self, s: &LumpedState) -> Result<LumpedState, StabilityError> {
+        self.check_state(s)?;
+        let w = s.omega;
+        let k = self.kinematics(s);
+        let nd = k.damper_coordinates;
+        let ne = self.modes.len();
+        let nu = 3 + nd + ne;
+        let mut mass = DMatrix::zeros(nu, nu);
+        let mut rhs = DVector::zeros(nu);
+        // Fuel friction torque on the fuel body (fuel axes) and the reaction on the carrier.
+        let c_bf = UnitQuaternion::new_unchecked(s.fuel_attitude)
+            .to_rotation_matrix()
+            .into_inner();
+        let (reaction, fuel_rate) = match &self.fuel {
+            Some(f) => {
+                let wr = w + Vector3::new(0.0, 0.0, self.spin_rate);
+                let tau = -f
+                    .friction
+                    .component_mul(&(s.fuel_rate - c_bf.transpose() * wr));
+                let gyro = s.fuel_rate.cross(&f.inertia.component_mul(&s.fuel_rate));
+                (-(c_bf * tau), (tau - gyro).component_div(&f.inertia))
+            }
+            None => (Vector3::zeros(), Vector3::zeros()),
+        };
+        let mut j = self.carrier_inertia;
+        let mut b_w = reaction
+            - w.cross(&(self.carrier_inertia * w + Vector3::new(0.0, 0.0, self.spin_momentum)));
+        for p in &k.points {
+            let rho = p.r - k.centre;
+            let rho_d = p.rd - k.centre_rate;
+            let a0 = w.cross(&w.cross(&rho)) + w.cross(&rho_d) * 2.0 + p.rdd0 - k.centre_acc0;
+            j += (Matrix3::identity() * rho.norm_squared() - rho * rho.transpose()) * p.mass;
+            b_w -= rho.cross(&a0) * p.mass;
+            for &(q, wq) in &p.partials {
+                let h = rho.cross(&wq) * p.mass;
+                for r in 0..3 {
+                    mass[(r, q)] += h[r];
+                    mass[(q, r)] += h[r];
+                }
+                rhs[q] -= p.mass * wq.dot(&a0);
+            }
+        }
+        for r in 0..3 {
+            rhs[r] = b_w[r];
+            for c in 0..3 {
+                mass[(r, c)] = j[(r, c)];
+            }
+        }
+        // The q–q block: Σ m w_i·w_j − P_i·P_j/M (wing Gram matrix precomputed).
+        let mut momentum = Vec::with_capacity(nd + ne);
+        if let (Some(d), Some(p)) = (&self.damper, k.points.get(1)) {
+            for (qa, wa) in &p.partials {
+                for (qb, wb) in &p.partials {
+                    mass[(*qa, *qb)] += d.mass * wa.dot(wb);
+                }
+                momentum.push(wa * d.mass);
+            }
+        }
+        momentum.extend(self.momentum.iter().copied());
+        for a in 0..ne {
+            for b in 0..ne {
+                mass[(3 + nd + a, 3 + nd + b)] += self.gram[(a, b)];
+            }
+        }
+        for (a, pa) in momentum.iter().enumerate() {
+            for (b, pb) in momentum.iter().enumerate() {
+                mass[(3 + a, 3 + b)] -= pa.dot(pb) / self.total_mass;
+            }
+        }
+        if let Some(d) = &self.damper {
+            for i in 0..2 {
+                rhs[3 + i] -= d.stiffness * s.delta[i] + d.damping * d.arm * d.arm * s.delta[2 + i];
+            }
+        }
+        for (i, m) in self.modes.iter().enumerate() {
+            rhs[3 + nd + i] -= m.stiffness * s.eta[i] + m.damping * s.eta_rate[i];
+        }
+        let acc = match mass.clone().cholesky() {
+            Some(ch) => ch.solve(&rhs),
+            None => {
+                return Err(StabilityError::SingularMass {
+                    pivot: mass.symmetric_eigen().eigenvalues.min(),
+                });
+            }
+        };
+        let wf = Quaternion::new(0.0, s.fuel_rate.x, s.fuel_rate.y, s.fuel_rate.z);
+        let wb = Quaternion::new(0.0, w.x, w.y, w.z);
+        let delta = if nd == 2 {
+            [s.delta[2], s.delta[3], acc[3], acc[4]]
+        } else {
+            [0.0; 4]
+        };
+        Ok(LumpedState {
+            omega: Vector3::new(acc[0], acc[1], acc[2]),
+            delta,
+            eta: s.eta_rate.clone(),
+            eta_rate: acc.rows(3 + nd, ne).into_owned(),
+            fuel_attitude: (s.fuel_attitude * wf - wb * s.fuel_attitude) * 0.5,
+            fuel_rate,
+        })
+    }
+
+    /// System angular momentum about the mass centre, platform axes [N·m·s], summed directly
+    /// from the point velocities (not from the mass matrix).
+    ///
+    /// # Errors
+    /// As [`Self::derivative`] for a bad state.
+    pub fn angular_momentum(&self, s: &LumpedState) -> Result<Vector3<f64>, StabilityError> {
+        self.check_state(s)?;
+        let k = self.kinematics(s);
+        let mut h = self.carrier_inertia * s.omega + Vector3::new(0.0, 0.0, self.spin_momentum);
+        for p in &k.points {
+            let rho = p.r - k.centre;
+            let v = s.omega.cross(&rho) + p.rd - k.centre_rate;
+            h += rho.cross(&v) * p.mass;
+        }
+        if let Some(f) = &self.fuel {
+            let c_bf = UnitQuaternion::new_unchecked(s.fuel_attitude).to_rotation_matrix();
+            h += c_bf * f.inertia.component_mul(&s.fuel_rate);
+        }
+        Ok(h)
+    }
+
+    /// The Jacobi integral E \[J\] of the module docs (conserved when undamped), from the point
+    /// velocities.
+    ///
+    /// # Errors
+    /// As [`Self::derivative`] for a bad state.
+    pub fn energy(&self, s: &LumpedState) -> Result<f64, StabilityError> {
+        self.check_state(s)?;
+        let k = self.kinematics(s);
+        let mut e = 0.5 * s.omega.dot(&(self.carrier_inertia * s.omega));
+        for p in &k.points {
+            let v = s.omega.cross(&(p.r - k.centre)) + p.rd - k.centre_rate;
+            e += 0.5 * p.mass * v.norm_squared();
+        }
+        for (i, m) in self.modes.iter().enumerate() {
+            e += 0.5 * m.stiffness * s.eta[i] * s.eta[i];
+        }
+        if let Some(d) = &self.damper {
+            e += 0.5 * d.stiffness * (s.delta[0] * s.delta[0] + s.delta[1] * s.delta[1]);
+        }
+        if let Some(f) = &self.fuel {
+            e += 0.5 * s.fuel_rate.dot(&f.inertia.component_mul(&s.fuel_rate));
+        }
+        Ok(e)
+    }
+
+    /// One classical RK4 step of length `h` \[s\] (fuel quaternion renormalized).
+    ///
+    /// # Errors
+    /// As [`Self::derivative`].
+    pub fn rk4_step(&self, s: &LumpedState, h: f64) -> Result<LumpedState, StabilityError> {
+        let k1 = self.derivative(s)?;
+        let k2 = self.derivative(&axpy(s, 0.5 * h, &k1))?;
+        let k3 = self.derivative(&axpy(s, 0.5 * h, &k2))?;
+        let k4 = self.derivative(&axpy(s, h, &k3))?;
+        let mut n = axpy(s, h / 6.0, &k1);
+        n = axpy(&n, h / 3.0, &k2);
+        n = axpy(&n, h / 3.0, &k3);
+        n = axpy(&n, h / 6.0, &k4);
+        n.fuel_attitude = n.fuel_attitude.normalize();
+        Ok(n)
+    }
+
+    /// Eq. 3's nutation frequency of the resolved satellite [rad/s] (to choose steps).
+    #[must_use]
+    pub fn eq3_nutation_frequency(&self) -> f64 {
+        self.nutation_frequency
+    }
+}
+
+/// A point of the system with its kinematics (platform axes, from the rotor mass centre).
+struct Point {
+    mass: f64,
+    r: Vector3<f64>,
+    rd: Vector3<f64>,
+    /// Velocity-dependent part of r̈ (damper only).
+    rdd0: Vector3<f64>,
+    /// (generalized-speed index, ∂ṙ/∂q̇).
+    partials: Vec<(usize, Vector3<f64>)>,
+}
+
+struct Kinematics {
+    points: Vec<Point>,
+    centre: Vector3<f64>,
+    centre_rate: Vector3<f64>,
+    centre_acc0: Vector3<f64>,
+    damper_coordinates: usize,
+}
+
+fn axpy(s: &LumpedState, h: f64, d: &LumpedState) -> LumpedState {
+    let mut delta = s.delta;
+    for (x, dx) in delta.iter_mut().zip(&d.delta) {
+        *x += h * dx;
+    }
+    LumpedState {
+        omega: s.omega + d.omega * h,
+        delta,
+        eta: &s.eta + &d.eta * h,
+        eta_rate: &s.eta_rate + &d.eta_rate * h,
+        fuel_attitude: s.fuel_attitude + d.fuel_attitude * h,
+        fuel_rate: s.fuel_rate + d.fuel_rate * h,
+    }
+}

@@ -1,0 +1,306 @@
+//! Running the lumped model: the start on the linear nutation eigenvector, the RK4 time
+//! history and the two-term linear-prediction fit of the nutation (see the parent module).
+
+use super::{LumpedModel, LumpedState};
+use crate::SatelliteConfig;
+use crate::analysis::analyze_model;
+use crate::eigen::{Solver, eigenpairs};
+use crate::error::{StabilityError, invalid};
+use crate::flexible::wing::{SatelliteMode, Symmetry, mirror_sign};
+use crate::linalg::C64;
+use crate::satellite::Satellite;
+use nalgebra::Vector3;
+use serde::Serialize;
+use std::f64::consts::FRAC_1_SQRT_2;
+
+/// The start on the linear nutation eigenvector and the linear eigenvalue it belongs to.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LinearStart {
+    /// Re N of the linear (hybrid-coordinate or rigid) model [1/s].
+    pub growth_rate: f64,
+    /// Im N [rad/s].
+    pub frequency: f64,
+    /// The state: real part of the eigenvector, scaled to |(ω1, ω2)| = amplitude.
+    pub state: LumpedState,
+}
+
+/// Integration and fit settings.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct SimulationOptions {
+    /// RK4 step \[s\].
+    pub step: f64,
+    /// Integrated time \[s\].
+    pub duration: f64,
+    /// Samples before this time \[s\] are recorded but not fitted.
+    pub settle: f64,
+    /// Sampling interval \[s\] (rounded to a whole number of steps); for the fit it should be
+    /// a few (≥ 4) samples per nutation period.
+    pub sample_interval: f64,
+}
+
+/// One recorded sample of the time history.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Sample {
+    /// Time \[s\].
+    pub time: f64,
+    /// Carrier rates ω1, ω2, ω3 [rad/s].
+    pub omega: [f64; 3],
+    /// Damper angles δ1, δ2 \[rad\].
+    pub delta: [f64; 2],
+    /// Modal coordinates η, wing a then b \[m\].
+    pub eta: Vec<f64>,
+    /// |H| about the mass centre [N·m·s].
+    pub angular_momentum: f64,
+    /// Jacobi integral E \[J\] (module docs).
+    pub energy: f64,
+}
+
+/// The fitted nutation.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct NutationFit {
+    /// Growth rate σ of the oscillation in ω1, ω2 [1/s] (negative: decay).
+    pub growth_rate: f64,
+    /// Angular frequency [rad/s].
+    pub frequency: f64,
+    /// Samples fitted.
+    pub samples: usize,
+    /// RMS one-step prediction residual relative to the RMS signal (0 for one pure mode).
+    pub residual: f64,
+}
+
+/// A simulation: the time history and its fit.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Simulation {
+    /// Samples every `sample_interval`, from t = 0.
+    pub samples: Vec<Sample>,
+    /// The fit over t ≥ settle.
+    pub fit: NutationFit,
+    /// RK4 steps taken.
+    pub steps: usize,
+}
+
+impl LumpedModel {
+    /// The linear model's nutation eigenvalue and the state on the real part of its
+    /// eigenvector (phase: α̇1 real), scaled to |(ω1, ω2)| = `amplitude` [rad/s]. The linear
+    /// model is the hybrid-coordinate one when `cfg.flexible.enabled`, else the rigid one.
+    /// The fuel body starts in its nominal spin (its tilt ξ is not mapped).
+    ///
+    /// # Errors
+    /// Linear-model or eigen failures; [`StabilityError::InvalidParameter`] for a non-positive
+    /// amplitude or a linear mode this model does not carry.
+    pub fn linear_start(
+        &self,
+        cfg: &SatelliteConfig,
+        amplitude: f64,
+    ) -> Result<LinearStart, StabilityError> {
+        crate::error::positive("amplitude", amplitude)?;
+        let (sat, model, kept) = if cfg.flexible.enabled {
+            let fm = crate::flexible::flexible_model(cfg, &cfg.flexible)?;
+            (fm.satellite, fm.model, fm.modes)
+        } else {
+            let sat = Satellite::new(cfg)?;
+            let model = crate::reference::rigid_model(&sat)?;
+            (sat, model, Vec::new())
+        };
+        let nut = analyze_model(&sat, &model, cfg, Solver::Auto)?
+            .nutation()
+            .clone();
+        let sys = model.reduce()?;
+        let pairs = eigenpairs(&sys.a, Solver::Auto, cfg.analysis.residual_tolerance)?;
+        let distance = |l: &C64| (l.re - nut.re).abs() + (l.im - nut.im).abs();
+        let best = pairs
+            .values
+            .iter()
+            .enumerate()
+            .min_by(|a, b| distance(a.1).total_cmp(&distance(b.1)))
+            .map(|(i, _)| i)
+            .ok_or(StabilityError::NoNutationMode)?;
+        let v = &pairs.vectors[best];
+        let n = sys.dof;
+        let rate_norm = (v[0].norm_sqr() + v[1].norm_sqr()).sqrt();
+        if rate_norm == 0.0 || !rate_norm.is_finite() {
+            return Err(StabilityError::NoNutationMode);
+        }
+        // Phase making α̇1 real and positive, then the real part at the requested amplitude.
+        let phase = if v[0].norm() > 0.0 {
+            v[0].conj() / v[0].norm()
+        } else {
+            C64::new(1.0, 0.0)
+        };
+        let scale = amplitude / rate_norm;
+        let value = |z: C64| (z * phase).re * scale;
+        let displacement = |i: usize| {
+            sys.retained
+                .iter()
+                .position(|&r| r == i)
+                .map_or(0.0, |p| value(v[n + p]))
+        };
+        let mut state = self.nominal(Vector3::new(value(v[0]), value(v[1]), 0.0));
+        let mut appendage = 0;
+        for (i, name) in sys.names.iter().enumerate() {
+            match name.as_str() {
+                "delta1" | "delta2" if self.damper.is_some() => {
+                    let k = usize::from(name == "delta2");
+                    state.delta[k] = displacement(i);
+                    state.delta[2 + k] = value(v[i]);
+                }
+                _ if sys.groups[i] == crate::model::Group::Appendage => {
+                    let mode = kept.get(appendage).ok_or_else(|| {
+                        invalid("linear appendage coordinate", i as f64, "no mode data")
+                    })?;
+                    appendage += 1;
+                    self.add_combination(&mut state, mode, displacement(i), value(v[i]))?;
+                }
+                _ => {}
+            }
+        }
+        Ok(LinearStart {
+            growth_rate: nut.re,
+            frequency: nut.im,
+            state,
+        })
+    }
+
+    /// Adds a symmetric/antisymmetric coordinate (η, η̇) to the per-wing coordinates:
+    /// η_a += η/√2, η_b += ±s_c η/√2 (+ symmetric, − antisymmetric).
+    fn add_combination(
+        &self,
+        s: &mut LumpedState,
+        mode: &SatelliteMode,
+        eta: f64,
+        rate: f64,
+    ) -> Result<(), StabilityError> {
+        let find = |wing: usize| {
+            self.modes
+                .iter()
+                .position(|m| m.wing == wing && m.class == mode.class && m.index == mode.index)
+                .ok_or_else(|| invalid(&format!("linear mode {}", mode.name), 0.0, "not lumped"))
+        };
+        let (a, b) = (find(0)?, find(1)?);
+        let sign = match mode.symmetry {
+            Symmetry::Symmetric => 1.0,
+            Symmetry::Antisymmetric => -1.0,
+        } * mirror_sign(mode.class);
+        s.eta[a] += eta * FRAC_1_SQRT_2;
+        s.eta_rate[a] += rate * FRAC_1_SQRT_2;
+        s.eta[b] += sign * eta * FRAC_1_SQRT_2;
+        s.eta_rate[b] += sign * rate * FRAC_1_SQRT_2;
+        Ok(())
+    }
+
+    /// Integrates from `start` and fits the nutation over t ≥ `settle`; `progress` is called
+    /// with the fraction done (0–1) every few per cent.
+    ///
+    /// # Errors
+    /// [`StabilityError::InvalidParameter`] for non-positive or inconsistent times; as
+    /// [`Self::derivative`] and [`fit_nutation`].
+    pub fn simulate(
+        &self,
+        start: &LumpedState,
+        opts: &SimulationOptions,
+        mut progress: impl FnMut(f64),
+    ) -> Result<Simulation, StabilityError> {
+        let h = crate::error::positive("step", opts.step)?;
+        crate::error::positive("sample_interval", opts.sample_interval)?;
+        if !(opts.duration > opts.settle && opts.settle >= 0.0) {
+            return Err(invalid(
+                "duration",
+                opts.duration,
+                "must exceed settle >= 0",
+            ));
+        }
+        let steps = (opts.duration / h).round() as usize;
+        let stride = ((opts.sample_interval / h).round() as usize).max(1);
+        let report = (steps / 50).max(1);
+        let mut s = start.clone();
+        let mut samples = vec![self.sample(&s, 0.0)?];
+        for i in 1..=steps {
+            s = self.rk4_step(&s, h)?;
+            if i % stride == 0 {
+                samples.push(self.sample(&s, i as f64 * h)?);
+            }
+            if i % report == 0 {
+                progress(i as f64 / steps as f64);
+            }
+        }
+        let fit = fit_nutation(&samples, opts.settle)?;
+        Ok(Simulation {
+            samples,
+            fit,
+            steps,
+        })
+    }
+
+    fn sample(&self, s: &LumpedState, time: f64) -> Result<Sample, StabilityError> {
+        Ok(Sample {
+            time,
+            omega: [s.omega.x, s.omega.y, s.omega.z],
+            delta: [s.delta[0], s.delta[1]],
+            eta: s.eta.iter().copied().collect(),
+            angular_momentum: self.angular_momentum(s)?.norm(),
+            energy: self.energy(s)?,
+        })
+    }
+}
+
+/// Fits one damped oscillation to ω1, ω2 of the samples with t ≥ `settle` (uniformly spaced):
+/// least squares for s_{n+1} = a1 s_n + a2 s_{n−1} pooled over both components, then
+/// e^{2σΔ} = −a2 and cos(ωΔ) = a1/(2 e^{σΔ}).
+///
+/// # Errors
+/// [`StabilityError::InvalidParameter`] for fewer than 8 samples, non-uniform spacing, or a
+/// signal that is not an oscillation at the sampling (−a2 ≤ 0 or |cos ωΔ| ≥ 1).
+pub fn fit_nutation(samples: &[Sample], settle: f64) -> Result<NutationFit, StabilityError> {
+    let used: Vec<&Sample> = samples.iter().filter(|s| s.time >= settle).collect();
+    if used.len() < 8 {
+        return Err(invalid(
+            "fitted samples",
+            used.len() as f64,
+            "need at least 8",
+        ));
+    }
+    let dt = used[1].time - used[0].time;
+    let uniform = used
+        .windows(2)
+        .all(|p| ((p[1].time - p[0].time) - dt).abs() <= 1e-9 * dt);
+    if !(dt > 0.0 && uniform) {
+        return Err(invalid("sample spacing", dt, "must be uniform and > 0"));
+    }
+    let (mut g11, mut g12, mut g22, mut r1, mut r2) = (0.0, 0.0, 0.0, 0.0, 0.0);
+    for c in 0..2 {
+        for t in used.windows(3) {
+            let (x0, x1, x2) = (t[0].omega[c], t[1].omega[c], t[2].omega[c]);
+            g11 += x1 * x1;
+            g12 += x1 * x0;
+            g22 += x0 * x0;
+            r1 += x2 * x1;
+            r2 += x2 * x0;
+        }
+    }
+    let det = g11 * g22 - g12 * g12;
+    let a1 = (r1 * g22 - r2 * g12) / det;
+    let a2 = (g11 * r2 - g12 * r1) / det;
+    let decay = -a2;
+    let cos = a1 / (2.0 * decay.sqrt());
+    if !(decay > 0.0 && cos.abs() < 1.0 && det > 0.0) {
+        return Err(invalid(
+            "nutation fit",
+            a2,
+            "the sampled rates are not one damped oscillation (check sampling and settle)",
+        ));
+    }
+    let (mut res, mut sig) = (0.0, 0.0);
+    for c in 0..2 {
+        for t in used.windows(3) {
+            let e = t[2].omega[c] - a1 * t[1].omega[c] - a2 * t[0].omega[c];
+            res += e * e;
+            sig += t[2].omega[c] * t[2].omega[c];
+        }
+    }
+    Ok(NutationFit {
+        growth_rate: 0.5 * decay.ln() / dt,
+        frequency: cos.acos() / dt,
+        samples: used.len(),
+        residual: (res / sig.max(1e-300)).sqrt(),
+    })
+}
