@@ -48,6 +48,15 @@ pub enum ModesError {
     /// The finite-element eigenproblem failed (mass matrix not positive definite, or the solver).
     #[error("finite-element eigenproblem failed: {0}")]
     FiniteElement(String),
+    /// A bracketed root search failed (no sign change, non-finite value, no convergence).
+    #[error("root finding: {0}")]
+    Root(nutate_roots::RootError),
+}
+
+impl From<nutate_roots::RootError> for ModesError {
+    fn from(e: nutate_roots::RootError) -> Self {
+        Self::Root(e)
+    }
 }
 
 /// Shorthand for an [`ModesError::InvalidParameter`].

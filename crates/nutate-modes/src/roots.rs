@@ -8,87 +8,21 @@ use crate::error::ModesError;
 /// Relative tolerance of every computed natural frequency.
 pub const FREQUENCY_RTOL: f64 = 1e-12;
 
-/// Brent's method (Brent 1973, `zero`) for a root of `f` in `[a, b]` where `f(a)`, `f(b)`
-/// differ in sign; `tol` is the absolute x tolerance. `None` without a sign change.
-pub fn brent<F: FnMut(f64) -> f64>(
-    mut f: F,
-    a: f64,
-    b: f64,
-    tol: f64,
-    max_iter: usize,
-) -> Option<f64> {
-    let (mut a, mut b) = (a, b);
-    let (mut fa, mut fb) = (f(a), f(b));
-    if fa == 0.0 {
-        return Some(a);
-    }
-    if fb == 0.0 {
-        return Some(b);
-    }
-    if !(fa.is_finite() && fb.is_finite()) || fa.signum() == fb.signum() {
-        return None;
-    }
-    let (mut c, mut fc) = (a, fa);
-    let mut d = b - a;
-    let mut e = d;
-    for _ in 0..max_iter {
-        if fb.signum() == fc.signum() {
-            c = a;
-            fc = fa;
-            d = b - a;
-            e = d;
-        }
-        if fc.abs() < fb.abs() {
-            a = b;
-            b = c;
-            c = a;
-            fa = fb;
-            fb = fc;
-            fc = fa;
-        }
-        let tol1 = 2.0 * f64::EPSILON * b.abs() + 0.5 * tol;
-        let xm = 0.5 * (c - b);
-        if xm.abs() <= tol1 || fb == 0.0 {
-            return Some(b);
-        }
-        if e.abs() >= tol1 && fa.abs() > fb.abs() {
-            let s = fb / fa;
-            let (mut p, mut q);
-            if a.to_bits() == c.to_bits() {
-                p = 2.0 * xm * s;
-                q = 1.0 - s;
-            } else {
-                let qq = fa / fc;
-                let r = fb / fc;
-                p = s * (2.0 * xm * qq * (qq - r) - (b - a) * (r - 1.0));
-                q = (qq - 1.0) * (r - 1.0) * (s - 1.0);
-            }
-            if p > 0.0 {
-                q = -q;
-            }
-            p = p.abs();
-            let min1 = 3.0 * xm * q - (tol1 * q).abs();
-            let min2 = (e * q).abs();
-            if 2.0 * p < min1.min(min2) {
-                e = d;
-                d = p / q;
-            } else {
-                d = xm;
-                e = d;
-            }
-        } else {
-            d = xm;
-            e = d;
-        }
-        a = b;
-        fa = fb;
-        b += if d.abs() > tol1 { d } else { tol1.copysign(xm) };
-        fb = f(b);
-        if !fb.is_finite() {
-            return None;
-        }
-    }
-    None
+/// Brent's method for a root of `f` in `[a, b]` where `f(a)`, `f(b)` differ in sign; `tol` is
+/// the absolute x tolerance (plus 4ε|x|), `max_iter` the cap on evaluations. A thin adapter
+/// over [`nutate_roots::brent`] for callers that fall back (to bisection, or their own
+/// error) on any failure: `None` without a sign change, on a non-finite value or tolerance,
+/// or without convergence. New code should call `nutate_roots` directly and use `?`
+/// ([`ModesError`] converts from [`nutate_roots::RootError`]).
+pub fn brent<F: FnMut(f64) -> f64>(f: F, a: f64, b: f64, tol: f64, max_iter: usize) -> Option<f64> {
+    let options = nutate_roots::Options {
+        xtol: tol,
+        rtol: nutate_roots::MIN_RTOL,
+        max_iter,
+    };
+    nutate_roots::brent(f, a, b, options)
+        .ok()
+        .map(|root| root.x)
 }
 
 /// The first `n` natural frequencies (rad/s, ascending, repeated ones repeated) of a class
@@ -170,4 +104,23 @@ fn isolate(
     let j_mid = count(mid);
     isolate(m, count, lo, j_lo, mid, j_mid, n, out)?;
     isolate(m, count, mid, j_mid, hi, j_hi, n, out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn brent_adapter_finds_a_root_or_nothing() {
+        // sin has its root at π in [3, 4]; tolerance 1e-14 plus 4ε·π.
+        let x = brent(f64::sin, 3.0, 4.0, 1e-14, 100).unwrap();
+        assert!((x - std::f64::consts::PI).abs() < 1e-14 + 4.0 * f64::EPSILON * 4.0);
+        // No sign change, a NaN value, a cap too small: the caller falls back on None.
+        assert_eq!(brent(|x| x * x + 1.0, -1.0, 1.0, 1e-12, 100), None);
+        assert_eq!(
+            brent(|x| (x - 0.1).sqrt() - 0.5, -1.0, 1.0, 1e-12, 100),
+            None
+        );
+        assert_eq!(brent(|x| (x - 0.3).atan(), -1e6, 1e6, 1e-12, 3), None);
+    }
 }

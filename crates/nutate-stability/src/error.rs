@@ -86,6 +86,16 @@ pub enum StabilityError {
     /// The assembly through nutate-lagrange failed.
     #[error("assembly: {0}")]
     Assembly(String),
+    /// A root search failed other than by a missing sign change or the iteration cap (those
+    /// are [`Self::NoBracket`] and [`Self::NoConvergence`]): a non-finite function value, end
+    /// or tolerance.
+    #[error("{what}: {error}")]
+    Root {
+        /// What was searched.
+        what: String,
+        /// The root finder's error, with the offending values.
+        error: nutate_roots::RootError,
+    },
 }
 
 /// Checks `value` is finite and `> 0`.

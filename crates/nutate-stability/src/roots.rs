@@ -1,14 +1,19 @@
-//! Scalar root finding (Brent 1973, the `zbrent` form) with typed errors.
+//! Scalar root finding for the boundary searches: a thin adapter over
+//! [`nutate_roots::try_brent`] that names the search in its errors.
 
 use crate::error::StabilityError;
+use nutate_roots::RootError;
 
-/// A root of `f` in `[a, b]` to absolute tolerance `xtol` (plus 4 ε|x|), given a sign change.
+/// A root of `f` in `[a, b]` to absolute tolerance `xtol` (plus 4ε|x|), given a sign change;
+/// `max_iter` caps the evaluations, `what` names the search in errors.
 ///
 /// # Errors
 /// [`StabilityError::NoBracket`] if f(a) and f(b) have the same sign;
-/// [`StabilityError::NoConvergence`] after `max_iter` iterations; any error of `f`.
+/// [`StabilityError::NoConvergence`] after `max_iter` iterations; [`StabilityError::Root`]
+/// for a non-finite value of `f`, a non-finite end or a negative `xtol`; any error of `f`,
+/// unchanged.
 pub fn brent<F>(
-    mut f: F,
+    f: F,
     a: f64,
     b: f64,
     xtol: f64,
@@ -18,84 +23,30 @@ pub fn brent<F>(
 where
     F: FnMut(f64) -> Result<f64, StabilityError>,
 {
-    let (mut a, mut b) = (a, b);
-    let (mut fa, mut fb) = (f(a)?, f(b)?);
-    if fa == 0.0 {
-        return Ok(a);
-    }
-    if fb == 0.0 {
-        return Ok(b);
-    }
-    if fa.signum() == fb.signum() || fa.is_nan() || fb.is_nan() {
-        return Err(StabilityError::NoBracket {
-            what: what.to_string(),
-            lo: a,
-            hi: b,
-        });
-    }
-    let (mut c, mut fc) = (b, fb);
-    let (mut d, mut e) = (b - a, b - a);
-    for _ in 0..max_iter {
-        if fb.signum() == fc.signum() {
-            c = a;
-            fc = fa;
-            d = b - a;
-            e = d;
+    let options = nutate_roots::Options {
+        xtol,
+        rtol: nutate_roots::MIN_RTOL,
+        max_iter,
+    };
+    nutate_roots::try_brent(f, a, b, options)
+        .map(|root| root.x)
+        .map_err(|e| match e.solver_error() {
+            Ok(solver) => named(what, solver),
+            Err(caller) => caller,
+        })
+}
+
+/// The crate's error for a failed search named `what`: the variants callers already match
+/// on where they apply, [`StabilityError::Root`] otherwise.
+fn named(what: &str, e: RootError) -> StabilityError {
+    let what = what.to_string();
+    match e {
+        RootError::NotBracketed { a, b, .. } => StabilityError::NoBracket { what, lo: a, hi: b },
+        RootError::NoConvergence { iterations, .. } => {
+            StabilityError::NoConvergence { what, iterations }
         }
-        if fc.abs() < fb.abs() {
-            a = b;
-            b = c;
-            c = a;
-            fa = fb;
-            fb = fc;
-            fc = fa;
-        }
-        let tol = 2.0 * f64::EPSILON * b.abs() + 0.5 * xtol;
-        let m = 0.5 * (c - b);
-        if m.abs() <= tol || fb == 0.0 {
-            return Ok(b);
-        }
-        if e.abs() >= tol && fa.abs() > fb.abs() {
-            // Inverse quadratic interpolation (secant when a == c).
-            let s = fb / fa;
-            let (mut p, mut q);
-            // a and c coincide exactly after a bisection step: the secant case.
-            #[allow(clippy::float_cmp)]
-            let secant = a == c;
-            if secant {
-                p = 2.0 * m * s;
-                q = 1.0 - s;
-            } else {
-                let qq = fa / fc;
-                let r = fb / fc;
-                p = s * (2.0 * m * qq * (qq - r) - (b - a) * (r - 1.0));
-                q = (qq - 1.0) * (r - 1.0) * (s - 1.0);
-            }
-            if p > 0.0 {
-                q = -q;
-            } else {
-                p = -p;
-            }
-            if 2.0 * p < (3.0 * m * q - (tol * q).abs()).min((e * q).abs()) {
-                e = d;
-                d = p / q;
-            } else {
-                d = m;
-                e = m;
-            }
-        } else {
-            d = m;
-            e = m;
-        }
-        a = b;
-        fa = fb;
-        b += if d.abs() > tol { d } else { tol.copysign(m) };
-        fb = f(b)?;
+        error => StabilityError::Root { what, error },
     }
-    Err(StabilityError::NoConvergence {
-        what: what.to_string(),
-        iterations: max_iter,
-    })
 }
 
 #[cfg(test)]
@@ -121,5 +72,43 @@ mod tests {
     fn refuses_a_non_bracket() {
         let e = brent(|x| Ok(x * x + 1.0), -1.0, 1.0, 1e-12, 50, "q").unwrap_err();
         assert!(matches!(e, StabilityError::NoBracket { .. }));
+    }
+
+    #[test]
+    fn reports_a_nan_instead_of_searching_on() {
+        // Finite at both ends, NaN on (0.2, 0.4), where the first secant step lands. The old
+        // solver carried the NaN into its interpolation; now it is a typed error.
+        let f = |x: f64| {
+            Ok(if x > 0.2 && x < 0.4 {
+                f64::NAN
+            } else {
+                x - 0.3
+            })
+        };
+        let e = brent(f, -1.0, 1.0, 1e-12, 50, "window").unwrap_err();
+        assert!(
+            matches!(&e, StabilityError::Root { what, error: RootError::NonFinite { x, .. } }
+                if what == "window" && *x > 0.2 && *x < 0.4),
+            "{e:?}"
+        );
+    }
+
+    #[test]
+    fn passes_the_functions_error_through() {
+        let boom = StabilityError::Eigen("boom".into());
+        let e = brent(|_| Err(boom.clone()), 0.0, 1.0, 1e-12, 50, "f").unwrap_err();
+        assert_eq!(e, boom);
+    }
+
+    #[test]
+    fn runs_out_of_iterations_as_before() {
+        let e = brent(|x| Ok(x.atan()), -1e6, 2e6, 1e-12, 3, "cap").unwrap_err();
+        assert_eq!(
+            e,
+            StabilityError::NoConvergence {
+                what: "cap".into(),
+                iterations: 3
+            }
+        );
     }
 }
