@@ -24,6 +24,26 @@ fn check_invariants(root: &Root, a: f64, b: f64, opts: &Options) -> Result<(), T
     Ok(())
 }
 
+/// Searches from a = r − below to b = r + above (negative offsets give the ends high end
+/// first) for the known root r of an f whose computed sign is exact, so r stays in the final
+/// bracket: |x − r| ≤ width.
+fn check_known_root(
+    f: impl FnMut(f64) -> f64,
+    r: f64,
+    below: f64,
+    above: f64,
+    opts: &Options,
+) -> Result<(), TestCaseError> {
+    let (a, b) = (r - below, r + above);
+    let root = brent(f, a, b, *opts).unwrap();
+    check_invariants(&root, a, b, opts)?;
+    prop_assert!(
+        (root.x - r).abs() <= root.bracket_width,
+        "{root:?}, r = {r}"
+    );
+    Ok(())
+}
+
 /// Tolerances from loose to the tightest admissible.
 fn options() -> impl Strategy<Value = Options> {
     (
@@ -50,13 +70,9 @@ proptest! {
         above in 1e-6..1e3_f64,
         opts in options(),
     ) {
-        let (a, b) = (r - below, r + above);
-        let root = brent(|x| x - r, a, b, opts).unwrap();
-        check_invariants(&root, a, b, &opts)?;
-        prop_assert!((root.x - r).abs() <= root.bracket_width, "{root:?}, r = {r}");
+        check_known_root(|x| x - r, r, below, above, &opts)?;
         // Reversing the interval finds the same root to the same tolerance.
-        let back = brent(|x| x - r, b, a, opts).unwrap();
-        prop_assert!((back.x - r).abs() <= back.bracket_width);
+        check_known_root(|x| x - r, r, -above, -below, &opts)?;
     }
 
     /// (x − r)·q(x) with q > 0 a random even-degree polynomial: the product has the exact
@@ -73,10 +89,7 @@ proptest! {
         let q = |x: f64| 1.0 + k[0] * (x - p[0]).powi(2) + k[1] * (x - p[1]).powi(4)
             + k[2] * (x - p[2]).powi(6);
         let f = |x: f64| (x - r) * q(x);
-        let (a, b) = (r - below, r + above);
-        let root = brent(f, a, b, opts).unwrap();
-        check_invariants(&root, a, b, &opts)?;
-        prop_assert!((root.x - r).abs() <= root.bracket_width, "{root:?}, r = {r}");
+        check_known_root(f, r, below, above, &opts)?;
     }
 
     /// Odd transcendental functions of x − r (atan, tanh, sinh, cube): each preserves the
@@ -99,10 +112,7 @@ proptest! {
                 _ => (s * t).sinh() + s * t,
             }
         };
-        let (a, b) = (r - below, r + above);
-        let root = brent(f, a, b, opts).unwrap();
-        check_invariants(&root, a, b, &opts)?;
-        prop_assert!((root.x - r).abs() <= root.bracket_width, "{root:?}, r = {r}");
+        check_known_root(f, r, below, above, &opts)?;
     }
 
     /// Random quartics on random intervals: whenever the ends differ in sign the search
