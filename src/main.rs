@@ -35,6 +35,8 @@ enum Command {
     Boundary(cli::stability::BoundaryArgs),
     /// Grids over inertia ratio, spin rate and damper coefficient.
     Sweep(cli::stability::SweepArgs),
+    /// Nonlinear time-domain check: lumped-mass simulation vs the nutation eigenvalue.
+    Simulate(cli::simulate::SimulateArgs),
     /// Range-only orbit determination.
     Od(cli::od::Args),
     /// Regenerate every figure of the paper with plots, data and a report.
@@ -52,6 +54,7 @@ fn main() -> ExitCode {
         Command::Eigen(a) => cli::stability::run_eigen(a, g),
         Command::Boundary(a) => cli::stability::run_boundary(a, g),
         Command::Sweep(a) => cli::stability::run_sweep(a, g),
+        Command::Simulate(a) => cli::simulate::run_simulate(a, g),
         Command::Od(a) => cli::od::run(a, g),
         Command::Reproduce(a) => cli::reproduce::run(a, g),
     };

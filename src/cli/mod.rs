@@ -5,6 +5,7 @@ pub mod linearize;
 pub mod modes;
 pub mod od;
 pub mod reproduce;
+pub mod simulate;
 pub mod stability;
 
 use anyhow::Context;
