@@ -21,11 +21,11 @@
 use super::{Global, print_json};
 use anyhow::Context;
 use indicatif::{ProgressBar, ProgressStyle};
+use nutate_stability::EigenReport;
 use nutate_stability::analysis::{Assembly, analyze_with};
 use nutate_stability::boundary::{BoundaryOptions, cd_band, ratio_boundary};
 use nutate_stability::eigen::Solver;
 use nutate_stability::sweep::{SweepPoint, grid, linspace};
-use nutate_stability::{EigenReport, analyze_model};
 use nutate_units::{lbf_s_per_ft_to_n_s_per_m, n_s_per_m_to_lbf_s_per_ft};
 use serde::Serialize;
 
@@ -164,18 +164,13 @@ struct EigenOut<'a> {
 /// Runs `nutate eigen`.
 pub fn run_eigen(args: &EigenArgs, g: &Global) -> anyhow::Result<()> {
     let cfg = g.config()?.satellite;
-    let rep: EigenReport = if cfg.flexible.enabled {
-        // The hybrid-coordinate model of issue 7.
-        let (sat, model) =
-            nutate_stability::flexible::model_for(&cfg).context("resolving the satellite")?;
-        analyze_model(&sat, &model, &cfg, solver(args.solver))?
-    } else {
-        let assembly = match args.assembly {
-            AssemblyArg::Lagrange => Assembly::Lagrange,
-            AssemblyArg::Reference => Assembly::Reference,
-        };
-        analyze_with(&cfg, assembly, solver(args.solver)).context("eigen-analysis")?
+    // Either assembly carries the flexible array when `satellite.flexible.enabled`.
+    let assembly = match args.assembly {
+        AssemblyArg::Lagrange => Assembly::Lagrange,
+        AssemblyArg::Reference => Assembly::Reference,
     };
+    let rep: EigenReport =
+        analyze_with(&cfg, assembly, solver(args.solver)).context("eigen-analysis")?;
     let n = rep.nutation();
     if g.json {
         return print_json(&EigenOut {

@@ -224,31 +224,42 @@ pub fn analyze_model(
     })
 }
 
-/// Which assembly builds the transverse model.
+/// Which assembly builds the transverse model (rigid, or hybrid-coordinate with
+/// `satellite.flexible.enabled`).
+///
+/// Who uses which: `nutate eigen` and [`analyze_with`] default to [`Assembly::Lagrange`];
+/// [`analyze`], the sweeps, the boundary searches (`boundary`, `flexible::boundary`, the
+/// tracked paths) and the figure series use the hand model ([`Assembly::Reference`]), which
+/// gives the same matrices (tested to 1e-10 of each matrix, rigid and flexible) at a fraction
+/// of the cost.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, serde::Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Assembly {
-    /// The `nutate-lagrange` component assembly (main path; ~7 ms per build).
+    /// The `nutate-lagrange` component assembly (main path; rigid ~7 ms per build, the
+    /// (2,2,1) flexible satellite see `docs/flexible.md` §3): [`crate::assembly::assemble`].
     #[default]
     Lagrange,
-    /// The hand-derived reference model (≈2 µs; identical matrices to 1e-11, tested), used by
-    /// the sweeps and boundary searches.
+    /// The hand-derived model (≈2 µs rigid; `crate::reference::rigid_model`, with the flexible
+    /// array `crate::flexible::FlexibleModel::build`).
     Reference,
 }
 
-/// Eigen-analysis of a configuration with a chosen assembly and solver.
+/// Eigen-analysis of a configuration with a chosen assembly and solver. With
+/// `satellite.flexible.enabled` the configuration is first [`crate::flexible::prepared`] (rigid
+/// wing synced to the modes array) and both assemblies carry the flexible array.
 ///
 /// # Errors
-/// Configuration, equilibrium, decoupling, assembly, reduction or eigen-solver failures.
+/// Configuration, modes, equilibrium, decoupling, assembly, reduction or eigen-solver failures.
 pub fn analyze_with(
     cfg: &SatelliteConfig,
     assembly: Assembly,
     solver: Solver,
 ) -> Result<EigenReport, StabilityError> {
+    let cfg = &crate::flexible::prepared(cfg)?;
     let sat = Satellite::new(cfg)?;
     match assembly {
         Assembly::Reference => {
-            let model = crate::reference::rigid_model(&sat)?;
+            let model = crate::flexible::model_of(cfg, &sat)?;
             analyze_model(&sat, &model, cfg, solver)
         }
         Assembly::Lagrange => {

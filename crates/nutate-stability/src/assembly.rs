@@ -6,11 +6,19 @@
 //! ψ3 = ω_s t + β about a3; fuel F_F inside the rotor turned by φ = C(ψ3) ξ (Eq. 11); damper
 //! arm F_D from F_A by (0, δ2, δ1). Coordinate groups: `despin` (α3), `spin` (β), `nutation`
 //! (α1, α2), `fuel` (ξ1, ξ2), `damper` (δ1, δ2). Kinetic energy about the system mass centre
-//! (Eq. 7's −(1/2m)|Σ m ρ̇|² terms). A later appendage (issue 7) adds its components and
-//! coordinates to the same [`System`] before linearization.
+//! (Eq. 7's −(1/2m)|Σ m ρ̇|² terms). With the flexible array (`satellite.flexible.enabled`) the
+//! wings leave the rigid body and enter as two `nutate-lagrange` modal appendages with
+//! `nutate-damping` modal damping (group `appendage`, per-wing coordinates `wing_a.bending1`, …);
+//! after linearization they are changed to the symmetric/antisymmetric combinations and split by
+//! the balance conditions, giving the hybrid-coordinate transverse model of
+//! [`crate::flexible::FlexibleModel`] by an independent route (`docs/flexible.md` §1.7).
 
 use crate::config::{BodyMode, SatelliteConfig};
 use crate::error::StabilityError;
+use crate::flexible::lagrange::{
+    add_wing_damping, add_wings, combinations, combine, modal_couplings,
+};
+use crate::flexible::{ArrayModes, ModalDecoupling, cached_modes, classify};
 use crate::model::{Group, MatrixModel};
 use crate::satellite::{Satellite, despun_parts};
 use nalgebra::{DMatrix, Matrix3, Vector3};
@@ -42,6 +50,9 @@ pub struct Assembled {
     pub coupling: CouplingReport,
     /// The transverse subsystem in the hand model's coordinate order.
     pub transverse: MatrixModel,
+    /// With the flexible array: how the modal combinations split by the balance conditions
+    /// (as [`crate::flexible::FlexibleModel::decoupling`]).
+    pub modal_decoupling: Option<ModalDecoupling>,
 }
 
 fn lag(e: impl std::fmt::Display) -> StabilityError {
@@ -49,9 +60,16 @@ fn lag(e: impl std::fmt::Display) -> StabilityError {
 }
 
 /// Builds the component list of a resolved satellite (configuration `cfg` for the geometry).
+/// With `cfg.flexible.enabled` the rigid body is the platform alone and the two wings are
+/// [`crate::flexible::lagrange::add_wings`] modal appendages (modes of
+/// [`crate::flexible::cached_modes`]) with their structural damping
+/// ([`crate::flexible::lagrange::add_wing_damping`], ζ of
+/// [`crate::flexible::FlexibleConfig::wing_damping_ratios`]); `cfg` must then be
+/// [`crate::flexible::prepared`] and `sat` resolved from it.
 ///
 /// # Errors
-/// [`StabilityError::Assembly`] if a component refuses its parameters.
+/// [`StabilityError::Assembly`] if a component refuses its parameters or a flexible `cfg` is
+/// not prepared; mode-shape failures.
 pub fn build_system(cfg: &SatelliteConfig, sat: &Satellite) -> Result<System, StabilityError> {
     let mut sys = System::new();
     let a3 = sys.add_coordinate("alpha3", "despin").map_err(lag)?;
@@ -83,12 +101,25 @@ pub fn build_system(cfg: &SatelliteConfig, sat: &Satellite) -> Result<System, St
             },
         ))
         .map_err(lag)?;
-    // Platform and wings as one rigid body (a wing's rods alone have a zero principal moment,
-    // which the builder rightly refuses for a body).
-    let parts = despun_parts(cfg);
+    // Rigid: platform and wings as one rigid body (a wing's rods alone have a zero principal
+    // moment, which the builder rightly refuses for a body). Flexible: the platform alone, the
+    // wings (rigid part and modes) being modal appendages.
+    let flexible = flexible_wings(cfg)?;
+    let mut despun = cfg.clone();
+    despun.arrays.enabled &= flexible.is_none();
+    let parts = despun_parts(&despun);
     let (m_p, c_p) = crate::mass::mass_centre(&parts);
     let j_p = crate::mass::inertia_about(&parts, &c_p);
-    sys.add(RigidBody::new("platform and arrays", platform, m_p, c_p, j_p).map_err(lag)?);
+    let body = if flexible.is_some() {
+        "platform"
+    } else {
+        "platform and arrays"
+    };
+    sys.add(RigidBody::new(body, platform, m_p, c_p, j_p).map_err(lag)?);
+    if let Some((modes, zeta)) = &flexible {
+        add_wings(&mut sys, platform, &cfg.array_mount, modes)?;
+        add_wing_damping(&mut sys, modes, zeta)?;
+    }
     let (rt, ra) = (sat.rotor_transverse_inertia, sat.rotor_spin_inertia);
     sys.add(
         RigidBody::new(
@@ -159,17 +190,29 @@ pub fn build_system(cfg: &SatelliteConfig, sat: &Satellite) -> Result<System, St
     Ok(sys)
 }
 
-/// Assembles and linearizes through nutate-lagrange, checks the nominal motion and the
-/// spin/transverse decoupling, and extracts the transverse model.
-///
-/// # Errors
-/// [`StabilityError::NotEquilibrium`] for a residual nominal force;
-/// [`StabilityError::NotDecoupled`] if the `despin`/`spin` groups couple to the transverse
-/// ones; [`StabilityError::Assembly`] for other builder failures.
-pub fn assemble(cfg: &SatelliteConfig, sat: &Satellite) -> Result<Assembled, StabilityError> {
-    let sys = build_system(cfg, sat)?;
-    let full = match sys.linearize() {
-        Ok(l) => l,
+/// The flexible wings' modes and per-wing-mode damping ratios ζ when `cfg.flexible.enabled`
+/// (the configuration must then be [`crate::flexible::prepared`], so that the resolved
+/// satellite carries the same wing as the modes).
+fn flexible_wings(cfg: &SatelliteConfig) -> Result<Option<(ArrayModes, Vec<f64>)>, StabilityError> {
+    if !cfg.flexible.enabled {
+        return Ok(None);
+    }
+    if crate::flexible::prepared(cfg)? != *cfg {
+        return Err(StabilityError::Assembly(
+            "with satellite.flexible enabled the rigid wing must be synced to the modes array: \
+             resolve the satellite from flexible::prepared(cfg)"
+                .into(),
+        ));
+    }
+    let modes = cached_modes(&cfg.flexible)?;
+    let zeta = cfg.flexible.wing_damping_ratios(&modes.wing);
+    Ok(Some((modes, zeta)))
+}
+
+/// Linearizes, turning a residual nominal force into [`StabilityError::NotEquilibrium`].
+fn linearize(sys: &System) -> Result<LinearSystem, StabilityError> {
+    match sys.linearize() {
+        Ok(l) => Ok(l),
         Err(nutate_lagrange::LagrangeError::NominalNotSolution { .. }) => {
             let l = sys.linearize_with_residual().map_err(lag)?;
             let (term, value) = l
@@ -177,16 +220,20 @@ pub fn assemble(cfg: &SatelliteConfig, sat: &Satellite) -> Result<Assembled, Sta
                 .into_iter()
                 .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))
                 .unwrap_or_default();
-            return Err(StabilityError::NotEquilibrium {
+            Err(StabilityError::NotEquilibrium {
                 term: format!("generalized force on {term}"),
                 value,
                 reason: "the nominal motion does not satisfy the equations of motion".into(),
-            });
+            })
         }
-        Err(e) => return Err(lag(e)),
-    };
-    let coupling = full.coupling(1e-12);
-    for spin in ["despin", "spin"] {
+        Err(e) => Err(lag(e)),
+    }
+}
+
+/// [`StabilityError::NotDecoupled`] for the largest entry linking the spin groups to the
+/// rigid transverse groups.
+fn check_rigid_decoupling(coupling: &CouplingReport) -> Result<(), StabilityError> {
+    for spin in SPIN_GROUPS {
         for other in ["nutation", "fuel", "damper"] {
             if let Some(e) = coupling
                 .entries(spin, other)
@@ -200,17 +247,72 @@ pub fn assemble(cfg: &SatelliteConfig, sat: &Satellite) -> Result<Assembled, Sta
             }
         }
     }
-    let picked: Vec<(usize, &str, Group)> = TRANSVERSE
+    Ok(())
+}
+
+/// The groups of the spin subsystem (α3, β).
+const SPIN_GROUPS: [&str; 2] = ["despin", "spin"];
+
+/// Assembles and linearizes through nutate-lagrange, checks the nominal motion and the
+/// spin/transverse decoupling, and extracts the transverse model. With the flexible array the
+/// per-wing modal coordinates are first changed to the symmetric/antisymmetric combinations
+/// ([`crate::flexible::lagrange::combine`]); `full` is then in those coordinates, the modes
+/// are split by the balance conditions as in [`crate::flexible::FlexibleModel::build`]
+/// (spin-subsystem modes left out), and the transverse model has the hand model's names and
+/// order: rigid transverse coordinates, then the kept combinations.
+///
+/// # Errors
+/// [`StabilityError::NotEquilibrium`] for a residual nominal force;
+/// [`StabilityError::NotDecoupled`] if the `despin`/`spin` groups couple to the transverse
+/// ones, or a mode couples to both; [`StabilityError::Assembly`] for other builder failures
+/// (and an unsynced flexible configuration, see [`build_system`]).
+pub fn assemble(cfg: &SatelliteConfig, sat: &Satellite) -> Result<Assembled, StabilityError> {
+    let sys = build_system(cfg, sat)?;
+    let lin = linearize(&sys)?;
+    let flexible = flexible_wings(cfg)?;
+    let full = match &flexible {
+        Some((modes, _)) => combine(&lin, modes)?,
+        None => lin,
+    };
+    let coupling = full.coupling(1e-12);
+    check_rigid_decoupling(&coupling)?;
+    let mut picked: Vec<(usize, String, Group)> = TRANSVERSE
         .iter()
-        .filter_map(|(n, g)| full.index(n).map(|i| (i, *n, *g)))
+        .filter_map(|(n, g)| full.index(n).map(|i| (i, (*n).to_string(), *g)))
         .collect();
+    let mut modal_decoupling = None;
+    if let Some((modes, _)) = &flexible {
+        let in_groups = |groups: &[&str]| -> Vec<usize> {
+            (0..full.dof())
+                .filter(|&i| groups.contains(&full.coordinates[i].group.as_str()))
+                .collect()
+        };
+        let spin = in_groups(&SPIN_GROUPS);
+        let rigid: Vec<usize> = picked.iter().map(|p| p.0).collect();
+        let modal: Vec<usize> = combinations(modes)
+            .iter()
+            .map(|c| {
+                full.index(&c.name)
+                    .ok_or_else(|| lag(format!("no combination {}", c.name)))
+            })
+            .collect::<Result<_, _>>()?;
+        let (split, keep) = classify(&modal_couplings(&full, &spin, &rigid, &modal))?;
+        picked.extend(
+            modal
+                .iter()
+                .zip(keep)
+                .filter(|(_, k)| *k)
+                .map(|(&i, _)| (i, full.coordinates[i].name.clone(), Group::Appendage)),
+        );
+        modal_decoupling = Some(split);
+    }
     let sub = |m: &DMatrix<f64>| {
         DMatrix::from_fn(picked.len(), picked.len(), |r, c| {
             m[(picked[r].0, picked[c].0)]
         })
     };
     let transverse = MatrixModel {
-        names: picked.iter().map(|p| p.1.to_string()).collect(),
+        names: picked.iter().map(|p| p.1.clone()).collect(),
         groups: picked.iter().map(|p| p.2).collect(),
         mass: sub(&full.mass),
         gyroscopic: sub(&full.gyroscopic),
@@ -222,5 +324,6 @@ pub fn assemble(cfg: &SatelliteConfig, sat: &Satellite) -> Result<Assembled, Sta
         full,
         coupling,
         transverse,
+        modal_decoupling,
     })
 }

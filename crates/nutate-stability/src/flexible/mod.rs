@@ -40,7 +40,7 @@ use crate::eigen::Solver;
 use crate::error::StabilityError;
 use crate::model::MatrixModel;
 use crate::satellite::Satellite;
-use nalgebra::Vector3;
+use nalgebra::{DMatrix, Vector3};
 use nutate_damping::ModalDampingConfig;
 use nutate_modes::ArrayConfig;
 use nutate_modes::shapes::ModalData;
@@ -160,7 +160,8 @@ impl FlexibleModel {
         let mount = &cfg.array_mount;
         let all = satellite_modes(&modes.wing, mount, &cm);
         let movers = damper_movers(sat, &rigid);
-        let (decoupling, keep) = split(&all, &movers, sat)?;
+        let (decoupling, keep) =
+            classify(&ModalCouplings::of_modes(&all, &movers, sat.total_mass))?;
         let kept: Vec<SatelliteMode> = all
             .into_iter()
             .zip(&keep)
@@ -232,66 +233,108 @@ fn damper_movers(sat: &Satellite, rigid: &MatrixModel) -> Vec<MassMover> {
     out
 }
 
-/// Classifies modes (transverse / uncoupled / spin) and checks the balance conditions.
-fn split(
-    all: &[SatelliteMode],
-    movers: &[MassMover],
-    sat: &Satellite,
-) -> Result<(ModalDecoupling, Vec<bool>), StabilityError> {
-    let scale_h = all
+/// The couplings of the modal coordinates that decide the balance conditions, as entries of
+/// the linear equations: the common ground of [`FlexibleModel::build`] (formed from P and H)
+/// and of the component assembly (read off the linearized matrices,
+/// [`lagrange::modal_couplings`]), both classified by [`classify`].
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct ModalCouplings {
+    /// Mode names.
+    pub names: Vec<String>,
+    /// Coupling of each mode to the spin subsystem, M[α3, η_i] = H_3 (kg·m).
+    pub spin: Vec<f64>,
+    /// Largest |coupling| of each mode to a rigid transverse coordinate: M[α1|α2, η_i] = H_1,2
+    /// and the mass-centre terms M[q, η_i] = −(∂S/∂q)·P_i/m of mass-moving coordinates (kg·m).
+    pub transverse: Vec<f64>,
+    /// Mode–mode couplings M[η_i, η_j] = −P_i·P_j/m for i ≠ j (kg; the diagonal is unused).
+    pub modal: DMatrix<f64>,
+    /// Modal masses (kg), the scale of `modal`.
+    pub modal_mass: Vec<f64>,
+}
+
+impl ModalCouplings {
+    /// From the placed modes and the other mass-moving coordinates (Eq. 7's terms).
+    fn of_modes(all: &[SatelliteMode], movers: &[MassMover], total_mass: f64) -> Self {
+        let n = all.len();
+        Self {
+            names: all.iter().map(|m| m.name.clone()).collect(),
+            spin: all.iter().map(|m| m.angular_momentum.z).collect(),
+            transverse: all
+                .iter()
+                .map(|m| {
+                    movers
+                        .iter()
+                        .map(|mv| (mv.first_moment_rate.dot(&m.momentum) / total_mass).abs())
+                        .fold(
+                            m.angular_momentum.x.abs().max(m.angular_momentum.y.abs()),
+                            f64::max,
+                        )
+                })
+                .collect(),
+            modal: DMatrix::from_fn(n, n, |i, j| {
+                -all[i].momentum.dot(&all[j].momentum) / total_mass
+            }),
+            modal_mass: all.iter().map(|m| m.modal_mass).collect(),
+        }
+    }
+}
+
+/// Classifies modes (transverse / uncoupled / spin) and checks the balance conditions: a mode
+/// coupled both to the spin axis and to a transverse coordinate, or a spin-subsystem mode
+/// sharing mass-centre motion with a transverse mode, is [`StabilityError::NotDecoupled`].
+/// Couplings below 1e-12 of the largest (of the modal masses for `modal`) count as zero.
+pub(crate) fn classify(c: &ModalCouplings) -> Result<(ModalDecoupling, Vec<bool>), StabilityError> {
+    let scale = c
+        .spin
         .iter()
-        .map(|m| m.angular_momentum.amax())
-        .fold(0.0, f64::max)
+        .chain(&c.transverse)
+        .fold(0.0, |s: f64, v| s.max(v.abs()))
         .max(1e-300);
-    let scale_p = all
+    let scale_m = c
+        .modal_mass
         .iter()
-        .map(|m| m.momentum.amax())
-        .fold(0.0, f64::max)
+        .fold(0.0, |s: f64, v| s.max(v.abs()))
         .max(1e-300);
-    let spin = |m: &SatelliteMode| m.angular_momentum.z.abs() > COUPLING_TOL * scale_h;
-    let moves_cm = |m: &SatelliteMode| m.momentum.amax() > COUPLING_TOL * scale_p;
-    let transverse = |m: &SatelliteMode| {
-        let h = m.angular_momentum.x.abs().max(m.angular_momentum.y.abs()) > COUPLING_TOL * scale_h;
-        let mover = movers.iter().any(|mv| {
-            mv.first_moment_rate.dot(&m.momentum).abs()
-                > COUPLING_TOL * scale_p * mv.first_moment_rate.amax()
-        });
-        h || mover
-    };
+    let spin: Vec<bool> = c
+        .spin
+        .iter()
+        .map(|v| v.abs() > COUPLING_TOL * scale)
+        .collect();
+    let transverse: Vec<bool> = c
+        .transverse
+        .iter()
+        .map(|v| *v > COUPLING_TOL * scale)
+        .collect();
     let mut d = ModalDecoupling {
         transverse: Vec::new(),
         uncoupled: Vec::new(),
         spin: Vec::new(),
     };
-    let mut keep = Vec::with_capacity(all.len());
-    for m in all {
-        let (s, t) = (spin(m), transverse(m));
-        if s && t {
+    let mut keep = Vec::with_capacity(c.names.len());
+    for (i, name) in c.names.iter().enumerate() {
+        if spin[i] && transverse[i] {
             return Err(StabilityError::NotDecoupled {
-                term: format!("M[alpha3,{}] with transverse coupling", m.name),
-                value: m.angular_momentum.z,
+                term: format!("M[alpha3,{name}] with transverse coupling"),
+                value: c.spin[i],
             });
         }
-        if s {
+        if spin[i] {
             // A spin-subsystem mode must not share mass-centre motion with a transverse one.
-            if moves_cm(m)
-                && all.iter().any(|o| {
-                    transverse(o)
-                        && o.momentum.dot(&m.momentum).abs() > COUPLING_TOL * scale_p * scale_p
-                })
-            {
+            if let Some(o) = (0..c.names.len()).find(|&o| {
+                o != i && transverse[o] && c.modal[(i, o)].abs() > COUPLING_TOL * scale_m
+            }) {
                 return Err(StabilityError::NotDecoupled {
-                    term: format!("P[{}]·P[transverse] / m", m.name),
-                    value: m.momentum.amax() / sat.total_mass,
+                    term: format!("M[{name},{}] (mass-centre motion shared)", c.names[o]),
+                    value: c.modal[(i, o)],
                 });
             }
-            d.spin.push(m.name.clone());
+            d.spin.push(name.clone());
             keep.push(false);
-        } else if t {
-            d.transverse.push(m.name.clone());
+        } else if transverse[i] {
+            d.transverse.push(name.clone());
             keep.push(true);
         } else {
-            d.uncoupled.push(m.name.clone());
+            d.uncoupled.push(name.clone());
             keep.push(true);
         }
     }
