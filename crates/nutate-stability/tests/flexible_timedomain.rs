@@ -110,6 +110,18 @@ fn nutation_rate_shift_is_quadratic_in_amplitude_and_step_error_is_small() {
     assert!((f1 - f2).abs() < 1e-7, "frequency step error {:e}", f1 - f2);
 }
 
+#[test]
+fn rigid_lumped_simulation_with_active_fuel_matches_the_eigenvalue() {
+    // Rigid wings (no lumping error), damper and fuel body active (default satellite): the
+    // start maps the damper angles and the fuel tilt ξ of the eigenvector, so the run is one
+    // mode. Measured 1.7e-8 (rate) and 1.3e-8 (frequency); the budget is RK4 at
+    // ω_N h = 0.034 (frequency error (ω_N h)⁴/120 = 1e-8) and the amplitude (~1e-8), so 2e-7
+    // is asserted — an unmapped fuel tilt alone gives 1.7e-6 on the rate.
+    let cfg = SatelliteConfig::default();
+    let (re, im) = errors(&cfg, 1, 1e-4, 0.01);
+    assert!(re.abs() < 2e-7 && im.abs() < 2e-7, "{re:e}, {im:e}");
+}
+
 /// A deterministic pseudo-random number in [−1, 1) (a 64-bit LCG).
 fn uniform(seed: &mut u64) -> f64 {
     *seed = seed

@@ -67,8 +67,8 @@
 //!
 //! **Reading the result.** [`LumpedModel::linear_start`] starts on the real part of the linear
 //! nutation eigenvector (α̇ → ω, δ, and the symmetric/antisymmetric η_s, η_n → per-wing
-//! η_a = (η_s + η_n)/√2, η_b = s_c (η_s − η_n)/√2 of [`super::wing`]); the fuel body starts in
-//! its nominal spin. [`fit_nutation`] fits the carrier rates ω1, ω2 by the two-term linear
+//! η_a = (η_s + η_n)/√2, η_b = s_c (η_s − η_n)/√2 of [`super::wing`]; an active fuel
+//! body's tilt ξ to its attitude and rate). [`fit_nutation`] fits the carrier rates ω1, ω2 by the two-term linear
 //! prediction s_{n+1} = 2 e^{σΔ} cos(ω_NΔ) s_n − e^{2σΔ} s_{n−1}, exact for one damped
 //! oscillation, so the elliptical polarisation of the mode leaves no ripple in the estimate.
 //!

@@ -9,7 +9,7 @@ use crate::error::{StabilityError, invalid};
 use crate::flexible::wing::{SatelliteMode, Symmetry, mirror_sign};
 use crate::linalg::C64;
 use crate::satellite::Satellite;
-use nalgebra::Vector3;
+use nalgebra::{UnitQuaternion, Vector3};
 use serde::Serialize;
 use std::f64::consts::FRAC_1_SQRT_2;
 
@@ -83,7 +83,7 @@ impl LumpedModel {
     /// The linear model's nutation eigenvalue and the state on the real part of its
     /// eigenvector (phase: α̇1 real), scaled to |(ω1, ω2)| = `amplitude` [rad/s]. The linear
     /// model is the hybrid-coordinate one when `cfg.flexible.enabled`, else the rigid one.
-    /// The fuel body starts in its nominal spin (its tilt ξ is not mapped).
+    /// An active fuel body's tilt ξ and rate ξ̇ map to its attitude and rate (first order).
     ///
     /// # Errors
     /// Linear-model or eigen failures; [`StabilityError::InvalidParameter`] for a non-positive
@@ -137,12 +137,18 @@ impl LumpedModel {
         };
         let mut state = self.nominal(Vector3::new(value(v[0]), value(v[1]), 0.0));
         let mut appendage = 0;
+        let (mut xi, mut xi_rate) = ([0.0; 2], [0.0; 2]);
         for (i, name) in sys.names.iter().enumerate() {
             match name.as_str() {
                 "delta1" | "delta2" if self.damper.is_some() => {
                     let k = usize::from(name == "delta2");
                     state.delta[k] = displacement(i);
                     state.delta[2 + k] = value(v[i]);
+                }
+                "xi1" | "xi2" if self.fuel.is_some() => {
+                    let k = usize::from(name == "xi2");
+                    xi[k] = displacement(i);
+                    xi_rate[k] = value(v[i]);
                 }
                 _ if sys.groups[i] == crate::model::Group::Appendage => {
                     let mode = kept.get(appendage).ok_or_else(|| {
@@ -154,6 +160,16 @@ impl LumpedModel {
                 _ => {}
             }
         }
+        // Fuel tilt relative to the carrier: the symmetry axis at (ξ2, −ξ1, 1), a rotation
+        // (ξ1, ξ2, 0); the fuel's absolute rate in its own axes is (α̇ + ξ̇, ω_s) to first
+        // order (the spin ω_s about the tilted axis and the tilt rotation cancel in fuel axes).
+        state.fuel_attitude =
+            *UnitQuaternion::from_scaled_axis(Vector3::new(xi[0], xi[1], 0.0)).quaternion();
+        state.fuel_rate = Vector3::new(
+            state.omega.x + xi_rate[0],
+            state.omega.y + xi_rate[1],
+            self.spin_rate,
+        );
         Ok(LinearStart {
             growth_rate: nut.re,
             frequency: nut.im,
