@@ -2,7 +2,11 @@
 //! hybrid-coordinate model, with the default (TACSAT-I-class) satellite.
 
 use nutate_stability::flexible::boundary::{Evaluator, ScanOptions, cd_boundaries};
-use nutate_stability::flexible::figures::{Fig10Options, fig10, performance_point};
+use nutate_stability::flexible::figures::{
+    ArrayKind, BoundaryCurve, Fig6Options, Fig10Options, Limit, boundary_curve, fig6_start_ratios,
+    fig6_uniform_ratios, fig10, performance_point, sharpest_corner,
+};
+use nutate_stability::flexible::refine::largest_deviation;
 use nutate_stability::flexible::{
     ArrayModes, ArrayPreset, FlexibleConfig, ModeCounts, analyze_flexible,
 };
@@ -258,5 +262,141 @@ fn fig10_flexible_boundary_rises_above_one_for_fast_spin() {
         } else {
             assert!(rel(f, r) < 0.01);
         }
+    }
+}
+
+/// The resonance window of the low-array Fig. 6 curves (R), where they move fastest.
+const WINDOW: (f64, f64) = (0.30, 0.50);
+
+/// A Fig. 6 curve of `ev` on the part of the R grid `ratios` inside [`WINDOW`], with the default
+/// settings (refined unless `refine` is false). Refinement is local to each start interval, so
+/// this is exactly the window's part of the full default curve.
+fn window_curve(ev: &Evaluator, spin: f64, ratios: Vec<f64>, refine: bool) -> BoundaryCurve {
+    let d = Fig6Options::default();
+    let opts = Fig6Options {
+        ratios: ratios
+            .into_iter()
+            .filter(|r| *r >= WINDOW.0 - 1e-9 && *r <= WINDOW.1 + 1e-9)
+            .collect(),
+        refine: if refine { d.refine } else { None },
+        ..d
+    };
+    boundary_curve(ev, ArrayKind::Low, spin, &opts).unwrap()
+}
+
+/// Fig. 6 resolution: the refined low-array curve at ω_s = 9.65 (the fastest-moving one),
+/// drawn as straight segments in log10 c_d, is within the plot tolerance (0.01 decade) of a
+/// dense uniform reference (401 points, ΔR = 5e-4) at every reference point outside the
+/// reported unresolved intervals (cliffs steeper than the tolerance over the minimum spacing,
+/// each at most 2 × 7.8e-4 wide in R). The old uniform 29-point grid (ΔR = 0.025) misses the
+/// resonance features by more than ten tolerances.
+#[test]
+fn fig6_refined_curve_matches_a_dense_reference() {
+    let low = evaluator(ArrayPreset::Low, ModeCounts::new(1, 1, 1), 0.0);
+    let ro = Fig6Options::default().refine.unwrap();
+    let w = 9.65;
+    let adaptive = window_curve(&low, w, fig6_start_ratios(), true);
+    let uniform = window_curve(&low, w, fig6_uniform_ratios(), false);
+    let dense_r: Vec<f64> = (0..=400).map(|i| 0.30 + 0.0005 * f64::from(i)).collect();
+    let dense = window_curve(&low, w, dense_r, false);
+    let rep = adaptive.refinement.clone().unwrap();
+    assert_eq!(rep.points, adaptive.points.len());
+    assert!(rep.largest_accepted_deviation <= ro.tolerance_decades);
+    // Sorted, no duplicates: the output is deterministic in R.
+    assert!(
+        adaptive
+            .points
+            .windows(2)
+            .all(|p| p[0].inertia_ratio < p[1].inertia_ratio)
+    );
+    for &(a, b) in &rep.unresolved {
+        assert!(b - a <= 2.0 * ro.min_spacing * (1.0 + 1e-9), "({a}, {b})");
+    }
+    let excluded = dense
+        .points
+        .iter()
+        .filter(|p| {
+            rep.unresolved
+                .iter()
+                .any(|&(a, b)| p.inertia_ratio > a && p.inertia_ratio < b)
+        })
+        .count();
+    let (ea, ra) = largest_deviation(&adaptive.points, &dense.points, &rep.unresolved).unwrap();
+    let (eu, ru) = largest_deviation(&uniform.points, &dense.points, &[]).unwrap();
+    // The same comparison away from the refined curve's cliffs: still far off.
+    let (eu_out, _) = largest_deviation(&uniform.points, &dense.points, &rep.unresolved).unwrap();
+    println!(
+        "Fig. 6 low array ω_s {w}, R {WINDOW:?}: refined {} points (from {}), unresolved {:?} \
+         ({excluded} of {} reference points inside); largest deviation from the dense reference: \
+         refined {ea:.4} decade at R {ra:.4}, uniform {} points {eu:.4} decade at R {ru:.4} \
+         ({eu_out:.4} outside the cliffs)",
+        rep.points,
+        rep.start_points,
+        rep.unresolved,
+        dense.points.len(),
+        uniform.points.len(),
+    );
+    assert!(ea <= ro.tolerance_decades, "{ea} at {ra}");
+    assert!(eu_out > 10.0 * ro.tolerance_decades, "{eu_out}");
+    // The cliffs left unresolved are short: under 5 % of the reference points.
+    assert!(excluded * 20 < dense.points.len(), "{excluded}");
+}
+
+/// (b) The paper's "inflection point" of the low-array boundaries for ω_s = 7.65 and 9.65: the
+/// sharpest corner of the refined lower limit c_d1 in the resonance window is the foot of the
+/// cliff where the mode that sets the boundary changes from the bending hybrid (≈ 0.514 Hz,
+/// nutation share 0.2–0.4) to the main nutation mode. There both reach ε. The main nutation
+/// mode's frequency there is 0.58–0.60 Hz: 8–11 % above the first twisting frequency
+/// (0.542 Hz) and outside "approximately 0.5 cps" read to one digit ([0.45, 0.55]); the ≈ 0.5
+/// cps mode at the corner is the bending hybrid that raised the boundary. Asserted: the main
+/// nutation mode within 15 % above the twisting frequency and above 0.55 Hz; a critical mode
+/// within 1 % of the first bending frequency; the largest c_d1 of the window at an Eq. 3
+/// nutation frequency within 5 % of the twisting frequency (measured 0.6 %, 4 %).
+#[test]
+fn fig6_low_array_corner_frequencies() {
+    let low = evaluator(ArrayPreset::Low, ModeCounts::new(1, 1, 1), 0.0);
+    let eps = ScanOptions::default().epsilon;
+    let hz = |k: usize| low.modes.as_ref().unwrap().wing[k].frequency_rad_s / TAU;
+    // (1,1,1): bending, twisting, lateral.
+    let (f_bend, f_twist) = (hz(0), hz(1));
+    for w in [7.65, 9.65] {
+        let curve = window_curve(&low, w, fig6_start_ratios(), true);
+        let c = sharpest_corner(&low, &curve, Limit::Lower, WINDOW, eps)
+            .unwrap()
+            .unwrap();
+        let peak = curve
+            .points
+            .iter()
+            .filter(|p| p.lower.is_some())
+            .max_by(|a, b| a.lower.unwrap().total_cmp(&b.lower.unwrap()))
+            .unwrap();
+        let fn_hz = c.nutation_mode.frequency_hz;
+        println!(
+            "(b) Fig. 6 corner ω_s {w}: R {:.5} (slope change {:.0} decade/R), c_d1 {:.4e} N·s/m, \
+             Eq. 3 f_N {:.4} Hz, main nutation mode {fn_hz:.4} Hz (share {:.2}, {:+.1} % from \
+             twisting {f_twist:.4}), critical modes {:?}; largest c_d1 at R {:.4}, f_N {:.4} Hz",
+            c.inertia_ratio,
+            c.slope_change,
+            c.damping_coefficient,
+            c.eq3_frequency_hz,
+            c.nutation_mode.nutation_share,
+            100.0 * (fn_hz / f_twist - 1.0),
+            c.critical_modes,
+            peak.inertia_ratio,
+            peak.nutation_frequency_hz,
+        );
+        assert!(c.nutation_mode.nutation_share > 0.5);
+        assert!(
+            fn_hz > f_twist && fn_hz < 1.15 * f_twist && fn_hz > 0.55,
+            "{fn_hz}"
+        );
+        assert!(
+            c.critical_modes
+                .iter()
+                .any(|m| rel(m.frequency_hz, f_bend) < 0.01),
+            "{:?}",
+            c.critical_modes
+        );
+        assert!(rel(peak.nutation_frequency_hz, f_twist) < 0.05);
     }
 }

@@ -1,7 +1,8 @@
 //! The data series of the paper's flexible figures, for plotting (`nutate reproduce`).
 //!
 //! * [`fig6`]: c_d stability boundaries vs R, rigid and flexible (low and high arrays, one mode
-//!   per class), criterion Re > ε = 1e-4 (Fig. 6).
+//!   per class), criterion Re > ε = 1e-4 (Fig. 6), each curve adaptively refined in R to a
+//!   plot tolerance of 0.01 decade of c_d ([`super::refine`]).
 //! * [`performance`]: −Re(N) of the main nutation mode vs R at c_d = 0.015 lb-s/ft, rigid
 //!   (Fig. 7) or flexible; [`fig8`] (low array, (2,2,1), ζ = 0) and [`fig9`] (ζ = 0.002).
 //! * [`fig10`]: the rotor-only-damping inertia-ratio boundary vs ω_s, rigid (R_rigid) and
@@ -10,11 +11,14 @@
 //! Units: R dimensionless, ω_s rad/s, frequencies Hz, c_d N·s/m, rates 1/s.
 
 use super::boundary::{CdBoundaries, Evaluator, ScanOptions, cd_boundaries, ratio_boundary};
+use super::refine::{RefineOptions, RefineReport, refine_curve};
 use super::{ArrayModes, ArrayPreset, FlexibleConfig, FlexibleModel, ModeCounts};
+use crate::Group;
 use crate::SatelliteConfig;
-use crate::analysis::analyze_model;
+use crate::analysis::{EigenReport, analyze_model};
 use crate::eigen::Solver;
 use crate::error::StabilityError;
+use crate::satellite::Satellite;
 use rayon::prelude::*;
 use serde::Serialize;
 use std::f64::consts::TAU;
@@ -32,7 +36,12 @@ pub enum ArrayKind {
 }
 
 impl ArrayKind {
-    fn evaluator(
+    /// The evaluator of this array: the low array's wing geometry for the rigid curve, the
+    /// preset's modes (`counts`, ζ = `zeta`) otherwise.
+    ///
+    /// # Errors
+    /// `nutate-modes` failures.
+    pub fn evaluator(
         self,
         base: &SatelliteConfig,
         counts: ModeCounts,
@@ -62,6 +71,10 @@ pub struct BoundaryCurve {
     pub array: ArrayKind,
     /// Spin rate (rad/s).
     pub spin_rate: f64,
+    /// R points the curve needed (each one full c_d boundary search).
+    pub point_count: usize,
+    /// What the adaptive refinement did (`None`: the uniform grid as given).
+    pub refinement: Option<RefineReport>,
     /// Points in increasing R.
     pub points: Vec<CdBoundaries>,
 }
@@ -71,8 +84,10 @@ pub struct BoundaryCurve {
 pub struct Fig6Options {
     /// Spin rates (rad/s) (paper: 7.65 and 9.65).
     pub spin_rates: Vec<f64>,
-    /// Inertia ratios.
+    /// Inertia ratios: the grid itself, or the start grid of the refinement.
     pub ratios: Vec<f64>,
+    /// Adaptive R refinement ([`super::refine`]); `None`: the uniform `ratios` only.
+    pub refine: Option<RefineOptions>,
     /// Arrays.
     pub arrays: Vec<ArrayKind>,
     /// Modes per class (paper: one of each).
@@ -81,11 +96,27 @@ pub struct Fig6Options {
     pub scan: ScanOptions,
 }
 
+/// The uniform R grid of Fig. 6: 0.3 to 1.0 by 0.025 (29 points).
+#[must_use]
+pub fn fig6_uniform_ratios() -> Vec<f64> {
+    (0..=28).map(|i| 0.3 + 0.025 * f64::from(i)).collect()
+}
+
+/// The start grid of the refined Fig. 6: 0.3 to 1.0 by 0.05 (15 points); two bisection levels
+/// are always tested, so every point of [`fig6_uniform_ratios`] is computed too.
+#[must_use]
+pub fn fig6_start_ratios() -> Vec<f64> {
+    (0..=14).map(|i| 0.3 + 0.05 * f64::from(i)).collect()
+}
+
 impl Default for Fig6Options {
+    /// The paper's spin rates, rigid/low/high arrays, (1,1,1), ε = 1e-4, and the 15-point
+    /// [`fig6_start_ratios`] refined to 0.01 decade ([`RefineOptions::default`]).
     fn default() -> Self {
         Self {
             spin_rates: vec![7.65, 9.65],
-            ratios: (0..=28).map(|i| 0.3 + 0.025 * f64::from(i)).collect(),
+            ratios: fig6_start_ratios(),
+            refine: Some(RefineOptions::default()),
             arrays: vec![ArrayKind::Rigid, ArrayKind::Low, ArrayKind::High],
             counts: ModeCounts::new(1, 1, 1),
             scan: ScanOptions::default(),
@@ -93,31 +124,60 @@ impl Default for Fig6Options {
     }
 }
 
-/// The Fig. 6 series on the default satellite.
+/// The Fig. 6 series on the default satellite: one curve per array and spin rate, in that
+/// order; curves are computed in parallel, and so are the R points of each.
 ///
 /// # Errors
-/// Model or eigen failures.
+/// Model or eigen failures; invalid refinement settings.
 pub fn fig6(
     base: &SatelliteConfig,
     opts: &Fig6Options,
 ) -> Result<Vec<BoundaryCurve>, StabilityError> {
-    let mut out = Vec::new();
-    for &array in &opts.arrays {
-        let ev = array.evaluator(base, opts.counts, 0.0)?;
-        for &w in &opts.spin_rates {
-            let points = opts
-                .ratios
-                .par_iter()
-                .map(|&r| cd_boundaries(&ev, r, w, &opts.scan))
-                .collect::<Result<Vec<_>, _>>()?;
-            out.push(BoundaryCurve {
-                array,
-                spin_rate: w,
-                points,
-            });
+    let evaluators = opts
+        .arrays
+        .iter()
+        .map(|&a| Ok((a, a.evaluator(base, opts.counts, 0.0)?)))
+        .collect::<Result<Vec<_>, StabilityError>>()?;
+    let jobs: Vec<(ArrayKind, &Evaluator, f64)> = evaluators
+        .iter()
+        .flat_map(|(a, ev)| opts.spin_rates.iter().map(move |&w| (*a, ev, w)))
+        .collect();
+    jobs.par_iter()
+        .map(|&(array, ev, w)| boundary_curve(ev, array, w, opts))
+        .collect()
+}
+
+/// One curve of [`fig6`]: `opts.ratios`, refined if `opts.refine` is set.
+///
+/// # Errors
+/// Model or eigen failures; invalid refinement settings.
+pub fn boundary_curve(
+    ev: &Evaluator,
+    array: ArrayKind,
+    spin: f64,
+    opts: &Fig6Options,
+) -> Result<BoundaryCurve, StabilityError> {
+    let eval = |r: f64| cd_boundaries(ev, r, spin, &opts.scan);
+    let (points, refinement) = match &opts.refine {
+        Some(ro) => {
+            let (p, rep) = refine_curve(&opts.ratios, ro, eval)?;
+            (p, Some(rep))
         }
-    }
-    Ok(out)
+        None => (
+            opts.ratios
+                .par_iter()
+                .map(|&r| eval(r))
+                .collect::<Result<Vec<_>, _>>()?,
+            None,
+        ),
+    };
+    Ok(BoundaryCurve {
+        array,
+        spin_rate: spin,
+        point_count: points.len(),
+        refinement,
+        points,
+    })
 }
 
 /// One point of a performance curve.
@@ -185,9 +245,7 @@ pub fn performance_point(
     ratio: f64,
     spin: f64,
 ) -> Result<PerformancePoint, StabilityError> {
-    let (cfg, sat) = ev.satellite(Some(ratio), Some(spin))?;
-    let model = ev.model(&cfg, &sat)?;
-    let rep = analyze_model(&sat, &model, &cfg, Solver::Auto)?;
+    let (sat, rep) = eigen_report(ev, ratio, spin, None)?;
     let n = rep.nutation();
     Ok(PerformancePoint {
         inertia_ratio: sat.inertia_ratio,
@@ -197,6 +255,131 @@ pub fn performance_point(
         max_growth_rate: rep.verdict.max_growth_rate,
         stable: rep.verdict.is_stable(),
     })
+}
+
+/// The resolved satellite and its eigen-analysis at (R, ω_s), damper coefficient `cd` (N·s/m;
+/// `None`: as configured).
+fn eigen_report(
+    ev: &Evaluator,
+    ratio: f64,
+    spin: f64,
+    cd: Option<f64>,
+) -> Result<(Satellite, EigenReport), StabilityError> {
+    let (cfg, mut sat) = ev.satellite(Some(ratio), Some(spin))?;
+    if let (Some(c), Some(d)) = (cd, sat.damper.as_mut()) {
+        d.damping_coefficient = c;
+    }
+    let model = ev.model(&cfg, &sat)?;
+    let rep = analyze_model(&sat, &model, &cfg, Solver::Auto)?;
+    Ok((sat, rep))
+}
+
+/// One limit of the stabilizing c_d band.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Limit {
+    /// The lower limit c_d1.
+    Lower,
+    /// The upper limit c_d2.
+    Upper,
+}
+
+impl Limit {
+    fn of(self, p: &CdBoundaries) -> Option<f64> {
+        match self {
+            Self::Lower => p.lower,
+            Self::Upper => p.upper,
+        }
+    }
+}
+
+/// A mode of the satellite at a boundary point.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ModeAt {
+    /// Frequency (Hz).
+    pub frequency_hz: f64,
+    /// Re λ (1/s).
+    pub growth_rate: f64,
+    /// Share of the nutation (α, β) coordinates in the mode's kinetic energy.
+    pub nutation_share: f64,
+}
+
+/// The sharpest corner of one limit of a boundary curve (the paper's "inflection point" of the
+/// low-array curves) and the satellite's modes there.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct BoundaryCorner {
+    /// The limit.
+    pub limit: Limit,
+    /// Inertia ratio R of the curve point at the corner.
+    pub inertia_ratio: f64,
+    /// Spin rate (rad/s).
+    pub spin_rate: f64,
+    /// The limit there (N·s/m).
+    pub damping_coefficient: f64,
+    /// Change of slope of log10 c_d across the point (decades per unit R).
+    pub slope_change: f64,
+    /// Eq. 3 rigid nutation frequency (Hz).
+    pub eq3_frequency_hz: f64,
+    /// The main nutation mode (largest nutation share) there.
+    pub nutation_mode: ModeAt,
+    /// The modes that set the boundary: Re λ above ε/2 (at a corner two modes reach ε).
+    pub critical_modes: Vec<ModeAt>,
+}
+
+/// The point of `curve` in `window` (R range) where `limit`'s plotted slope (log10 c_d per
+/// unit R) changes most, with the modes of `ev` there at c_d = the limit; `None` if no interior
+/// point has the limit on both sides. On a refined curve a corner is located to the
+/// refinement's minimum spacing.
+///
+/// # Errors
+/// Model or eigen failures.
+pub fn sharpest_corner(
+    ev: &Evaluator,
+    curve: &BoundaryCurve,
+    limit: Limit,
+    window: (f64, f64),
+    epsilon: f64,
+) -> Result<Option<BoundaryCorner>, StabilityError> {
+    let p: Vec<&CdBoundaries> = curve
+        .points
+        .iter()
+        .filter(|q| q.inertia_ratio >= window.0 && q.inertia_ratio <= window.1)
+        .collect();
+    let slope = |a: &CdBoundaries, b: &CdBoundaries| {
+        Some((limit.of(b)?.log10() - limit.of(a)?.log10()) / (b.inertia_ratio - a.inertia_ratio))
+    };
+    let best = (1..p.len().saturating_sub(1))
+        .filter_map(|i| Some((i, (slope(p[i], p[i + 1])? - slope(p[i - 1], p[i])?).abs())))
+        .max_by(|a, b| a.1.total_cmp(&b.1));
+    let Some((i, slope_change)) = best else {
+        return Ok(None);
+    };
+    let (q, cd) = (p[i], limit.of(p[i]).unwrap_or(f64::NAN));
+    let (sat, rep) = eigen_report(ev, q.inertia_ratio, curve.spin_rate, Some(cd))?;
+    let at = |m: &crate::analysis::Mode| ModeAt {
+        frequency_hz: m.frequency / TAU,
+        growth_rate: m.re,
+        nutation_share: m
+            .participation
+            .get(&Group::Nutation)
+            .copied()
+            .unwrap_or(0.0),
+    };
+    Ok(Some(BoundaryCorner {
+        limit,
+        inertia_ratio: q.inertia_ratio,
+        spin_rate: curve.spin_rate,
+        damping_coefficient: cd,
+        slope_change,
+        eq3_frequency_hz: sat.nutation_frequency / TAU,
+        nutation_mode: at(rep.nutation()),
+        critical_modes: rep
+            .modes
+            .iter()
+            .filter(|m| m.im > 0.0 && m.re > 0.5 * epsilon)
+            .map(at)
+            .collect(),
+    }))
 }
 
 /// The paper's spin rates for Figs. 7–9 (rad/s).

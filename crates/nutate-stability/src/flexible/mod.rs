@@ -28,6 +28,7 @@ pub mod couple;
 pub mod figures;
 pub mod lagrange;
 pub mod nonlinear;
+pub mod refine;
 pub mod wing;
 
 pub use config::{ArrayPreset, FlexibleConfig, ModeCounts, ModeDamping};

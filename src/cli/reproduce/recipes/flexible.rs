@@ -13,7 +13,8 @@ use crate::cli::reproduce::model::{
 use nutate_modes::{ArrayConfig, ModeClass, calibrate, natural_frequencies_hz};
 use nutate_stability::flexible::boundary::CdBoundaries;
 use nutate_stability::flexible::figures::{
-    self, ArrayKind, BoundaryCurve, Fig6Options, Fig10Options, PerformanceCurve,
+    self, ArrayKind, BoundaryCorner, BoundaryCurve, Fig6Options, Fig10Options, Limit,
+    PerformanceCurve,
 };
 use nutate_stability::flexible::{ArrayPreset, FlexibleConfig, ModeCounts};
 use nutate_stability::sweep::linspace;
@@ -42,6 +43,7 @@ pub fn fig6(ctx: &Ctx) -> anyhow::Result<Outcome> {
     let mut opts = Fig6Options::default();
     if ctx.quick {
         opts.ratios = linspace(0.3, 1.0, 8);
+        opts.refine = None;
     }
     let kinds = [ArrayKind::Rigid, ArrayKind::Low, ArrayKind::High];
     let bar = ctx
@@ -89,10 +91,12 @@ pub fn fig6(ctx: &Ctx) -> anyhow::Result<Outcome> {
     let (finding, table) = array_frequencies(&low, &high)?;
     data.findings.push(finding);
     data.tables.push(table);
+    let corners = low_array_corners(base, &opts, &curves)?;
     data.findings.extend(boundary_shift_findings(
         &curves,
         &resonances(&low, 1)?,
         &resonances(&high, 1)?,
+        &corners,
     ));
     data.notes.push(format!(
         "One mode per class and wing (1,1,1), no array damping; ε = {:.0e} 1/s; c_d scanned \
@@ -102,7 +106,65 @@ pub fn fig6(ctx: &Ctx) -> anyhow::Result<Outcome> {
         lb(opts.scan.cd_range.0),
         lb(opts.scan.cd_range.1)
     ));
+    data.notes.push(resolution_note(&opts, &curves));
     Ok(Outcome::Computed(data))
+}
+
+/// The Fig. 6 R window around the low-array resonance at ω_s = 7.65 and 9.65 rad/s (f_N from
+/// 0.37 to 0.77 Hz), where its corners are sought.
+const CORNER_WINDOW: (f64, f64) = (0.30, 0.50);
+
+/// The sharpest corner of each low-array lower limit c_d1 in [`CORNER_WINDOW`] (the paper's
+/// "inflection point"), with the modes there.
+fn low_array_corners(
+    base: &SatelliteConfig,
+    opts: &Fig6Options,
+    curves: &[BoundaryCurve],
+) -> anyhow::Result<Vec<BoundaryCorner>> {
+    let ev = ArrayKind::Low.evaluator(base, opts.counts, 0.0)?;
+    let mut out = Vec::new();
+    for c in curves.iter().filter(|c| c.array == ArrayKind::Low) {
+        if let Some(k) =
+            figures::sharpest_corner(&ev, c, Limit::Lower, CORNER_WINDOW, opts.scan.epsilon)?
+        {
+            out.push(k);
+        }
+    }
+    Ok(out)
+}
+
+/// How finely the curves were computed in R (the plot's resolution).
+fn resolution_note(opts: &Fig6Options, curves: &[BoundaryCurve]) -> String {
+    let counts: Vec<String> = curves
+        .iter()
+        .map(|c| {
+            format!(
+                "{} ω_s = {}: {}",
+                kind_name(c.array),
+                c.spin_rate,
+                c.point_count
+            )
+        })
+        .collect();
+    match &opts.refine {
+        Some(r) => format!(
+            "Resolution in R: start grid of {} points, each interval bisected while its \
+             midpoint's c_d1 or c_d2 is off the straight segment by more than {} decade \
+             (0.1–0.2 % of the plot's height) or the stable set changes shape, two levels \
+             always, down to ΔR = {:.1e}; steeper cliffs are located to ΔR = {:.1e}. Points per \
+             curve: {}.",
+            opts.ratios.len(),
+            r.tolerance_decades,
+            r.min_spacing,
+            2.0 * r.min_spacing,
+            counts.join(", ")
+        ),
+        None => format!(
+            "Resolution in R: uniform grid of {} points (not refined). Points per curve: {}.",
+            opts.ratios.len(),
+            counts.join(", ")
+        ),
+    }
 }
 
 fn kind_name(k: ArrayKind) -> &'static str {
@@ -233,9 +295,12 @@ fn boundary_shift_findings(
     curves: &[BoundaryCurve],
     low_f: &[f64],
     high_f: &[f64],
+    corners: &[BoundaryCorner],
 ) -> Vec<Finding> {
     // (detuning, below every array frequency, [lower, upper] shifts) for every flexible point
-    // against the rigid twin at the same (R, ω_s).
+    // against the rigid twin at the same (R, ω_s). Refined curves differ in their R points;
+    // the start grid and its first two bisection levels are common to all (the same R
+    // values, bit for bit), and only those are compared (no interpolation error).
     let mut pts = Vec::new();
     for c in curves.iter().filter(|c| c.array != ArrayKind::Rigid) {
         let freqs = if c.array == ArrayKind::Low {
@@ -247,7 +312,14 @@ fn boundary_shift_findings(
             .iter()
             .find(|r| r.array == ArrayKind::Rigid && (r.spin_rate - c.spin_rate).abs() < 1e-12);
         let Some(r) = twin else { continue };
-        for (p, q) in c.points.iter().zip(&r.points) {
+        for p in &c.points {
+            let Some(q) = r
+                .points
+                .iter()
+                .find(|q| (q.inertia_ratio - p.inertia_ratio).abs() <= 1e-12)
+            else {
+                continue;
+            };
             let below = freqs.iter().all(|&g| p.nutation_frequency_hz < g);
             pts.push((
                 detuning(p.nutation_frequency_hz, freqs),
@@ -290,11 +362,17 @@ fn boundary_shift_findings(
     let marked = |near: [f64; 2], other: [f64; 2]| {
         (0..2).any(|k| near[k] > 0.1 && near[k] > 10.0 * other[k])
     };
+    // The inflection part: the main nutation mode at the sharpest corner of c_d1 within 10 %
+    // of 0.5 Hz ("approximately 0.5 cps", one significant digit).
+    let corner_ok = !corners.is_empty()
+        && corners
+            .iter()
+            .all(|k| (k.nutation_mode.frequency_hz / 0.5 - 1.0).abs() <= 0.1);
     let resonance_verdict = if n_near == 0 {
         Verdict::NotComputed
-    } else if marked(s_near, s_far) {
+    } else if marked(s_near, s_far) && corner_ok {
         Verdict::Agrees
-    } else if s_near[0] > 0.1 || s_near[1] > 0.1 {
+    } else if marked(s_near, s_far) || s_near[0] > 0.1 || s_near[1] > 0.1 {
         Verdict::Partly
     } else {
         Verdict::Disagrees
@@ -324,13 +402,17 @@ fn boundary_shift_findings(
             claim: "flex-resonance",
             computed: format!(
                 "{n_near} points within 25 % of an array frequency: largest shift {}; far below \
-                 resonance: {}",
+                 resonance: {}; {}",
                 both(s_near),
-                both(s_far)
+                both(s_far),
+                corner_text(corners)
             ),
             verdict: resonance_verdict,
             why: "agrees when a limit moves by more than 10 % near resonance and by ten times \
-                  its shift far from it"
+                  its shift far from it, and the main nutation mode at the sharpest corner of \
+                  the low-array c_d1 (R ∈ [0.30, 0.50], curves refined to the plot tolerance, \
+                  corner located to the minimum spacing) is within 10 % of 0.5 Hz; partly when \
+                  only the shifts hold"
                 .into(),
         },
         Finding {
@@ -348,6 +430,33 @@ fn boundary_shift_findings(
                 .into(),
         },
     ]
+}
+
+/// The corners of the low-array c_d1 curves and the modes that set the boundary there.
+fn corner_text(corners: &[BoundaryCorner]) -> String {
+    let one = |k: &BoundaryCorner| {
+        let crit: Vec<String> = k
+            .critical_modes
+            .iter()
+            .map(|m| format!("{:.3}", m.frequency_hz))
+            .collect();
+        format!(
+            "ω_s = {} at R = {:.4} (Eq. 3 f_N {:.3} Hz): main nutation mode {:.3} Hz, boundary \
+             set by modes at {} Hz",
+            k.spin_rate,
+            k.inertia_ratio,
+            k.eq3_frequency_hz,
+            k.nutation_mode.frequency_hz,
+            crit.join(", ")
+        )
+    };
+    if corners.is_empty() {
+        return "no corner of the low-array c_d1 found".into();
+    }
+    format!(
+        "sharpest corner of the low-array c_d1 (the paper's inflection): {}",
+        corners.iter().map(one).collect::<Vec<_>>().join("; ")
+    )
 }
 
 /// −Re(N) curves with the rigid twin (same wing geometry) as dashed reference.
