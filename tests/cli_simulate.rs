@@ -31,7 +31,11 @@ fn simulate_json_and_csv_agree_with_the_flexible_eigenvalue() {
         "--set",
         "satellite.flexible.damping_ratio=0.002",
     ]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON on stdout");
     let re = v["linear"]["re"].as_f64().unwrap();
     let im = v["linear"]["im"].as_f64().unwrap();
