@@ -6,6 +6,8 @@
 #![allow(clippy::field_reassign_with_default)] // tests build variants of the default
 
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
+use nutate_modes::ModeClass;
+use nutate_modes::shapes::mode_shapes;
 use nutate_stability::flexible::nonlinear::{LumpedModel, LumpedState, SimulationOptions};
 use nutate_stability::flexible::{ArrayPreset, FlexibleConfig, ModeCounts};
 use nutate_stability::nonlinear::{NonlinearModel, State};
@@ -55,6 +57,39 @@ fn errors(cfg: &SatelliteConfig, segments: usize, amplitude: f64, step: f64) -> 
     e
 }
 
+/// Largest |Σ m φ_i·φ_j − m_i δ_ij| (kg) and largest |‖Σ m φ_i‖ − ‖P_i‖| (kg) over the modes of
+/// the lumped model with `segments` strips, against the continuum integrals of `nutate-modes`.
+fn lumping_errors(cfg: &SatelliteConfig, segments: usize) -> (f64, f64) {
+    let model = LumpedModel::new(cfg, segments).unwrap();
+    let array = cfg.flexible.array_config().unwrap();
+    let counts = [
+        cfg.flexible.modes.bending,
+        cfg.flexible.modes.twisting,
+        cfg.flexible.modes.lateral,
+    ];
+    let shapes: Vec<_> = ModeClass::ALL
+        .into_iter()
+        .zip(counts)
+        .flat_map(|(c, n)| mode_shapes(&array, c, n).unwrap())
+        .collect();
+    let g = model.lumped_modal_mass();
+    let modes = model.modes();
+    let mut mass: f64 = 0.0;
+    for i in 0..modes.len() {
+        for j in 0..modes.len() {
+            let exact = if i == j { modes[i].modal_mass } else { 0.0 };
+            mass = mass.max((g[(i, j)] - exact).abs());
+        }
+    }
+    let momentum = model
+        .lumped_momentum()
+        .iter()
+        .zip(shapes.iter().chain(&shapes))
+        .map(|(p, s)| (p.norm() - s.momentum().norm()).abs())
+        .fold(0.0, f64::max);
+    (mass, momentum)
+}
+
 #[test]
 fn lumped_simulation_converges_to_the_flexible_nutation_eigenvalue() {
     let cfg = resonant();
@@ -69,6 +104,16 @@ fn lumped_simulation_converges_to_the_flexible_nutation_eigenvalue() {
     // 7.3e-7, 2.3e-8 (16), ratios 14–21 per halving. The other errors are far smaller at
     // |α̇| = 1e-4 rad/s and h = 0.01 s: amplitude ≈ 21 |α̇|² = 2e-7 on the rate (see the
     // amplitude test), RK4 ≈ 1e-7 (see the step test).
+    // The lumped modal integrals themselves: Σ m φ_i·φ_j → m_i δ_ij (the shapes are not
+    // exactly orthogonal on the particles) and |Σ m φ_i| → |P_i| of the continuum, both O(h⁴).
+    let lumping: Vec<(f64, f64)> = [2, 4, 8].iter().map(|&s| lumping_errors(&cfg, s)).collect();
+    println!("lumping errors (modal mass matrix, momentum) at 2, 4, 8 strips: {lumping:?}");
+    for w in lumping.windows(2) {
+        assert!(
+            w[1].0 < w[0].0 / 8.0 && w[1].1 < w[0].1 / 8.0,
+            "{lumping:?}"
+        );
+    }
     let e: Vec<(f64, f64)> = [2, 4, 8]
         .iter()
         .map(|&s| errors(&cfg, s, 1e-4, 0.01))
