@@ -117,13 +117,21 @@ impl LumpedModel {
             .ok_or(StabilityError::NoNutationMode)?;
         let v = &pairs.vectors[best];
         let n = sys.dof;
-        let rate_norm = (v[0].norm_sqr() + v[1].norm_sqr()).sqrt();
+        let alpha = |name: &str| {
+            sys.names
+                .iter()
+                .position(|x| x == name)
+                .filter(|&i| i < v.len())
+                .ok_or_else(|| invalid(&format!("linear coordinate {name}"), 0.0, "missing"))
+        };
+        let (w1, w2) = (v[alpha("alpha1")?], v[alpha("alpha2")?]);
+        let rate_norm = (w1.norm_sqr() + w2.norm_sqr()).sqrt();
         if rate_norm == 0.0 || !rate_norm.is_finite() {
             return Err(StabilityError::NoNutationMode);
         }
         // Phase making α̇1 real and positive, then the real part at the requested amplitude.
-        let phase = if v[0].norm() > 0.0 {
-            v[0].conj() / v[0].norm()
+        let phase = if w1.norm() > 0.0 {
+            w1.conj() / w1.norm()
         } else {
             C64::new(1.0, 0.0)
         };
@@ -133,9 +141,10 @@ impl LumpedModel {
             sys.retained
                 .iter()
                 .position(|&r| r == i)
-                .map_or(0.0, |p| value(v[n + p]))
+                .and_then(|p| v.get(n + p))
+                .map_or(0.0, |z| value(*z))
         };
-        let mut state = self.nominal(Vector3::new(value(v[0]), value(v[1]), 0.0));
+        let mut state = self.nominal(Vector3::new(value(w1), value(w2), 0.0));
         let mut appendage = 0;
         let (mut xi, mut xi_rate) = ([0.0; 2], [0.0; 2]);
         for (i, name) in sys.names.iter().enumerate() {
