@@ -1,15 +1,17 @@
 //! Criterion benches of the flexible-array (hybrid-coordinate) satellite model: one
-//! eigen-analysis of the (2,2,1) model, the mode-shape computation it needs, and the Fig. 6
-//! boundary set at the paper's resolution (figures in docs/flexible.md).
+//! eigen-analysis of the (2,2,1) model (hand build and nutate-lagrange component assembly),
+//! the mode-shape computation it needs, and the Fig. 6 boundary set at the paper's resolution
+//! (figures in docs/flexible.md).
 #![allow(missing_docs)]
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use nutate_stability::SatelliteConfig;
 use nutate_stability::analyze_model;
+use nutate_stability::assembly::assemble;
 use nutate_stability::eigen::Solver;
 use nutate_stability::flexible::figures::{Fig6Options, fig6};
 use nutate_stability::flexible::{
-    ArrayModes, ArrayPreset, FlexibleConfig, FlexibleModel, ModeCounts, synced_config,
+    ArrayModes, ArrayPreset, FlexibleConfig, FlexibleModel, ModeCounts, prepared, synced_config,
 };
 use nutate_stability::satellite::Satellite;
 use std::hint::black_box;
@@ -31,6 +33,24 @@ fn eigen_221(c: &mut Criterion) {
     });
 }
 
+/// The same (2,2,1) model through the main path: the nutate-lagrange component assembly
+/// (platform, rotor, fuel, damper, two modal-appendage wings with modal damping), linearized,
+/// changed to wing combinations, split, then the same eigen-analysis.
+fn lagrange_eigen_221(c: &mut Criterion) {
+    let base = SatelliteConfig {
+        flexible: FlexibleConfig::new(ArrayPreset::Low, ModeCounts::new(2, 2, 1), 0.0),
+        ..SatelliteConfig::default()
+    };
+    let cfg = prepared(&base).expect("prepared");
+    let sat = Satellite::new(&cfg).expect("satellite");
+    c.bench_function("flexible_lagrange_build_and_eigen_221", |b| {
+        b.iter(|| {
+            let asm = assemble(black_box(&cfg), &sat).expect("assembly");
+            black_box(analyze_model(&sat, &asm.transverse, &cfg, Solver::Auto).expect("eigen"))
+        })
+    });
+}
+
 fn fig6_set(c: &mut Criterion) {
     let base = SatelliteConfig::default();
     let opts = Fig6Options::default();
@@ -42,5 +62,5 @@ fn fig6_set(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, eigen_221, fig6_set);
+criterion_group!(benches, eigen_221, lagrange_eigen_221, fig6_set);
 criterion_main!(benches);

@@ -212,7 +212,7 @@ pub fn run_eigen(args: &EigenArgs, g: &Global) -> anyhow::Result<()> {
         rep.max_residual
     );
     if let Some(c) = &rep.builder_coupling {
-        let spin_free = ["nutation", "fuel", "damper"]
+        let spin_free = ["nutation", "fuel", "damper", "appendage"]
             .iter()
             .all(|g| c.decoupled("despin", g) && c.decoupled("spin", g));
         println!(

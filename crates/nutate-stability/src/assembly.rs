@@ -46,7 +46,9 @@ const TRANSVERSE: [(&str, Group); 6] = [
 pub struct Assembled {
     /// The full linear system (spin and transverse variables).
     pub full: LinearSystem,
-    /// The builder's group coupling analysis.
+    /// The builder's group coupling analysis of `full` (with the flexible array the modal
+    /// combinations are in group `appendage` or, for spin-subsystem modes,
+    /// [`SPIN_APPENDAGE_GROUP`]).
     pub coupling: CouplingReport,
     /// The transverse subsystem in the hand model's coordinate order.
     pub transverse: MatrixModel,
@@ -253,6 +255,11 @@ fn check_rigid_decoupling(coupling: &CouplingReport) -> Result<(), StabilityErro
 /// The groups of the spin subsystem (α3, β).
 const SPIN_GROUPS: [&str; 2] = ["despin", "spin"];
 
+/// Coordinate group of the modal combinations that belong to the spin subsystem (coupled
+/// only to α3, e.g. antisymmetric bending) in [`Assembled::full`]; the others keep the group
+/// `appendage`.
+pub const SPIN_APPENDAGE_GROUP: &str = "spin_appendage";
+
 /// Assembles and linearizes through nutate-lagrange, checks the nominal motion and the
 /// spin/transverse decoupling, and extracts the transverse model. With the flexible array the
 /// per-wing modal coordinates are first changed to the symmetric/antisymmetric combinations
@@ -270,11 +277,11 @@ pub fn assemble(cfg: &SatelliteConfig, sat: &Satellite) -> Result<Assembled, Sta
     let sys = build_system(cfg, sat)?;
     let lin = linearize(&sys)?;
     let flexible = flexible_wings(cfg)?;
-    let full = match &flexible {
+    let mut full = match &flexible {
         Some((modes, _)) => combine(&lin, modes)?,
         None => lin,
     };
-    let coupling = full.coupling(1e-12);
+    let mut coupling = full.coupling(1e-12);
     check_rigid_decoupling(&coupling)?;
     let mut picked: Vec<(usize, String, Group)> = TRANSVERSE
         .iter()
@@ -297,13 +304,16 @@ pub fn assemble(cfg: &SatelliteConfig, sat: &Satellite) -> Result<Assembled, Sta
             })
             .collect::<Result<_, _>>()?;
         let (split, keep) = classify(&modal_couplings(&full, &spin, &rigid, &modal))?;
-        picked.extend(
-            modal
-                .iter()
-                .zip(keep)
-                .filter(|(_, k)| *k)
-                .map(|(&i, _)| (i, full.coordinates[i].name.clone(), Group::Appendage)),
-        );
+        for (&i, &k) in modal.iter().zip(&keep) {
+            if k {
+                picked.push((i, full.coordinates[i].name.clone(), Group::Appendage));
+            } else {
+                // So that the builder's group report shows the split: spin-subsystem modes
+                // join the despin block, the rest the transverse one.
+                full.coordinates[i].group = SPIN_APPENDAGE_GROUP.into();
+            }
+        }
+        coupling = full.coupling(1e-12);
         modal_decoupling = Some(split);
     }
     let sub = |m: &DMatrix<f64>| {

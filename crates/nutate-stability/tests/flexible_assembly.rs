@@ -204,9 +204,13 @@ fn analyze_with_takes_the_flexible_array_through_either_assembly() {
     // Same tolerance argument as the spectrum test.
     assert!((x.re - y.re).abs() < 1e-8 * x.frequency && (x.im - y.im).abs() < 1e-8 * x.frequency);
     let report = lag.builder_coupling.unwrap();
+    // Two blocks: the spin subsystem with the antisymmetric bending, the transverse one with
+    // the kept modes.
     assert!(!report.decoupled("appendage", "nutation"));
-    assert!(!report.decoupled("appendage", "despin"));
+    assert!(report.decoupled("appendage", "despin"));
+    assert!(!report.decoupled("spin_appendage", "despin"));
     assert!(report.decoupled("despin", "nutation"));
+    assert_eq!(report.blocks.len(), 2, "{:?}", report.blocks);
 }
 
 fn not_decoupled(r: Result<impl std::fmt::Debug, StabilityError>) -> (String, f64) {

@@ -6,7 +6,7 @@
 //! ε_a, ε_b, μ_a, μ_b, ν_a, ν_b. [`combine`] changes them, in the linearized equations, to the
 //! symmetric/antisymmetric combinations of [`super::wing`]
 //! (η_a = (η_s + η_n)/√2, η_b = s_c (η_s − η_n)/√2), an orthonormal congruence, and
-//! [`modal_couplings`] reads off the entries that decide the balance conditions.
+//! `modal_couplings` reads off the entries that decide the balance conditions.
 
 use super::wing::{Symmetry, class_symbol, lagrange_wing, mirror_sign, wing_frame_def};
 use super::{ArrayModes, ModalCouplings};
