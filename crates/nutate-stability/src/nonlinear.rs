@@ -46,6 +46,70 @@ pub struct NonlinearModel {
     fuel: Option<(Vector3<f64>, Vector3<f64>)>,
 }
 
+/// The damper arm direction u(δ) = (sin δ2 cos δ1, −sin δ1, cos δ2 cos δ1) (the (0, δ2, δ1)
+/// sequence) and its first and second partial derivatives, shared by the rigid and the
+/// lumped flexible nonlinear models.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct PendulumDirections {
+    /// u.
+    pub u: Vector3<f64>,
+    /// ∂u/∂δ1.
+    pub u1: Vector3<f64>,
+    /// ∂u/∂δ2.
+    pub u2: Vector3<f64>,
+    /// ∂²u/∂δ1².
+    pub u11: Vector3<f64>,
+    /// ∂²u/∂δ1∂δ2.
+    pub u12: Vector3<f64>,
+    /// ∂²u/∂δ2².
+    pub u22: Vector3<f64>,
+}
+
+impl PendulumDirections {
+    /// At the angles δ1, δ2 \[rad\].
+    pub fn new(delta1: f64, delta2: f64) -> Self {
+        let (s1, c1) = delta1.sin_cos();
+        let (s2, c2) = delta2.sin_cos();
+        Self {
+            u: Vector3::new(s2 * c1, -s1, c2 * c1),
+            u1: Vector3::new(-s2 * s1, -c1, -c2 * s1),
+            u2: Vector3::new(c2 * c1, 0.0, -s2 * c1),
+            u11: Vector3::new(-s2 * c1, s1, -c2 * c1),
+            u12: Vector3::new(-c2 * s1, 0.0, s2 * s1),
+            u22: Vector3::new(-s2 * c1, 0.0, -c2 * c1),
+        }
+    }
+
+    /// u̇ for the rates δ̇1, δ̇2 \[rad/s\].
+    pub fn velocity(&self, rate1: f64, rate2: f64) -> Vector3<f64> {
+        self.u1 * rate1 + self.u2 * rate2
+    }
+
+    /// The rate-squared part of ü (ü with δ̈ = 0) [1/s²].
+    pub fn centripetal(&self, rate1: f64, rate2: f64) -> Vector3<f64> {
+        self.u11 * (rate1 * rate1) + self.u12 * (2.0 * rate1 * rate2) + self.u22 * (rate2 * rate2)
+    }
+}
+
+/// The boundary-layer friction torque τ = −c_f diag(I_s1, I_s1, I_s3)(ω_f − C_BFᵀ(ω + Ω_r a3))
+/// on a fuel body of principal inertia `inertia` (fuel axes) and friction coefficients
+/// `friction` = c_f diag(I_s1, I_s1, I_s3): the torque in carrier axes (C_BF τ) and the fuel
+/// body's angular acceleration in fuel axes (Euler's equations). Shared by the rigid and the
+/// lumped flexible nonlinear models.
+pub(crate) fn fuel_friction(
+    inertia: &Vector3<f64>,
+    friction: &Vector3<f64>,
+    spin_rate: f64,
+    omega: &Vector3<f64>,
+    fuel_rate: &Vector3<f64>,
+    c_bf: &Matrix3<f64>,
+) -> (Vector3<f64>, Vector3<f64>) {
+    let wr = omega + Vector3::new(0.0, 0.0, spin_rate);
+    let tau = -friction.component_mul(&(fuel_rate - c_bf.transpose() * wr));
+    let gyro = fuel_rate.cross(&inertia.component_mul(fuel_rate));
+    (c_bf * tau, (tau - gyro).component_div(inertia))
+}
+
 fn skew(a: &Vector3<f64>) -> Matrix3<f64> {
     Matrix3::new(0.0, -a.z, a.y, a.z, 0.0, -a.x, -a.y, a.x, 0.0)
 }
@@ -91,10 +155,12 @@ impl NonlinearModel {
         let mut h_r = sat.rotor_momentum();
         if let Some(f) = sat.fuel.as_ref().filter(|f| f.mode == BodyMode::Locked) {
             // A locked fuel body spins with the rotor and tilts with the carrier.
+            // Its axial inertia joins the carrier's (it turns with ω3 as well as with the
+            // rotor's relative spin).
             j_c += Matrix3::from_diagonal(&Vector3::new(
                 f.transverse_inertia,
                 f.transverse_inertia,
-                0.0,
+                f.axial_inertia,
             ));
             h_r += f.axial_inertia * sat.spin_rate;
         }
@@ -103,6 +169,16 @@ impl NonlinearModel {
                 "carrier inertia",
                 f64::NAN,
                 "must be finite",
+            ));
+        }
+        // The carrier inertia positive definite makes every mass matrix of `derivative`
+        // (J_c, or J_c plus the particle's positive semi-definite terms) invertible, so the
+        // solves there cannot fail.
+        if j_c.cholesky().is_none() {
+            return Err(crate::error::invalid(
+                "carrier inertia (smallest diagonal entry)",
+                j_c.diagonal().min(),
+                "must be positive definite",
             ));
         }
         Ok(Self {
@@ -133,14 +209,7 @@ impl NonlinearModel {
         let c_bf = q.to_rotation_matrix().into_inner();
         // Fuel friction torque on the fuel body, in fuel and carrier axes.
         let (tau_f, fuel_dot) = match &self.fuel {
-            Some((jf, d)) => {
-                let wr = w + Vector3::new(0.0, 0.0, self.spin_rate);
-                let rel = s.fuel_rate - c_bf.transpose() * wr;
-                let tau = -d.component_mul(&rel);
-                let wf = s.fuel_rate;
-                let gyro = wf.cross(&jf.component_mul(&wf));
-                (c_bf * tau, (tau - gyro).component_div(jf))
-            }
+            Some((jf, d)) => fuel_friction(jf, d, self.spin_rate, &w, &s.fuel_rate, &c_bf),
             None => (Vector3::zeros(), Vector3::zeros()),
         };
         let hr = Vector3::new(0.0, 0.0, self.h_r);
@@ -148,24 +217,18 @@ impl NonlinearModel {
             None => {
                 let h = self.j_c * w + hr;
                 let rhs = -tau_f - w.cross(&h);
+                // Invertible: J_c was checked positive definite in `new`.
                 let wd = self.j_c.lu().solve(&rhs).unwrap_or_else(Vector3::zeros);
                 (wd, [0.0; 4])
             }
             Some((mu, bd, hinge, k, c)) => {
                 let (d1, d2, r1, r2) = (s.delta[0], s.delta[1], s.delta[2], s.delta[3]);
-                let (s1, c1) = d1.sin_cos();
-                let (s2, c2) = d2.sin_cos();
-                let u = Vector3::new(s2 * c1, -s1, c2 * c1);
-                let u1 = Vector3::new(-s2 * s1, -c1, -c2 * s1);
-                let u2 = Vector3::new(c2 * c1, 0.0, -s2 * c1);
-                let u11 = Vector3::new(-s2 * c1, s1, -c2 * c1);
-                let u12 = Vector3::new(-c2 * s1, 0.0, s2 * s1);
-                let u22 = Vector3::new(-s2 * c1, 0.0, -c2 * c1);
-                let p = hinge + u * *bd;
-                let pd = (u1 * r1 + u2 * r2) * *bd;
+                let dir = PendulumDirections::new(d1, d2);
+                let (u1, u2) = (dir.u1, dir.u2);
+                let p = hinge + dir.u * *bd;
+                let pd = dir.velocity(r1, r2) * *bd;
                 let v = pd + w.cross(&p);
-                let a0 = (u11 * (r1 * r1) + u12 * (2.0 * r1 * r2) + u22 * (r2 * r2)) * *bd
-                    + w.cross(&pd);
+                let a0 = dir.centripetal(r1, r2) * *bd + w.cross(&pd);
                 let h = self.j_c * w + hr + p.cross(&v) * *mu;
                 let px = skew(&p);
                 let mut a = SMatrix::<f64, 5, 5>::zeros();
@@ -199,6 +262,7 @@ impl NonlinearModel {
                     b[3 + kk] =
                         q_k + *mu * *bd * v.dot(&w.cross(&uk[kk])) - *mu * *bd * uk[kk].dot(&a0);
                 }
+                // Positive definite (kinetic energy), J_c checked in `new`.
                 let x = a.lu().solve(&b).unwrap_or_else(SVector::zeros);
                 (Vector3::new(x[0], x[1], x[2]), [r1, r2, x[3], x[4]])
             }

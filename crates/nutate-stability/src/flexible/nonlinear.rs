@@ -534,21 +534,14 @@ impl LumpedModel {
         });
         let nd = if self.damper.is_some() { 2 } else { 0 };
         if let Some(d) = &self.damper {
-            let (s1, c1) = s.delta[0].sin_cos();
-            let (s2, c2) = s.delta[1].sin_cos();
+            let dir = crate::nonlinear::PendulumDirections::new(s.delta[0], s.delta[1]);
             let (r1, r2) = (s.delta[2], s.delta[3]);
-            let u = Vector3::new(s2 * c1, -s1, c2 * c1);
-            let u1 = Vector3::new(-s2 * s1, -c1, -c2 * s1);
-            let u2 = Vector3::new(c2 * c1, 0.0, -s2 * c1);
-            let u11 = Vector3::new(-s2 * c1, s1, -c2 * c1);
-            let u12 = Vector3::new(-c2 * s1, 0.0, s2 * s1);
-            let u22 = Vector3::new(-s2 * c1, 0.0, -c2 * c1);
             points.push(Point {
                 mass: d.mass,
-                r: d.hinge + u * d.arm,
-                rd: (u1 * r1 + u2 * r2) * d.arm,
-                rdd0: (u11 * (r1 * r1) + u12 * (2.0 * r1 * r2) + u22 * (r2 * r2)) * d.arm,
-                partials: vec![(3, u1 * d.arm), (4, u2 * d.arm)],
+                r: d.hinge + dir.u * d.arm,
+                rd: dir.velocity(r1, r2) * d.arm,
+                rdd0: dir.centripetal(r1, r2) * d.arm,
+                partials: vec![(3, dir.u1 * d.arm), (4, dir.u2 * d.arm)],
             });
         }
         for p in &self.particles {
@@ -608,12 +601,15 @@ impl LumpedModel {
             .into_inner();
         let (reaction, fuel_rate) = match &self.fuel {
             Some(f) => {
-                let wr = w + Vector3::new(0.0, 0.0, self.spin_rate);
-                let tau = -f
-                    .friction
-                    .component_mul(&(s.fuel_rate - c_bf.transpose() * wr));
-                let gyro = s.fuel_rate.cross(&f.inertia.component_mul(&s.fuel_rate));
-                (-(c_bf * tau), (tau - gyro).component_div(&f.inertia))
+                let (tau, rate) = crate::nonlinear::fuel_friction(
+                    &f.inertia,
+                    &f.friction,
+                    self.spin_rate,
+                    &w,
+                    &s.fuel_rate,
+                    &c_bf,
+                );
+                (-tau, rate)
             }
             None => (Vector3::zeros(), Vector3::zeros()),
         };
