@@ -97,6 +97,7 @@ pub fn fig6(ctx: &Ctx) -> anyhow::Result<Outcome> {
         &resonances(&low, 1)?,
         &resonances(&high, 1)?,
         &corners,
+        &resolution_summary(&opts, &curves),
     ));
     data.notes.push(format!(
         "One mode per class and wing (1,1,1), no array damping; ε = {:.0e} 1/s; c_d scanned \
@@ -131,6 +132,21 @@ fn low_array_corners(
         }
     }
     Ok(out)
+}
+
+/// The resolution in a few words, for the claim text.
+fn resolution_summary(opts: &Fig6Options, curves: &[BoundaryCurve]) -> String {
+    let n = curves.iter().map(|c| c.point_count);
+    let (lo, hi) = (n.clone().min().unwrap_or(0), n.max().unwrap_or(0));
+    match &opts.refine {
+        Some(r) => format!(
+            "curves refined in R to {} decade of c_d ({lo}–{hi} points each, cliffs located to \
+             ΔR = {:.1e})",
+            r.tolerance_decades,
+            2.0 * r.min_spacing
+        ),
+        None => format!("uniform R grid of {} points", opts.ratios.len()),
+    }
 }
 
 /// How finely the curves were computed in R (the plot's resolution).
@@ -296,6 +312,7 @@ fn boundary_shift_findings(
     low_f: &[f64],
     high_f: &[f64],
     corners: &[BoundaryCorner],
+    resolution: &str,
 ) -> Vec<Finding> {
     // (detuning, below every array frequency, [lower, upper] shifts) for every flexible point
     // against the rigid twin at the same (R, ω_s). Refined curves differ in their R points;
@@ -331,22 +348,42 @@ fn boundary_shift_findings(
     let far = |d: f64, below: bool| below && d > 0.5;
     let near = |d: f64, _: bool| d <= 0.25;
     let between = |d: f64, _: bool| d > 0.25 && d <= 0.5;
+    // Per limit: the largest finite shift, and how many points have the limit on one side
+    // only (the band vanished, or the limit left the scanned c_d range at a slightly different
+    // R): those are counted, not folded into the largest shift.
     let group = |f: &dyn Fn(f64, bool) -> bool| {
         let sel: Vec<&[f64; 2]> = pts.iter().filter(|p| f(p.0, p.1)).map(|p| &p.2).collect();
-        let max = |k: usize| sel.iter().map(|s| s[k]).fold(0.0_f64, f64::max);
-        (sel.len(), [max(0), max(1)])
+        let max = |k: usize| {
+            sel.iter()
+                .map(|s| s[k])
+                .filter(|v| v.is_finite())
+                .fold(0.0_f64, f64::max)
+        };
+        let changed = |k: usize| sel.iter().filter(|s| !s[k].is_finite()).count();
+        (sel.len(), [max(0), max(1)], [changed(0), changed(1)])
     };
-    let (n_far, s_far) = group(&far);
-    let (n_near, s_near) = group(&near);
-    let (n_between, s_between) = group(&between);
-    let pct = |s: f64| {
-        if s.is_finite() {
+    let (n_far, s_far, c_far) = group(&far);
+    let (n_near, s_near, c_near) = group(&near);
+    let (n_between, s_between, c_between) = group(&between);
+    let pct = |s: f64, changed: usize| {
+        let v = if s.exp() < 2.0 {
             format!("{:.1} %", 100.0 * (s.exp() - 1.0))
         } else {
-            "stable set changed".into()
+            format!("×{:.1}", s.exp())
+        };
+        if changed > 0 {
+            format!("{v} (present on one side only at {changed} points)")
+        } else {
+            v
         }
     };
-    let both = |s: [f64; 2]| format!("upper c_d2 {}, lower c_d1 {}", pct(s[1]), pct(s[0]));
+    let both = |s: [f64; 2], c: [usize; 2]| {
+        format!(
+            "upper c_d2 {}, lower c_d1 {}",
+            pct(s[1], c[1]),
+            pct(s[0], c[0])
+        )
+    };
     // Agrees: both limits within 1 % (the flexible issue's criterion); partly: the
     // well-conditioned upper limit within 10 %.
     let far_verdict = if n_far == 0 {
@@ -390,7 +427,7 @@ fn boundary_shift_findings(
             computed: format!(
                 "{n_far} points with the nutation frequency below half of every array \
                  frequency: largest shift from rigid {}",
-                both(s_far)
+                both(s_far, c_far)
             ),
             verdict: far_verdict,
             why: "flexible and rigid c_d boundaries at the same (R, ω_s); agrees: both within \
@@ -401,10 +438,10 @@ fn boundary_shift_findings(
         Finding {
             claim: "flex-resonance",
             computed: format!(
-                "{n_near} points within 25 % of an array frequency: largest shift {}; far below \
-                 resonance: {}; {}",
-                both(s_near),
-                both(s_far),
+                "{resolution}: {n_near} points within 25 % of an array frequency: largest shift \
+                 {}; far below resonance: {}; {}",
+                both(s_near, c_near),
+                both(s_far, c_far),
                 corner_text(corners)
             ),
             verdict: resonance_verdict,
@@ -420,8 +457,8 @@ fn boundary_shift_findings(
             computed: format!(
                 "largest shift at detuning ≤ 25 % ({n_near} points): {}; 25–50 % ({n_between}): \
                  {}",
-                both(s_near),
-                both(s_between)
+                both(s_near, c_near),
+                both(s_between, c_between)
             ),
             verdict: band_verdict,
             why: "detuning |f_N/f_n − 1| of the Eq. 3 nutation frequency from the nearest first \
