@@ -29,9 +29,9 @@ pub struct RefineOptions {
 }
 
 impl Default for RefineOptions {
-    /// 0.01 decade: a Fig. 6-style axis spans 6–8 decades of c_d (1e-7 to 1e1 lb-s/ft here), so
-    /// 0.01 decade is 0.13–0.17 % of its height, under a third of a typical line width (0.5 %
-    /// of an axis); min spacing 0.025/32 ≈ 7.8e-4 in R, 0.11 % of the 0.3–1.0 axis, again
+    /// 0.01 decade: a Fig. 6-style axis spans 6–9 decades of c_d (1e-8 to 1e1 lb-s/ft in
+    /// `nutate reproduce`), so 0.01 decade is 0.11–0.17 % of its height, about a third of a
+    /// typical line width (0.5 % of an axis) or less; min spacing 0.025/32 ≈ 7.8e-4 in R, 0.11 % of the 0.3–1.0 axis, again
     /// below a line width: a jump located that closely is drawn as a vertical step.
     fn default() -> Self {
         Self {
