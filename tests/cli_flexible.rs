@@ -79,3 +79,38 @@ fn bad_per_mode_damping_is_refused_with_its_key() {
         "{err}"
     );
 }
+
+/// `nutate linearize` with the flexible array lists the per-wing modal coordinates of the
+/// component assembly, each wing's modal mass entry 1 (mass-normalised shapes) less the
+/// mass-centre correction, and the wings' modal stiffness ω² on the diagonal of K.
+#[test]
+fn linearize_lists_the_wing_modal_coordinates() {
+    let v = json(&nutate(&[
+        "linearize",
+        "--json",
+        "--set",
+        "satellite.flexible.enabled=true",
+    ]));
+    let names: Vec<&str> = v["system"]["coordinates"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| c["name"].as_str().unwrap())
+        .collect();
+    for want in ["wing_a.bending1", "wing_b.twisting1", "wing_b.lateral1"] {
+        assert!(names.contains(&want), "{names:?}");
+    }
+    let k = names.iter().position(|n| *n == "wing_a.twisting1").unwrap();
+    let modes = json(&nutate(&["modes", "--json"]));
+    let w = std::f64::consts::TAU * modes["twisting"][0].as_f64().unwrap();
+    // nalgebra serialises a matrix as [column-major data, rows, columns].
+    let n = names.len();
+    assert_eq!(v["system"]["stiffness"][1].as_u64(), Some(n as u64));
+    let kk = v["system"]["stiffness"][0][k + n * k].as_f64().unwrap();
+    // Modal stiffness m ω² with m = 1 formed from the same frequency: rounding only.
+    assert!(
+        (kk / (w * w) - 1.0).abs() < 1e-12,
+        "K = {kk}, ω² = {}",
+        w * w
+    );
+}

@@ -81,9 +81,12 @@ fn model(args: &Args, g: &Global) -> anyhow::Result<(System, &'static str, serde
         "--spin-rate applies to --example; set the satellite's spin with --set satellite.…"
     );
     let cfg = g.config()?;
-    let sat = Satellite::new(&cfg.satellite).context("resolving the satellite configuration")?;
-    let sys = build_system(&cfg.satellite, &sat).context("assembling the satellite")?;
-    Ok((sys, SATELLITE, serde_json::to_value(&cfg.satellite)?))
+    // With the flexible array the rigid wings take the modes array's geometry first.
+    let prepared = nutate_stability::flexible::prepared(&cfg.satellite)
+        .context("preparing the flexible array")?;
+    let sat = Satellite::new(&prepared).context("resolving the satellite configuration")?;
+    let sys = build_system(&prepared, &sat).context("assembling the satellite")?;
+    Ok((sys, SATELLITE, serde_json::to_value(&prepared)?))
 }
 
 /// Runs `nutate linearize`.
