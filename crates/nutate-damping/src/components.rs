@@ -31,6 +31,11 @@ pub const DAMPER_GROUP: &str = "damper";
 /// Coordinate group of the fuel tilts.
 pub const FUEL_GROUP: &str = "fuel";
 
+/// Coordinate group of the fuel's axial rotation ξ3 relative to the rotor: a spin-subsystem
+/// variable, kept apart from [`FUEL_GROUP`] so that the builder's decoupling analysis of spin
+/// against transverse variables sees it on the spin side.
+pub const FUEL_AXIAL_GROUP: &str = "fuel_axial";
+
 /// The platform pendulum damper as a builder component (see the module documentation).
 #[derive(Debug, Clone, PartialEq)]
 pub struct PendulumDamperComponent {
@@ -129,6 +134,7 @@ pub struct FuelBoundaryLayer {
     transverse: f64,
     spin: RotorSpin,
     xi: [CoordId; 2],
+    axial: Option<(CoordId, f64)>,
 }
 
 impl FuelBoundaryLayer {
@@ -143,7 +149,19 @@ impl FuelBoundaryLayer {
             transverse,
             spin,
             xi,
+            axial: None,
         })
+    }
+
+    /// Adds the axial slip: the fuel's rotation ξ3 relative to the rotor (coordinate `xi3`)
+    /// damped by D_f3 = I_s3 c_f (N·m·s/rad), R += ½ D_f3 ξ̇3² (Eq. 12's axial component).
+    ///
+    /// # Errors
+    /// Negative or non-finite D_f3.
+    pub fn with_axial(mut self, xi3: CoordId, axial: f64) -> Result<Self, DampingError> {
+        crate::error::non_negative_damping("fuel.axial_damping", axial)?;
+        self.axial = Some((xi3, axial));
+        Ok(self)
     }
 }
 
@@ -156,6 +174,10 @@ impl Component for FuelBoundaryLayer {
         let [p1, p2] = self.spin.phi(ctx, self.xi)?;
         let slip2 = &p1.rate * &p1.rate + &p2.rate * &p2.rate;
         out.add_dissipation(slip2.scale(0.5 * self.transverse));
+        if let Some((xi3, d3)) = self.axial {
+            let x3 = ctx.coordinate(xi3)?;
+            out.add_dissipation((&x3.rate * &x3.rate).scale(0.5 * d3));
+        }
         Ok(())
     }
 }
@@ -165,6 +187,9 @@ impl Component for FuelBoundaryLayer {
 pub struct FuelHandles {
     /// The despun fuel tilts (ξ1, ξ2).
     pub xi: [CoordId; 2],
+    /// The axial rotation ξ3 relative to the rotor, when the damper names three coordinates
+    /// ([`FuelDamper::with_axial`]).
+    pub axial: Option<CoordId>,
     /// The fuel body's frame (child of the rotor frame).
     pub frame: FrameId,
 }
@@ -172,8 +197,11 @@ pub struct FuelHandles {
 /// Adds the rotor fuel: tilts ξ1, ξ2 (named by the damper's coordinates, group
 /// [`FUEL_GROUP`]), the frame "fuel" (origin at `body.position` in rotor axes from the rotor
 /// frame origin, turned by (φ2, φ1) = Eq. 11 of ξ), the rigid body with inertia
-/// diag(I_ft, I_ft, I_fa), and the [`FuelBoundaryLayer`] of `damper` (its axial ξ3 part, a spin
-/// variable, is not modelled here).
+/// diag(I_ft, I_ft, I_fa), and the [`FuelBoundaryLayer`] of `damper`. A damper with a third
+/// coordinate ([`FuelDamper::with_axial`]) also adds the axial rotation ξ3 of the fuel relative
+/// to the rotor (group [`FUEL_AXIAL_GROUP`], a spin-subsystem variable: the fuel frame turns by
+/// ξ3 about its own 3-axis after the tilts) with the axial boundary-layer damping
+/// D_f3 = I_s3 c_f.
 ///
 /// # Errors
 /// [`DampingError::Lagrange`] for a taken name or an invalid body; a `damper` whose spin rate
@@ -202,13 +230,19 @@ pub fn attach_fuel(
             Ok(spin.phi(ctx, xi)?[k].clone())
         }))
     };
+    let axial = match names.get(2) {
+        Some(n) => Some(system.add_coordinate(n, FUEL_AXIAL_GROUP)?),
+        None => None,
+    };
     let [x, y, z] = body.position;
-    let frame = system.add_frame(
-        FrameDef::new("fuel", Some(rotor))
-            .at(Offset::fixed(x, y, z))
-            .rotate(Axis::Two, angle(1))
-            .rotate(Axis::One, angle(0)),
-    )?;
+    let mut def = FrameDef::new("fuel", Some(rotor))
+        .at(Offset::fixed(x, y, z))
+        .rotate(Axis::Two, angle(1))
+        .rotate(Axis::One, angle(0));
+    if let Some(x3) = axial {
+        def = def.rotate(Axis::Three, Angle::Coordinate(x3));
+    }
+    let frame = system.add_frame(def)?;
     let inertia = Matrix3::from_diagonal(&Vector3::new(
         body.transverse_inertia,
         body.transverse_inertia,
@@ -221,12 +255,12 @@ pub fn attach_fuel(
         Vector3::zeros(),
         inertia,
     )?);
-    system.add(FuelBoundaryLayer::new(
-        damper.transverse_damping(),
-        spin,
-        xi,
-    )?);
-    Ok(FuelHandles { xi, frame })
+    let mut layer = FuelBoundaryLayer::new(damper.transverse_damping(), spin, xi)?;
+    if let Some(x3) = axial {
+        layer = layer.with_axial(x3, damper.axial_damping())?;
+    }
+    system.add(layer);
+    Ok(FuelHandles { xi, axial, frame })
 }
 
 /// Any [`Dissipator`] on existing coordinates, as a component: R = ½ q̇ᵀ D q̇, Q = −H q.

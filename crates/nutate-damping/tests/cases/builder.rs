@@ -386,3 +386,97 @@ mod invariants {
         }
     }
 }
+
+/// The fuel's axial rotation ξ3 ([`nutate_damping::FuelDamper::with_axial`]) in the builder: a
+/// freely spinning rotor (β free, no motor) with a fuel body that can slip about the spin axis.
+/// Closed forms: M[ξ3,ξ3] = M[β,ξ3] = I_fa, M[β,β] = I_r + I_fa, D[ξ3,ξ3] = D_f3; ξ3 belongs
+/// to the spin side (no entry with the tilts ξ1, ξ2); and the slip decays at
+/// λ = −D_f3 (I_r + I_fa)/(I_r I_fa), the non-zero root of det(λM + D) = 0 on (β, ξ3).
+#[test]
+fn builder_fuel_axial_slip_is_a_spin_variable_with_the_closed_form_decay() {
+    use nutate_damping::{FuelBody, FuelDamper};
+    let (i_r, i_ft, i_fa, d1, d3) = (40.0, 3.0, 5.0, 0.8, 0.6);
+    let mut sys = System::new();
+    let beta = sys.add_coordinate("beta", "spin").unwrap();
+    let p = sys.add_frame(FrameDef::new("platform", None)).unwrap();
+    let spin = RotorSpin {
+        rate: W_S,
+        phase: 0.0,
+        perturbation: Some(beta),
+    };
+    let r = sys
+        .add_frame(FrameDef::new("rotor", Some(p)).rotate(
+            Axis::Three,
+            Angle::Spinning {
+                rate: W_S,
+                phase: 0.0,
+                perturbation: Some(beta),
+            },
+        ))
+        .unwrap();
+    let ir = Matrix3::from_diagonal(&Vector3::new(30.0, 30.0, i_r));
+    sys.add(RigidBody::new("rotor", r, 100.0, Vector3::zeros(), ir).unwrap());
+    let body = FuelBody {
+        mass: 20.0,
+        transverse_inertia: i_ft,
+        axial_inertia: i_fa,
+        position: [0.0, 0.0, 0.0],
+    };
+    let damper = FuelDamper::new(d1, d3, W_S, vec!["xi1".into(), "xi2".into()])
+        .unwrap()
+        .with_axial("xi3");
+    let h = attach_fuel(&mut sys, &body, &damper, r, spin).unwrap();
+    assert!(h.axial.is_some());
+    let lin = sys.linearize().unwrap();
+    // Entries are single products of the inputs: equal to rounding.
+    let tol = 1e-12;
+    assert_relative_eq!(
+        e(&lin, MatrixKind::Mass, "xi3", "xi3"),
+        i_fa,
+        max_relative = tol
+    );
+    assert_relative_eq!(
+        e(&lin, MatrixKind::Mass, "beta", "xi3"),
+        i_fa,
+        max_relative = tol
+    );
+    assert_relative_eq!(
+        e(&lin, MatrixKind::Mass, "beta", "beta"),
+        i_r + i_fa,
+        max_relative = tol
+    );
+    assert_relative_eq!(
+        e(&lin, MatrixKind::Damping, "xi3", "xi3"),
+        d3,
+        max_relative = tol
+    );
+    for tilt in ["xi1", "xi2"] {
+        for kind in [
+            MatrixKind::Mass,
+            MatrixKind::Gyroscopic,
+            MatrixKind::Damping,
+        ] {
+            assert!(
+                e(&lin, kind, "xi3", tilt).abs() < 1e-14,
+                "{kind:?}[xi3,{tilt}]"
+            );
+        }
+    }
+    let (m, c, k) = (
+        lin.mass.clone(),
+        &lin.gyroscopic + &lin.damping,
+        &lin.stiffness + &lin.circulatory,
+    );
+    let eigs = eigenvalues(crate::common::state_matrix(&m, &c, &k));
+    let want = -d3 * (i_r + i_fa) / (i_r * i_fa);
+    let best = eigs
+        .iter()
+        .map(|z| (z - nalgebra::Complex::new(want, 0.0)).norm())
+        .fold(f64::INFINITY, f64::min);
+    // A simple real eigenvalue of a 8×8 state matrix with entries O(1–10): the Schur solve is
+    // accurate to ~1e-13 of the matrix norm.
+    assert!(
+        best < 1e-10 * want.abs(),
+        "nearest {best} from {want}: {eigs:?}"
+    );
+}
