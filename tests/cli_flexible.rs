@@ -114,3 +114,44 @@ fn linearize_lists_the_wing_modal_coordinates() {
         w * w
     );
 }
+
+/// `nutate sweep` and `nutate boundary cd` take the flexible array from the configuration:
+/// near resonance (R = 0.42, ω_s = 7.65 rad/s, f_N ≈ 0.51 Hz against the 0.513 Hz first bending
+/// mode) the nutation decay rate and the lower c_d boundary differ from the rigid twin's by far
+/// more than the solvers' tolerances, and with `modes.bending = 2` the (2,1,1) model's
+/// boundary is close to the (1,1,1) one (the second bending mode is at 1.06 Hz).
+#[test]
+fn sweep_and_boundary_take_the_flexible_array() {
+    let flex = ["--set", "satellite.flexible.enabled=true"];
+    let sweep = |extra: &[&str]| {
+        json(&nutate(
+            &[
+                &["sweep", "--ratios", "0.42", "--spins", "7.65", "--json"][..],
+                extra,
+            ]
+            .concat(),
+        ))[0]["nutation_re"]
+            .as_f64()
+            .unwrap()
+    };
+    let (rigid, flexible) = (sweep(&[]), sweep(&flex));
+    // Both decay; the array near resonance changes the rate by tens of per cent (docs/flexible.md
+    // §2.2 b), far beyond the eigen-solver's ~1e-12 relative accuracy.
+    assert!(rigid < 0.0 && flexible < 0.0);
+    assert!(
+        (flexible / rigid - 1.0).abs() > 0.1,
+        "{flexible} vs {rigid}"
+    );
+    let lower = |extra: &[&str]| {
+        json(&nutate(
+            &[&["boundary", "cd", "--ratio", "0.42", "--json"][..], extra].concat(),
+        ))["lower"]
+            .as_f64()
+            .unwrap()
+    };
+    let (lr, lf) = (lower(&[]), lower(&flex));
+    assert!(lf > 2.0 * lr, "flexible lower c_d {lf} vs rigid {lr} N·s/m");
+    let l2 = lower(&[&flex[..], &["--set", "satellite.flexible.modes.bending=2"]].concat());
+    // Mode-count convergence (claim e): under 10 % near resonance.
+    assert!((l2 / lf - 1.0).abs() < 0.1, "(2,1,1) {l2} vs (1,1,1) {lf}");
+}
