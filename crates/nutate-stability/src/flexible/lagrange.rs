@@ -8,7 +8,9 @@
 //! (η_a = (η_s + η_n)/√2, η_b = s_c (η_s − η_n)/√2), an orthonormal congruence, and
 //! `modal_couplings` reads off the entries that decide the balance conditions.
 
-use super::wing::{Symmetry, class_symbol, lagrange_wing, mirror_sign, wing_frame_def};
+use super::wing::{
+    Symmetry, combination_name, lagrange_wing, mirror_sign, wing_frame_def, wing_mode_name,
+};
 use super::{ArrayModes, ModalCouplings};
 use crate::config::ArrayMountConfig;
 use crate::error::StabilityError;
@@ -61,7 +63,7 @@ pub fn add_wings(
 /// [`ModalAppendage`] names it from [`lagrange_wing`]'s mode names), e.g. `wing_a.bending1`.
 #[must_use]
 pub fn wing_coordinate(wing: &str, class: ModeClass, index: usize) -> String {
-    format!("{wing}.{}{index}", class.name())
+    format!("{wing}.{}", wing_mode_name(class, index))
 }
 
 /// Structural damping of both wings: Q_η = −2 ζ_i ω_i m_i η̇_i on every per-wing coordinate,
@@ -129,7 +131,7 @@ pub fn combinations(modes: &ArrayModes) -> Vec<Combination> {
         let s = mirror_sign(m.class);
         for (symmetry, sign) in [(Symmetry::Symmetric, s), (Symmetry::Antisymmetric, -s)] {
             out.push(Combination {
-                name: format!("{}{}_{}", class_symbol(m.class), m.index, symmetry.tag()),
+                name: combination_name(m.class, m.index, symmetry),
                 class: m.class,
                 index: m.index,
                 symmetry,

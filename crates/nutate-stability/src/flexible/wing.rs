@@ -56,6 +56,19 @@ pub const fn class_symbol(class: ModeClass) -> &'static str {
     }
 }
 
+/// The coordinate name of a wing-mode combination, e.g. `eps1_sym`, `mu2_anti`.
+#[must_use]
+pub fn combination_name(class: ModeClass, index: usize, symmetry: Symmetry) -> String {
+    format!("{}{}_{}", class_symbol(class), index, symmetry.tag())
+}
+
+/// The name of wing mode (`class`, `index`) on one wing, e.g. `bending1` (the mode names of
+/// [`lagrange_wing`]).
+#[must_use]
+pub fn wing_mode_name(class: ModeClass, index: usize) -> String {
+    format!("{}{}", class.name(), index)
+}
+
 /// One modal coordinate of the two-wing array in satellite (platform) axes.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SatelliteMode {
@@ -162,7 +175,7 @@ pub fn satellite_modes(
         let (pb, hb) = placed(mode, mount, false, mass_centre);
         for (sym, sign) in [(Symmetry::Symmetric, s), (Symmetry::Antisymmetric, -s)] {
             out.push(SatelliteMode {
-                name: format!("{}{}_{}", class_symbol(mode.class), mode.index, sym.tag()),
+                name: combination_name(mode.class, mode.index, sym),
                 class: mode.class,
                 index: mode.index,
                 symmetry: sym,
@@ -215,7 +228,7 @@ pub fn lagrange_wing(
         modes: wing
             .iter()
             .map(|m| nutate_lagrange::components::ModeData {
-                name: format!("{}{}", m.class.name(), m.index),
+                name: wing_mode_name(m.class, m.index),
                 modal_mass: m.modal_mass,
                 modal_stiffness: m.modal_mass * m.frequency_rad_s * m.frequency_rad_s,
                 momentum: m.momentum.into(),
