@@ -235,11 +235,14 @@ pub fn ratio_boundary(
     let mut path = NutationPath::new(cfg, Parameter::InertiaRatio)?;
     let (lo, hi) = opts.ratio_range;
     let eps = opts.threshold;
-    if path.growth(hi)? - eps >= 0.0 {
+    let g_hi = path.growth(hi)? - eps;
+    if g_hi >= 0.0 {
         return Err(StabilityError::NoBracket {
-            what: "stability at the top of the inertia-ratio range".into(),
+            what: "stability (Re N − threshold, 1/s) at the top of the inertia-ratio range".into(),
             lo,
             hi,
+            f_lo: None,
+            f_hi: Some(g_hi),
         });
     }
     let step = 0.02 * (hi - lo).max(1e-3);

@@ -66,7 +66,10 @@ pub enum StabilityError {
     #[error("no mode with nutation (alpha-rate) content was found")]
     NoNutationMode,
     /// A root bracket does not bracket a sign change.
-    #[error("no sign change of {what} between {lo:e} and {hi:e}")]
+    #[error(
+        "no sign change of {what} between {lo:e} and {hi:e}{}",
+        bracket_values(*.f_lo, *.f_hi)
+    )]
     NoBracket {
         /// What was searched.
         what: String,
@@ -74,6 +77,10 @@ pub enum StabilityError {
         lo: f64,
         /// Upper end.
         hi: f64,
+        /// The searched function at the lower end, where it was evaluated.
+        f_lo: Option<f64>,
+        /// The searched function at the upper end, where it was evaluated.
+        f_hi: Option<f64>,
     },
     /// An iteration did not converge.
     #[error("{what} did not converge after {iterations} iterations")]
@@ -131,5 +138,15 @@ pub(crate) fn invalid(field: &str, value: f64, constraint: &str) -> StabilityErr
         field: field.to_string(),
         value,
         constraint: constraint.to_string(),
+    }
+}
+
+/// The evaluated end values of a failed bracket, for [`StabilityError::NoBracket`]'s message.
+fn bracket_values(f_lo: Option<f64>, f_hi: Option<f64>) -> String {
+    match (f_lo, f_hi) {
+        (Some(a), Some(b)) => format!(" (f = {a:e} and {b:e})"),
+        (Some(a), None) => format!(" (f = {a:e} at the lower end)"),
+        (None, Some(b)) => format!(" (f = {b:e} at the upper end)"),
+        (None, None) => String::new(),
     }
 }

@@ -41,7 +41,13 @@ where
 fn named(what: &str, e: RootError) -> StabilityError {
     let what = what.to_string();
     match e {
-        RootError::NotBracketed { a, b, .. } => StabilityError::NoBracket { what, lo: a, hi: b },
+        RootError::NotBracketed { a, b, fa, fb } => StabilityError::NoBracket {
+            what,
+            lo: a,
+            hi: b,
+            f_lo: Some(fa),
+            f_hi: Some(fb),
+        },
         RootError::NoConvergence { iterations, .. } => {
             StabilityError::NoConvergence { what, iterations }
         }
@@ -72,6 +78,12 @@ mod tests {
     fn refuses_a_non_bracket() {
         let e = brent(|x| Ok(x * x + 1.0), -1.0, 1.0, 1e-12, 50, "q").unwrap_err();
         assert!(matches!(e, StabilityError::NoBracket { .. }));
+        // The message names the search, the ends and both end values (f = 2 at ±1).
+        let text = e.to_string();
+        assert!(
+            text.contains("q") && text.contains("f = 2e0 and 2e0"),
+            "{text}"
+        );
     }
 
     #[test]

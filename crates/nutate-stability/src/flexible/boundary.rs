@@ -270,11 +270,14 @@ pub fn ratio_boundary(
         ev.growth(&c, &s, None).map(|x| x - opts.epsilon)
     };
     let (lo, hi) = range;
-    if g(hi)? > 0.0 {
+    let g_hi = g(hi)?;
+    if g_hi > 0.0 {
         return Err(StabilityError::NoBracket {
-            what: "stability at the top of the inertia-ratio range".into(),
+            what: "stability (max Re λ − ε, 1/s) at the top of the inertia-ratio range".into(),
             lo,
             hi,
+            f_lo: None,
+            f_hi: Some(g_hi),
         });
     }
     let mut x = hi;
