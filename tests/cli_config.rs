@@ -1,25 +1,12 @@
 //! Integration tests of `nutate config default [--json]`, `nutate config check --config FILE`
 //! and of `--set` errors: broken files and overrides must name the field and the value.
 
+use common::{nutate, stderr, stdout};
 use nutate::config::NutateConfig;
 use serde_json::Value;
 use std::path::Path;
-use std::process::{Command, Output};
 
-fn nutate(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_nutate"))
-        .args(args)
-        .output()
-        .expect("the nutate binary runs")
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stdout).into_owned()
-}
+mod common;
 
 fn write(dir: &Path, name: &str, text: &str) -> String {
     let p = dir.join(name);

@@ -1,19 +1,9 @@
 //! `nutate eigen` with the flexible array: mode counts and per-mode structural damping from the
 //! configuration (issue 7, items 2 and 6).
 
-use std::process::{Command, Output};
+use common::{json, nutate};
 
-fn nutate(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_nutate"))
-        .args(args)
-        .output()
-        .expect("run nutate")
-}
-
-fn json(o: &Output) -> serde_json::Value {
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    serde_json::from_slice(&o.stdout).expect("JSON on stdout")
-}
+mod common;
 
 /// (re, im) of every eigenvalue in an `eigen --json` answer.
 fn eigenvalues(v: &serde_json::Value) -> Vec<(f64, f64)> {

@@ -1,13 +1,8 @@
 //! `nutate modes`: the lateral frequency accepted as direct input (issue 3).
 
-use std::process::{Command, Output};
+use common::nutate;
 
-fn nutate(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_nutate"))
-        .args(args)
-        .output()
-        .expect("run nutate")
-}
+mod common;
 
 #[test]
 fn lateral_frequency_as_direct_input_is_honoured() {

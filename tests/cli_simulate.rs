@@ -1,14 +1,9 @@
 //! `nutate simulate`: the nonlinear time-domain check from the command line (issue 7, item 5):
 //! JSON fields, the CSV time history, and agreement with the eigenvalue it reports.
 
-use std::process::{Command, Output};
+use common::nutate;
 
-fn nutate(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_nutate"))
-        .args(args)
-        .output()
-        .expect("run nutate")
-}
+mod common;
 
 #[test]
 fn simulate_json_and_csv_agree_with_the_flexible_eigenvalue() {
