@@ -8,7 +8,16 @@ use std::process::{Command, Output};
 
 /// Every part the report promises, in registry order.
 const PARTS: &[&str] = &[
-    "fig3", "model", "fig5", "fig6", "fig7", "fig8", "fig9", "fig10", "od",
+    "fig3",
+    "model",
+    "fig5",
+    "fig6",
+    "fig7",
+    "fig8",
+    "fig9",
+    "fig10",
+    "timedomain",
+    "od",
 ];
 
 fn nutate(args: &[&str]) -> Output {
@@ -172,6 +181,8 @@ fn quick_run_on_the_default_writes_every_promised_file() {
         assert!(report.contains(c["quote"].as_str().unwrap()));
     }
 
+    check_timedomain(&out, claims);
+
     // The configuration used is written and reloads to the default.
     let cfg = std::fs::read_to_string(out.join("config.toml")).unwrap();
     let cfg = nutate::config::NutateConfig::from_text(&cfg, true, "config.toml").unwrap();
@@ -184,6 +195,79 @@ fn quick_run_on_the_default_writes_every_promised_file() {
         .map(|e| e.unwrap().path())
         .collect();
     assert_eq!(left, vec![out]);
+}
+
+/// The nonlinear time-domain check: both plots, their time histories, the fitted and linear
+/// numbers in the plot JSON and the claims built from them.
+fn check_timedomain(out: &Path, claims: &[Value]) {
+    for id in ["timedomain", "timedomain_rigid"] {
+        for ext in ["png", "svg", "csv", "json"] {
+            assert!(out.join(format!("{id}.{ext}")).is_file(), "{id}.{ext}");
+        }
+    }
+    let v: Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("timedomain.json")).unwrap())
+            .unwrap();
+    assert_eq!(v["x"]["unit"], "s");
+    let history = &v["series"][0];
+    let t = history["x"].as_array().unwrap();
+    // --quick: 100 s sampled every 1/8 of the ≈ 2 s nutation period.
+    assert!(t.len() > 300, "{} samples", t.len());
+    assert!((t.last().unwrap().as_f64().unwrap() - 100.0).abs() < 1.0);
+    let n = &v["numbers"];
+    let num = |k: &str| {
+        n[k].as_f64()
+            .unwrap_or_else(|| panic!("numbers.{k} missing: {n}"))
+    };
+    // Counts are whole numbers in the JSON map of reals.
+    assert!(
+        (num("flexible.segments_per_wing") - 4.0).abs() < 0.5,
+        "--quick uses 4 strips"
+    );
+    assert!((num("flexible.particles") - 64.0).abs() < 0.5);
+    // The eigenvalue of docs/flexible.md §2.3 (an eigen-solve, 1e-9 relative), and a fit that
+    // is a different number from it but close (the 4-strip lumping error is ~2e-4).
+    assert!((num("flexible.eigenvalue_re_per_s") / -4.520_139_220_2e-3 - 1.0).abs() < 1e-8);
+    assert!((num("flexible.eigenvalue_im_rad_s") / 3.102_044_865_8 - 1.0).abs() < 1e-9);
+    for (fit, lin, rel) in [
+        (
+            "fitted_re_per_s",
+            "eigenvalue_re_per_s",
+            "relative_difference_re",
+        ),
+        (
+            "fitted_im_rad_s",
+            "eigenvalue_im_rad_s",
+            "relative_difference_im",
+        ),
+    ] {
+        let (fit, lin, rel) = (
+            num(&format!("flexible.{fit}")),
+            num(&format!("flexible.{lin}")),
+            num(&format!("flexible.{rel}")),
+        );
+        // An independent number: farther from the eigenvalue than the eigen-solve's 1e-9.
+        assert!((fit / lin - 1.0).abs() > 1e-9 && (fit / lin - 1.0 - rel).abs() < 1e-12);
+        assert!(rel.abs() < 1e-3, "{fit} vs {lin}");
+    }
+    let rigid: Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("timedomain_rigid.json")).unwrap())
+            .unwrap();
+    assert_eq!(rigid["numbers"], v["numbers"]);
+    assert!(num("rigid.relative_difference_re").abs() < num("rigid.tolerance_re"));
+    let ours: Vec<&Value> = claims
+        .iter()
+        .filter(|c| c["recipe"] == "timedomain")
+        .collect();
+    assert_eq!(ours.len(), 2);
+    for c in &ours {
+        assert_eq!(c["verdict"], "agrees", "{c}");
+    }
+    let flex = ours[0]["computed"].as_str().unwrap();
+    assert!(
+        flex.contains("4 strips/wing (64 particles)") && flex.contains("--quick"),
+        "{flex}"
+    );
 }
 
 #[test]

@@ -4,7 +4,8 @@
 //! computed result.
 //!
 //! Files in DIR: for each computed plot `<id>.png`, `<id>.svg`, `<id>.csv` (columns `series`,
-//! x, y, with units in the header) and `<id>.json` (the plot: axes with units, series);
+//! x, y, with units in the header) and `<id>.json` (the plot: axes with units, series, and
+//! `numbers`, the recipe's named scalar results, when it has any);
 //! `report.md`, `report.html`, `config.toml` (the configuration used) and `manifest.json`
 //! (the run record, also printed by `--json`; fields in [`record`]).
 //!
@@ -38,7 +39,8 @@ pub struct Args {
     /// Coarse grids: the same files in a fraction of the time.
     #[arg(long)]
     pub quick: bool,
-    /// Only these parts (comma-separated): fig3, model, fig5, fig6, fig7, fig8, fig9, fig10, od.
+    /// Only these parts (comma-separated): fig3, model, fig5, fig6, fig7, fig8, fig9, fig10,
+    /// timedomain, od.
     #[arg(long, value_delimiter = ',', value_name = "IDS")]
     pub only: Vec<String>,
 }
@@ -143,7 +145,7 @@ fn run_part(
                 plot::write_png(p, &dir.join(file("png")))?;
                 plot::write_svg(p, &dir.join(file("svg")))?;
                 data::write_csv(p, &dir.join(file("csv")))?;
-                data::write_json(p, &dir.join(file("json")))?;
+                data::write_plot_json(p, &data.numbers, &dir.join(file("json")))?;
                 part.files.extend(["png", "svg", "csv", "json"].map(file));
             }
             part.data = data;

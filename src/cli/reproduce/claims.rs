@@ -233,6 +233,23 @@ pub const CLAIMS: &[Claim] = &[
         "flex-ratio-boundary",
     ),
     claim(
+        Figures,
+        "Linear Equations (hybrid coordinates; checked in the time domain)",
+        "The linearized hybrid-coordinate equations predict the motion: a small nutation of the \
+         flexible satellite decays or grows as e^(Re N t) at the frequency Im N of their \
+         nutation eigenvalue N, even where the nutation meets an array frequency.",
+        "timedomain",
+        "nonlinear-flexible",
+    ),
+    claim(
+        Figures,
+        "Linear Equations (rigid array; checked in the time domain)",
+        "The linearized equations of the rigid dual-spin satellite predict the decay rate Re N \
+         of a small nutation.",
+        "timedomain",
+        "nonlinear-rigid",
+    ),
+    claim(
         Conclusions,
         "conclusions",
         "The lowest frequency modes are likely going to be primarily sheet modes, and their \

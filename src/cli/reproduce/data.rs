@@ -3,6 +3,7 @@
 use super::model::Plot;
 use anyhow::Context;
 use serde::Serialize;
+use std::collections::BTreeMap;
 use std::path::Path;
 
 /// Writes `plot` as CSV with columns `series`, then the x and y axis titles (with units).
@@ -26,6 +27,23 @@ pub fn write_csv(plot: &Plot, path: &Path) -> anyhow::Result<()> {
     w.flush()
         .with_context(|| format!("writing {}", path.display()))?;
     Ok(())
+}
+
+/// Writes `plot` as JSON, with `numbers` (named scalar results of its recipe) added as the
+/// field `numbers` when not empty.
+pub fn write_plot_json(
+    plot: &Plot,
+    numbers: &BTreeMap<String, f64>,
+    path: &Path,
+) -> anyhow::Result<()> {
+    let mut value = serde_json::to_value(plot).context("serialising JSON")?;
+    if let (false, Some(map)) = (numbers.is_empty(), value.as_object_mut()) {
+        map.insert(
+            "numbers".into(),
+            serde_json::to_value(numbers).context("serialising JSON")?,
+        );
+    }
+    write_json(&value, path)
 }
 
 /// Writes any value as pretty JSON (non-finite numbers become `null`).

@@ -2,6 +2,7 @@
 //! that set a computed result beside a claim of the paper.
 
 use serde::Serialize;
+use std::collections::BTreeMap;
 
 /// One plot axis.
 #[derive(Debug, Clone, Serialize)]
@@ -169,6 +170,9 @@ pub struct FigureData {
     pub findings: Vec<Finding>,
     /// Free-text notes for the report (model choices, parameters used).
     pub notes: Vec<String>,
+    /// Named scalar results (key with its unit, e.g. `fitted_re_per_s`), written into the
+    /// JSON of each of the recipe's plots as `numbers` when not empty.
+    pub numbers: BTreeMap<String, f64>,
 }
 
 /// The result of running one recipe.

@@ -234,18 +234,26 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, plot: &Plot) -> anyho
         .y_label_area_size(84)
         .build_cartesian_2d(xr.clone(), yr.clone())
         .map_err(plot_err)?;
+    // A tick at zero can arrive as ±1e-17 (the tick grid summed in floating point).
+    let snap = |v: f64, r: &Range<f64>| {
+        if v.abs() <= 1e-9 * (r.end - r.start) {
+            0.0
+        } else {
+            v
+        }
+    };
     let fx = |v: &f64| {
         if lx {
             decade_label(*v)
         } else {
-            linear_label(*v)
+            linear_label(snap(*v, &xr))
         }
     };
     let fy = |v: &f64| {
         if ly {
             decade_label(*v)
         } else {
-            linear_label(*v)
+            linear_label(snap(*v, &yr))
         }
     };
     chart

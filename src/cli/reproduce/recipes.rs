@@ -7,6 +7,7 @@ mod flexible;
 mod modes;
 mod od;
 mod rigid;
+mod timedomain;
 
 use super::model::Outcome;
 use super::progress::Progress;
@@ -90,6 +91,12 @@ pub const RECIPES: &[Recipe] = &[
         title: "Inertia-ratio stability boundary R*(ω_s), rigid and flexible (1,1,1)",
         paper: "paper 1, Fig. 10",
         run: rigid::fig10,
+    },
+    Recipe {
+        id: "timedomain",
+        title: "Nonlinear time-domain check",
+        paper: "paper 1, \"Linear Equations\" (second method)",
+        run: timedomain::timedomain,
     },
     Recipe {
         id: "od",
