@@ -145,3 +145,27 @@ fn sweep_and_boundary_take_the_flexible_array() {
     // Mode-count convergence (claim e): under 10 % near resonance.
     assert!((l2 / lf - 1.0).abs() < 0.1, "(2,1,1) {l2} vs (1,1,1) {lf}");
 }
+
+/// A class can be left out (`modes.twisting = 0`): (1,0,1) keeps ε1_sym, ν1_sym, ν1_anti
+/// (ε1_anti belongs to the spin subsystem), three second-order coordinates more than rigid.
+#[test]
+fn a_class_left_out_is_accepted() {
+    let rigid = json(&nutate(&["eigen", "--json"]));
+    let v = json(&nutate(&[
+        "eigen",
+        "--json",
+        "--set",
+        "satellite.flexible.enabled=true",
+        "--set",
+        "satellite.flexible.modes.twisting=0",
+    ]));
+    let names = |v: &serde_json::Value| v["state_names"].as_array().unwrap().len();
+    assert_eq!(names(&v), names(&rigid) + 2 * 3);
+    assert!(
+        !v["state_names"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|n| n.as_str().unwrap().starts_with("mu"))
+    );
+}

@@ -121,12 +121,18 @@ pub fn wing_modes(
     array: &ArrayConfig,
     counts: [usize; 3],
 ) -> Result<Vec<ModalData>, StabilityError> {
+    // `modal_data` takes the count explicitly; the array's own count fields only have to pass
+    // its validation (≥ 1), also for a class left out here.
+    let mut array = array.clone();
+    array.bending_modes = array.bending_modes.max(1);
+    array.twisting_modes = array.twisting_modes.max(1);
+    array.lateral_modes = array.lateral_modes.max(1);
     let mut out = Vec::new();
     for (class, n) in ModeClass::ALL.into_iter().zip(counts) {
         if n == 0 {
             continue;
         }
-        let modes = modal_data(array, class, n, &Vector3::zeros())
+        let modes = modal_data(&array, class, n, &Vector3::zeros())
             .map_err(|e| StabilityError::Assembly(format!("array {class} modes: {e}")))?;
         out.extend(modes);
     }
