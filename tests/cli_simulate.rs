@@ -57,3 +57,24 @@ fn simulate_json_and_csv_agree_with_the_flexible_eigenvalue() {
     assert!(rows.len() > 200, "{} rows", rows.len());
     assert!(rows.iter().all(|r| r.split(',').count() == header.len()));
 }
+
+/// A start far outside the small-motion range (|α̇| = 1 rad/s on the nutation eigenvector)
+/// makes the explicit integration diverge within a second: a typed, explanatory error, not a
+/// NaN fit.
+#[test]
+fn a_diverging_run_is_a_named_error() {
+    let o = nutate(&[
+        "simulate",
+        "--quiet",
+        "--amplitude",
+        "1",
+        "--duration",
+        "20",
+    ]);
+    assert!(!o.status.success());
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("diverged at t =") && err.contains("reduce the amplitude"),
+        "{err}"
+    );
+}

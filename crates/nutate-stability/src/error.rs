@@ -82,6 +82,17 @@ pub enum StabilityError {
         /// The searched function at the upper end, where it was evaluated.
         f_hi: Option<f64>,
     },
+    /// A time integration left the finite numbers: the motion diverged (too large an
+    /// amplitude for the model, or too long a step for its fastest mode).
+    #[error(
+        "the integration diverged at t = {time} s (step {step} s): the state is no longer finite; reduce the amplitude or the step"
+    )]
+    Diverged {
+        /// Time reached [s].
+        time: f64,
+        /// Step used [s].
+        step: f64,
+    },
     /// An iteration did not converge.
     #[error("{what} did not converge after {iterations} iterations")]
     NoConvergence {

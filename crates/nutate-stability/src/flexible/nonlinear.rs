@@ -193,6 +193,21 @@ pub struct LumpedState {
     pub fuel_rate: Vector3<f64>,
 }
 
+impl LumpedState {
+    /// Whether every component of the state is finite.
+    #[must_use]
+    pub fn is_finite(&self) -> bool {
+        self.omega
+            .iter()
+            .chain(&self.delta)
+            .chain(self.eta.iter())
+            .chain(self.eta_rate.iter())
+            .chain(self.fuel_attitude.coords.iter())
+            .chain(self.fuel_rate.iter())
+            .all(|x| x.is_finite())
+    }
+}
+
 impl LumpedModel {
     /// The modal coordinates, wing a's modes then wing b's.
     #[must_use]
@@ -248,17 +263,7 @@ impl LumpedModel {
                 "one per mode",
             ));
         }
-        let finite = s
-            .omega
-            .iter()
-            .chain(&s.delta)
-            .chain(s.eta.iter())
-            .chain(s.eta_rate.iter());
-        let finite = finite
-            .chain(s.fuel_attitude.coords.iter())
-            .chain(s.fuel_rate.iter())
-            .all(|x| x.is_finite());
-        if finite {
+        if s.is_finite() {
             Ok(())
         } else {
             Err(invalid("state", f64::NAN, "must be finite"))

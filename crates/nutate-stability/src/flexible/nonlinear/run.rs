@@ -240,7 +240,19 @@ impl LumpedModel {
         let mut s = start.clone();
         let mut samples = vec![self.sample(&s, 0.0)?];
         for i in 1..=steps {
-            s = self.rk4_step(&s, h)?;
+            let diverged = StabilityError::Diverged {
+                time: i as f64 * h,
+                step: h,
+            };
+            // A non-finite stage of the step (the derivative's own check) is divergence too.
+            s = match self.rk4_step(&s, h) {
+                Ok(next) if next.is_finite() => next,
+                Ok(_) => return Err(diverged),
+                Err(StabilityError::InvalidParameter { field, .. }) if field == "state" => {
+                    return Err(diverged);
+                }
+                Err(e) => return Err(e),
+            };
             if i % stride == 0 {
                 samples.push(self.sample(&s, i as f64 * h)?);
             }
