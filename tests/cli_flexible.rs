@@ -169,3 +169,21 @@ fn a_class_left_out_is_accepted() {
             .any(|n| n.as_str().unwrap().starts_with("mu"))
     );
 }
+
+/// `array = "custom"` without its section is refused naming the section (no placeholder value).
+#[test]
+fn custom_array_without_its_section_is_named() {
+    let o = nutate(&[
+        "eigen",
+        "--set",
+        "satellite.flexible.enabled=true",
+        "--set",
+        "satellite.flexible.array=\"custom\"",
+    ]);
+    assert!(!o.status.success());
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("satellite.flexible.custom") && !err.contains("NaN"),
+        "{err}"
+    );
+}

@@ -14,6 +14,14 @@ pub enum StabilityError {
         /// The constraint it violates.
         constraint: String,
     },
+    /// A non-numeric setting is missing or contradicts another (the field and what it needs).
+    #[error("invalid setting {field}: {constraint}")]
+    InvalidSetting {
+        /// Dotted name of the setting.
+        field: String,
+        /// What it must be.
+        constraint: String,
+    },
     /// The rotor spin rate is zero (or non-finite): there is no dual-spin nominal motion.
     #[error("spin rate {value} rad/s: a dual-spin analysis needs a non-zero finite rotor rate")]
     ZeroSpinRate {

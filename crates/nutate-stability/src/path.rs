@@ -12,7 +12,7 @@
 use crate::analysis::participation;
 use crate::config::{BodyMode, SatelliteConfig};
 use crate::eigen::{Solver, eigenpairs};
-use crate::error::{StabilityError, invalid};
+use crate::error::StabilityError;
 use crate::linalg::{C64, dot_h, mat_vec};
 use crate::model::{Group, StateSystem};
 use crate::satellite::Satellite;
@@ -74,11 +74,10 @@ impl NutationPath {
         let fixed = match param {
             Parameter::DamperCoefficient => {
                 if base.damper.mode != BodyMode::Active {
-                    return Err(invalid(
-                        "satellite.damper.mode",
-                        f64::NAN,
-                        "a damper-coefficient path needs an active damper",
-                    ));
+                    return Err(StabilityError::InvalidSetting {
+                        field: "satellite.damper.mode".into(),
+                        constraint: "a damper-coefficient path needs an active damper".into(),
+                    });
                 }
                 Some(Satellite::new(base)?)
             }

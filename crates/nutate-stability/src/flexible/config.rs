@@ -165,13 +165,14 @@ impl FlexibleConfig {
         let mut a = match self.array {
             ArrayPreset::Low => ArrayConfig::default(),
             ArrayPreset::High => ArrayConfig::high_frequency(),
-            ArrayPreset::Custom => self.custom.clone().ok_or_else(|| {
-                invalid(
-                    "satellite.flexible.custom",
-                    f64::NAN,
-                    "array = \"custom\" needs a custom array section",
-                )
-            })?,
+            ArrayPreset::Custom => {
+                self.custom
+                    .clone()
+                    .ok_or_else(|| StabilityError::InvalidSetting {
+                        field: "satellite.flexible.custom".into(),
+                        constraint: "array = \"custom\" needs a custom array section".into(),
+                    })?
+            }
         };
         a.bending_modes = self.modes.bending;
         a.twisting_modes = self.modes.twisting;

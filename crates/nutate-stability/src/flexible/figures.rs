@@ -354,7 +354,11 @@ pub fn sharpest_corner(
     let Some((i, slope_change)) = best else {
         return Ok(None);
     };
-    let (q, cd) = (p[i], limit.of(p[i]).unwrap_or(f64::NAN));
+    let q = p[i];
+    // Present: the slopes on either side of q used it.
+    let Some(cd) = limit.of(q) else {
+        return Ok(None);
+    };
     let (sat, rep) = eigen_report(ev, q.inertia_ratio, curve.spin_rate, Some(cd))?;
     let at = |m: &crate::analysis::Mode| ModeAt {
         frequency_hz: m.frequency / TAU,

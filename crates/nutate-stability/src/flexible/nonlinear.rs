@@ -266,7 +266,10 @@ impl LumpedModel {
         if s.is_finite() {
             Ok(())
         } else {
-            Err(invalid("state", f64::NAN, "must be finite"))
+            Err(StabilityError::InvalidSetting {
+                field: "state".into(),
+                constraint: "every component must be finite".into(),
+            })
         }
     }
 

@@ -248,7 +248,7 @@ impl LumpedModel {
             s = match self.rk4_step(&s, h) {
                 Ok(next) if next.is_finite() => next,
                 Ok(_) => return Err(diverged),
-                Err(StabilityError::InvalidParameter { field, .. }) if field == "state" => {
+                Err(StabilityError::InvalidSetting { field, .. }) if field == "state" => {
                     return Err(diverged);
                 }
                 Err(e) => return Err(e),
