@@ -308,9 +308,8 @@ pub fn state_index(name: &str) -> Result<usize, OrbitError> {
         "tracker" => 0,
         "target" => 6,
         _ => {
-            return Err(OrbitError::invalid(
+            return Err(OrbitError::setting(
                 &format!("fixed[{name}]"),
-                f64::NAN,
                 "must start with tracker. or target.",
             ));
         }
@@ -319,9 +318,8 @@ pub fn state_index(name: &str) -> Result<usize, OrbitError> {
         .iter()
         .position(|c| *c == comp)
         .ok_or_else(|| {
-            OrbitError::invalid(
+            OrbitError::setting(
                 &format!("fixed[{name}]"),
-                f64::NAN,
                 "component must be x|y|z|vx|vy|vz",
             )
         })?;
@@ -370,9 +368,8 @@ impl OdConfig {
                 || !s.altitude.is_finite()
                 || !s.elevation_mask_deg.is_finite()
             {
-                out.push(OrbitError::invalid(
+                out.push(OrbitError::setting(
                     &format!("measurements.stations[{i}]"),
-                    f64::NAN,
                     "coordinates must be finite",
                 ));
             }

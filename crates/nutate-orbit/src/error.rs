@@ -4,6 +4,14 @@
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[non_exhaustive]
 pub enum OrbitError {
+    /// A non-numeric setting is wrong (the field and what it must be).
+    #[error("invalid setting {field}: {constraint}")]
+    InvalidSetting {
+        /// Dotted name of the setting.
+        field: String,
+        /// What it must be.
+        constraint: String,
+    },
     /// A configuration or input parameter is outside its physical range.
     #[error("invalid parameter {field} = {value}: {constraint}")]
     InvalidParameter {
@@ -98,6 +106,15 @@ pub enum OrbitError {
 }
 
 impl OrbitError {
+    /// Shorthand for [`OrbitError::InvalidSetting`].
+    #[must_use]
+    pub fn setting(field: &str, constraint: &str) -> Self {
+        Self::InvalidSetting {
+            field: field.to_string(),
+            constraint: constraint.to_string(),
+        }
+    }
+
     /// Shorthand for [`OrbitError::InvalidParameter`].
     #[must_use]
     pub fn invalid(field: &str, value: f64, constraint: &str) -> Self {
