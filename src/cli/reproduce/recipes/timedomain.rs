@@ -51,7 +51,7 @@ fn resonant_point(base: &SatelliteConfig) -> SatelliteConfig {
 
 /// Least-squares amplitude A of y(t) ≈ e^{σt}(a cos ωt + b sin ωt) with σ, ω given: the
 /// envelope height the eigenvalue predicts for this history (the only number taken from it).
-fn envelope_amplitude(t: &[f64], y: &[f64], sigma: f64, omega: f64) -> f64 {
+fn envelope_amplitude(t: &[f64], y: &[f64], sigma: f64, omega: f64) -> anyhow::Result<f64> {
     let (mut cc, mut cs, mut ss, mut yc, mut ys) = (0.0, 0.0, 0.0, 0.0, 0.0);
     for (&t, &y) in t.iter().zip(y) {
         let e = (sigma * t).exp();
@@ -63,17 +63,29 @@ fn envelope_amplitude(t: &[f64], y: &[f64], sigma: f64, omega: f64) -> f64 {
         ys += y * s;
     }
     let det = cc * ss - cs * cs;
+    // Fewer than two independent samples leave the two-function fit undetermined.
+    anyhow::ensure!(
+        det > 1e-12 * (cc * ss).max(f64::MIN_POSITIVE),
+        "envelope fit: {} samples do not determine the amplitude",
+        t.len()
+    );
     let a = (yc * ss - ys * cs) / det;
     let b = (ys * cc - yc * cs) / det;
-    a.hypot(b)
+    Ok(a.hypot(b))
 }
 
 /// The history ω₁(t) [mrad/s] and the eigenvalue's envelope ±A·exp(Re N·t) as plot series.
-fn history_series(label: String, t: &[f64], w1: &[f64], sigma: f64, omega: f64) -> Vec<Series> {
-    let a = envelope_amplitude(t, w1, sigma, omega);
+fn history_series(
+    label: String,
+    t: &[f64],
+    w1: &[f64],
+    sigma: f64,
+    omega: f64,
+) -> anyhow::Result<Vec<Series>> {
+    let a = envelope_amplitude(t, w1, sigma, omega)?;
     let env: Vec<f64> = t.iter().map(|&t| a * (sigma * t).exp() * MRAD).collect();
     let neg: Vec<f64> = env.iter().map(|v| -v).collect();
-    vec![
+    Ok(vec![
         Series::new(
             label,
             Style::Line,
@@ -89,7 +101,7 @@ fn history_series(label: String, t: &[f64], w1: &[f64], sigma: f64, omega: f64) 
         )
         .color(3),
         Series::new("−A·exp(Re N·t)", Style::Dashed, t.to_vec(), neg).color(3),
-    ]
+    ])
 }
 
 /// A rate plot with a symmetric ordinate leaving room for the legend above the band.
@@ -223,7 +235,7 @@ pub fn timedomain(ctx: &Ctx) -> anyhow::Result<Outcome> {
         "timedomain",
         "Nonlinear time-domain check: flexible (2,2,1) low array, R = 0.42, ω_s = 7.65 rad/s"
             .into(),
-        history_series(label, &t, &w1, f.re, f.im),
+        history_series(label, &t, &w1, f.re, f.im)?,
     ));
     // Only t ≥ settle: the damper and fuel modes excited by the start are not the nutation.
     let keep = r.time.iter().position(|&t| t >= r.settle).unwrap_or(0);
@@ -236,7 +248,7 @@ pub fn timedomain(ctx: &Ctx) -> anyhow::Result<Outcome> {
         &r.omega1[keep..],
         r.re,
         r.im,
-    );
+    )?;
     let mut all = vec![
         Series::new(
             "ω₁(t) while the damper and fuel modes settle",
@@ -407,8 +419,10 @@ mod tests {
             .iter()
             .map(|&t| a * (sigma * t).exp() * (omega * t + phi).cos())
             .collect();
-        let fitted = envelope_amplitude(&t, &y, sigma, omega);
+        let fitted = envelope_amplitude(&t, &y, sigma, omega).unwrap();
         assert!((fitted / a - 1.0).abs() < 1e-12, "{fitted}");
+        // One sample cannot fix both coefficients: an error, not a NaN envelope.
+        assert!(envelope_amplitude(&t[..1], &y[..1], sigma, omega).is_err());
     }
 
     #[test]
