@@ -17,7 +17,6 @@ use crate::mass::{self, Part};
 use crate::roots::brent;
 use nalgebra::{Matrix2, Matrix3, Vector3};
 use serde::Serialize;
-use std::f64::consts::PI;
 
 /// The resolved pendulum damper.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -124,35 +123,25 @@ fn rotor_inertias(cfg: &SatelliteConfig, radius: f64) -> (f64, f64) {
     )
 }
 
-/// Fuel mass and (I_ft, I_fa) of the configured fuel body.
+/// Fuel mass and (I_ft, I_fa) of the configured fuel body: the liquid of the cavity less its
+/// axial hollow (`nutate_damping::FuelBody::napkin_ring`), with the napkin ring's own inertia or,
+/// for [`FuelBodyModel::Sphere`], a solid sphere's 0.4 m R_f² about both axes.
 #[must_use]
 pub fn fuel_body(cfg: &SatelliteConfig) -> (f64, f64, f64) {
     let f = &cfg.fuel;
-    let rf = f.cavity_radius;
-    let r_hole = f.hollow_ratio * rf;
-    let h = rf * (1.0 - f.hollow_ratio * f.hollow_ratio).sqrt();
-    // Napkin ring: sphere of radius R_f less the coaxial cylinder of radius r_f.
-    let m = 4.0 / 3.0 * PI * f.density * h.powi(3);
+    let ring = nutate_damping::FuelBody::napkin_ring(
+        f.cavity_radius,
+        f.hollow_ratio,
+        f.density,
+        [0.0, 0.0, f.centre_height],
+    );
     match f.body {
-        FuelBodyModel::Sphere => (m, 0.4 * m * rf * rf, 0.4 * m * rf * rf),
-        FuelBodyModel::NapkinRing => (
-            m,
-            m * (0.4 * rf * rf + 0.1 * r_hole * r_hole),
-            m * (0.4 * rf * rf + 0.6 * r_hole * r_hole),
-        ),
+        FuelBodyModel::Sphere => {
+            let i = 0.4 * ring.mass * f.cavity_radius * f.cavity_radius;
+            (ring.mass, i, i)
+        }
+        FuelBodyModel::NapkinRing => (ring.mass, ring.transverse_inertia, ring.axial_inertia),
     }
-}
-
-/// The wetted-area moments (I_s1, I_s3) \[m⁴\] (paper, after Eq. 10).
-#[must_use]
-pub fn wetted_moments(cavity_radius: f64, hollow_ratio: f64) -> (f64, f64) {
-    let c2 = hollow_ratio * hollow_ratio;
-    let k = (1.0 - c2).sqrt();
-    let r4 = cavity_radius.powi(4);
-    (
-        2.0 / 3.0 * PI * r4 * (4.0 - c2) * k,
-        4.0 / 3.0 * PI * r4 * (2.0 + c2) * k,
-    )
 }
 
 fn wing_parts(cfg: &SatelliteConfig, sign: f64) -> Vec<Part> {
@@ -304,10 +293,13 @@ impl Satellite {
         });
         let fuel = asm.fuel_body.map(|(mf, it, ia)| {
             let f = &cfg.fuel;
-            let (is1, is3) = wetted_moments(f.cavity_radius, f.hollow_ratio);
-            let stokes = ((omega_n - w).abs() * f.density * f.viscosity / 2.0).sqrt();
+            let (is1, is3) = nutate_damping::fuel::wetted_moments(f.cavity_radius, f.hollow_ratio)
+                .map_err(|e| StabilityError::Assembly(format!("satellite.fuel: {e}")))?;
+            // Eq. 10's Stokes layer at the fuel's oscillation frequency |ω_N − ω_s|.
+            let stokes =
+                nutate_damping::fuel::stokes_skin_friction(omega_n - w, f.density, f.viscosity);
             let cf = f.skin_friction.unwrap_or(f.calibration_factor * stokes);
-            Fuel {
+            Ok::<_, StabilityError>(Fuel {
                 mode: f.mode,
                 mass: mf,
                 axial_inertia: ia,
@@ -316,8 +308,9 @@ impl Satellite {
                 wetted_moments: (is1, is3),
                 skin_friction: cf,
                 transverse_damping: is1 * cf,
-            }
+            })
         });
+        let fuel = fuel.transpose()?;
         let decoupling = decoupling_report(&whole);
         Ok(Self {
             spin_rate: w,
