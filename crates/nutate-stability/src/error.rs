@@ -96,9 +96,9 @@ pub enum StabilityError {
         "the integration diverged at t = {time} s (step {step} s): the state is no longer finite; reduce the amplitude or the step"
     )]
     Diverged {
-        /// Time reached [s].
+        /// Time reached \[s\].
         time: f64,
-        /// Step used [s].
+        /// Step used \[s\].
         step: f64,
     },
     /// An iteration did not converge.
