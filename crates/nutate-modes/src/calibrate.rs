@@ -54,7 +54,8 @@ fn tension_grid(p_crit: f64, points: usize) -> Vec<f64> {
 /// has an interior maximum (Table 1 booms: 0.352 Hz at about 5 lbf/ft).
 ///
 /// # Errors
-/// Invalid parameters.
+/// Invalid parameters; [`ModesError::Root`] if the golden-section search fails (a non-finite
+/// frequency).
 pub fn max_first_frequency(a: &ArrayConfig, class: ModeClass) -> Result<(f64, f64), ModesError> {
     let p_crit = critical_tension(a, class)?;
     let grid = tension_grid(p_crit, 64);
@@ -70,36 +71,26 @@ pub fn max_first_frequency(a: &ArrayConfig, class: ModeClass) -> Result<(f64, f6
     }
     // Golden-section search on the bracket around the best grid point.
     let i = best.0;
-    let mut lo = if i == 0 { 0.0 } else { grid[i - 1] };
-    let mut hi = if i + 1 < grid.len() {
+    let lo = if i == 0 { 0.0 } else { grid[i - 1] };
+    let hi = if i + 1 < grid.len() {
         grid[i + 1]
     } else {
         p_crit
     };
-    let g = 0.5 * (5f64.sqrt() - 1.0);
+    // Maximum of the frequency = minimum of its negative, to 1e-10 relative in tension.
     let f = |p: f64| frequency_at(a, class, 1, p);
-    let mut x1 = hi - g * (hi - lo);
-    let mut x2 = lo + g * (hi - lo);
-    let (mut f1, mut f2) = (f(x1)?, f(x2)?);
-    for _ in 0..80 {
-        if hi - lo < 1e-10 * hi {
-            break;
-        }
-        if f1 > f2 {
-            hi = x2;
-            x2 = x1;
-            f2 = f1;
-            x1 = hi - g * (hi - lo);
-            f1 = f(x1)?;
-        } else {
-            lo = x1;
-            x1 = x2;
-            f1 = f2;
-            x2 = lo + g * (hi - lo);
-            f2 = f(x2)?;
-        }
-    }
-    let p = 0.5 * (lo + hi);
+    let options = nutate_roots::Options::default()
+        .with_xtol(0.0)
+        .with_rtol(1e-10)
+        .with_max_iter(80);
+    let m =
+        nutate_roots::golden_section(|p| f(p).map(|w| -w), lo, hi, options).map_err(|e| match e
+            .solver_error()
+        {
+            Ok(solver) => ModesError::Root(solver),
+            Err(caller) => caller,
+        })?;
+    let p = 0.5 * (m.lo + m.hi);
     Ok((p, f(p)?))
 }
 

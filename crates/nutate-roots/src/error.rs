@@ -53,7 +53,7 @@ pub enum RootError<E = Infallible> {
     },
     /// The bracket did not shrink below the tolerance within the iteration cap.
     #[error(
-        "no convergence within {iterations} iterations: the root is still only known to lie in \
+        "no convergence within {iterations} iterations: the solution is still only known to lie in \
          [{lo:e}, {hi:e}]"
     )]
     NoConvergence {

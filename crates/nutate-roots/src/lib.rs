@@ -12,7 +12,9 @@
 //! - [`Options`]: absolute and relative x tolerance and an iteration cap, SciPy's defaults;
 //! - [`Root`]: x, f(x), the evaluations used and the final bracket width;
 //! - [`RootError`]: not bracketed, non-finite value, invalid interval or tolerance, no
-//!   convergence, each with the offending values.
+//!   convergence, each with the offending values;
+//! - [`golden_section`]: the minimum of a unimodal function on a bracket (same options and
+//!   errors), for the searches that look for an extremum rather than a zero.
 //!
 //! The algorithm, its termination test and the error semantics are in `docs/roots.md`.
 //!
@@ -43,8 +45,10 @@
 
 mod brent;
 mod error;
+mod golden;
 mod options;
 
 pub use brent::{Root, brent, try_brent};
 pub use error::RootError;
+pub use golden::{Minimum, golden_section};
 pub use options::{MIN_RTOL, Options};

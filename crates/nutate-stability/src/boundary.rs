@@ -5,7 +5,7 @@
 use crate::config::SatelliteConfig;
 use crate::error::StabilityError;
 use crate::path::{NutationPath, Parameter};
-use crate::roots::brent;
+use crate::roots::{brent, golden_min};
 use crate::satellite::Satellite;
 use serde::{Deserialize, Serialize};
 
@@ -58,33 +58,6 @@ pub struct CdBand {
     pub best: (f64, f64),
     /// Parameter evaluations used.
     pub evaluations: usize,
-}
-
-/// Golden-section minimum of `f` on [a, b] (ln c_d): (argmin, min).
-fn golden_min<F>(mut f: F, mut a: f64, mut b: f64, tol: f64) -> Result<(f64, f64), StabilityError>
-where
-    F: FnMut(f64) -> Result<f64, StabilityError>,
-{
-    let g = 0.5 * (5f64.sqrt() - 1.0);
-    let mut c = b - g * (b - a);
-    let mut d = a + g * (b - a);
-    let (mut fc, mut fd) = (f(c)?, f(d)?);
-    while (b - a).abs() > tol {
-        if fc < fd {
-            b = d;
-            d = c;
-            fd = fc;
-            c = b - g * (b - a);
-            fc = f(c)?;
-        } else {
-            a = c;
-            c = d;
-            fc = fd;
-            d = a + g * (b - a);
-            fd = f(d)?;
-        }
-    }
-    Ok(if fc < fd { (c, fc) } else { (d, fd) })
 }
 
 /// Cloutier-optimal damper coefficient estimate c_opt = 2 m_d ω_d √(2ε), ε = m_d L1²/√(I1I2)
@@ -189,6 +162,7 @@ pub fn cd_band(cfg: &SatelliteConfig, opts: &BoundaryOptions) -> Result<CdBand, 
             (x0 - 8.0).max(lo),
             (x0 + 8.0).min(hi),
             1e-3,
+            "most stabilizing ln c_d",
         )?;
     }
     let make = |stable, lower, upper, best: (f64, f64), n| CdBand {
@@ -286,6 +260,7 @@ pub fn best_growth(
         (x0 - 8.0).max(lo),
         (x0 + 8.0).min(hi),
         1e-4,
+        "most stabilizing ln c_d",
     )?;
     Ok((x.exp(), g))
 }

@@ -36,6 +36,36 @@ where
         })
 }
 
+/// Golden-section minimum (argmin, min) of a unimodal `f` on `[a, b]` to bracket width `xtol`
+/// (plus 4ε|x|), over [`nutate_roots::golden_section`]; `what` names the search in errors.
+///
+/// # Errors
+/// [`StabilityError::NoConvergence`] after 200 reductions (a bracket 1e-42 of its start: only
+/// for a non-positive `xtol` on a huge interval); [`StabilityError::Root`] for a non-finite
+/// value, end or tolerance; any error of `f`, unchanged.
+pub fn golden_min<F>(
+    f: F,
+    a: f64,
+    b: f64,
+    xtol: f64,
+    what: &str,
+) -> Result<(f64, f64), StabilityError>
+where
+    F: FnMut(f64) -> Result<f64, StabilityError>,
+{
+    let options = nutate_roots::Options {
+        xtol,
+        rtol: nutate_roots::MIN_RTOL,
+        max_iter: 200,
+    };
+    nutate_roots::golden_section(f, a, b, options)
+        .map(|m| (m.x, m.fx))
+        .map_err(|e| match e.solver_error() {
+            Ok(solver) => named(what, solver),
+            Err(caller) => caller,
+        })
+}
+
 /// The crate's error for a failed search named `what`: the variants callers already match
 /// on where they apply, [`StabilityError::Root`] otherwise.
 fn named(what: &str, e: RootError) -> StabilityError {
