@@ -41,7 +41,7 @@ mod traits;
 
 pub use error::CoreError;
 pub use linear::{Coordinate, LinearModel, MatrixKind};
-pub use modal::{AppendageMode, ModalData};
+pub use modal::{AppendageMode, ModalData, SpinIntegrals};
 pub use ode::{OdeState, OdeSystem, VectorState};
 pub use state::StateSpace;
 pub use traits::{Assembler, GrowthRate};

@@ -49,6 +49,35 @@ pub struct ModalData {
     pub inertia: Matrix3<f64>,
     /// The retained modes.
     pub modes: Vec<AppendageMode>,
+    /// The shape integrals a spinning attachment frame needs (centrifugal and Coriolis terms
+    /// of the deformation); `None` limits the appendage to a frame without nominal spin.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub spin_integrals: Option<SpinIntegrals>,
+}
+
+/// The second-order shape integrals of an appendage on a spinning frame: with ω the frame's
+/// angular velocity and d = Σ φ_i η_i the deformation, the kinetic energy gains
+/// ∫(ω×r)·(ω×d) dm + ½∫|ω×d|² dm + ∫(ω×d)·ḋ dm, which these integrals express exactly.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SpinIntegrals {
+    /// E_i = ∫ r φ_iᵀ dm for each mode, mount axes (kg·m per unit η; rows in JSON): the
+    /// inertia tensor about the mount changes with η_i at the rate
+    /// ∂J/∂η_i = 2 tr(E_i) 𝟙 − E_i − E_iᵀ.
+    #[serde(with = "crate::serde_rows::vec_matrix3")]
+    pub shape_moments: Vec<Matrix3<f64>>,
+    /// F_ij = ∫ φ_i φ_jᵀ dm for every pair of modes, row-major over (i, j): n² matrices
+    /// (kg per unit η²). Mass orthogonality makes tr F_ij = m_i δ_ij.
+    #[serde(with = "crate::serde_rows::vec_matrix3")]
+    pub shape_products: Vec<Matrix3<f64>>,
+}
+
+impl SpinIntegrals {
+    /// F_ij (kg per unit η²).
+    #[must_use]
+    pub fn product(&self, i: usize, j: usize) -> &Matrix3<f64> {
+        &self.shape_products[i * self.shape_moments.len() + j]
+    }
 }
 
 impl ModalData {
@@ -102,6 +131,67 @@ impl ModalData {
                     name: m.name.clone(),
                     problem: "mode name used twice in one appendage",
                 });
+            }
+        }
+        if let Some(si) = &self.spin_integrals {
+            si.validate(&field("spin_integrals"), &self.modes)?;
+        }
+        Ok(())
+    }
+}
+
+/// Relative tolerance of the mass-orthogonality check tr F_ij = m_i δ_ij: shapes read from a
+/// finite-element output with eight significant digits are orthogonal to about 1e-7, so 1e-6
+/// of √(m_i m_j) accepts them and still refuses shapes that belong to other modes.
+const ORTHOGONALITY_TOL: f64 = 1e-6;
+
+impl SpinIntegrals {
+    /// Checks the counts (n shape moments, n² products), finiteness, F_ji = F_ijᵀ and mass
+    /// orthogonality tr F_ij = m_i δ_ij against the modes' modal masses.
+    ///
+    /// # Errors
+    /// [`CoreError::InvalidValue`] naming `<field>.<entry>` and the offending value.
+    pub fn validate(&self, field: &str, modes: &[AppendageMode]) -> Result<(), CoreError> {
+        let n = modes.len();
+        if self.shape_moments.len() != n {
+            return Err(invalid(
+                &format!("{field}.shape_moments"),
+                self.shape_moments.len() as f64,
+                &format!("needs one matrix per mode ({n})"),
+            ));
+        }
+        if self.shape_products.len() != n * n {
+            return Err(invalid(
+                &format!("{field}.shape_products"),
+                self.shape_products.len() as f64,
+                &format!("needs n² = {} matrices, row-major over mode pairs", n * n),
+            ));
+        }
+        let all = self.shape_moments.iter().chain(&self.shape_products);
+        if let Some(x) = all.flat_map(|m| m.iter()).find(|x| !x.is_finite()) {
+            return Err(invalid(field, *x, "must be finite"));
+        }
+        for i in 0..n {
+            for j in 0..n {
+                let f = self.product(i, j);
+                let scale = (modes[i].modal_mass * modes[j].modal_mass).sqrt();
+                let asym = (f - self.product(j, i).transpose()).abs().max();
+                if asym > ORTHOGONALITY_TOL * scale {
+                    return Err(invalid(
+                        &format!("{field}.shape_products[{i},{j}]"),
+                        asym,
+                        "F_ji must equal F_ijᵀ",
+                    ));
+                }
+                let want = if i == j { modes[i].modal_mass } else { 0.0 };
+                let tr = f.trace();
+                if (tr - want).abs() > ORTHOGONALITY_TOL * scale {
+                    return Err(invalid(
+                        &format!("{field}.shape_products[{i},{j}]"),
+                        tr,
+                        &format!("trace must be m_i δ_ij = {want:e} (mass orthogonality)"),
+                    ));
+                }
             }
         }
         Ok(())

@@ -1,7 +1,7 @@
 //! Matrices in human and program readable form: nested row-major lists (`[[a, b], [c, d]]`)
 //! instead of nalgebra's internal column-major `[data, rows, cols]`, and vectors as plain lists
 //! (`[a, b, c]`, not `[[a, b, c], 3, null]`). Use with
-//! `#[serde(with = "nutate_core::serde_rows::dmatrix")]` (or `matrix3`, `dvector`).
+//! `#[serde(with = "nutate_core::serde_rows::dmatrix")]` (or `matrix3`, `vec_matrix3`, `dvector`).
 
 /// A dynamic matrix as a list of rows; rows of unequal length are refused.
 pub mod dmatrix {
@@ -56,6 +56,35 @@ pub mod matrix3 {
     pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Matrix3<f64>, D::Error> {
         let rows = <[[f64; 3]; 3]>::deserialize(d)?;
         Ok(Matrix3::from_fn(|i, j| rows[i][j]))
+    }
+}
+
+/// A list of 3 × 3 matrices, each as three rows of three.
+pub mod vec_matrix3 {
+    use nalgebra::Matrix3;
+    use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+    /// Serializes each matrix as three rows.
+    ///
+    /// # Errors
+    /// The serializer's.
+    pub fn serialize<S: Serializer>(v: &[Matrix3<f64>], s: S) -> Result<S::Ok, S::Error> {
+        let rows = |m: &Matrix3<f64>| {
+            let r = |i: usize| [m[(i, 0)], m[(i, 1)], m[(i, 2)]];
+            [r(0), r(1), r(2)]
+        };
+        v.iter().map(rows).collect::<Vec<_>>().serialize(s)
+    }
+
+    /// Deserializes a list of 3 × 3 row lists.
+    ///
+    /// # Errors
+    /// An entry not exactly 3 × 3, or the deserializer's.
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<Matrix3<f64>>, D::Error> {
+        let v = Vec::<[[f64; 3]; 3]>::deserialize(d)?;
+        Ok(v.iter()
+            .map(|rows| Matrix3::from_fn(|i, j| rows[i][j]))
+            .collect())
     }
 }
 

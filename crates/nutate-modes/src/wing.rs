@@ -116,6 +116,7 @@ impl Wing {
             first_moment: r.first_moment,
             inertia: r.inertia,
             modes: self.modes.iter().map(|m| m.mode.clone()).collect(),
+            spin_integrals: None,
         }
     }
 

@@ -17,6 +17,7 @@ fn rod() -> ModalData {
             momentum: Vector3::new(0.0, 0.0, 1.2),
             angular_momentum: Vector3::new(0.0, -1.9, 0.0),
         }],
+        spin_integrals: None,
     }
 }
 

@@ -151,6 +151,7 @@ fn one_mode(h_coef: f64, p: [f64; 3], m_eta: f64, omega_n: f64) -> ModalData {
             momentum: Vector3::from(p),
             angular_momentum: Vector3::new(h_coef, 0.0, 0.0),
         }],
+        spin_integrals: None,
     }
 }
 

@@ -145,6 +145,7 @@ fn bad_inputs_are_typed_errors() {
             momentum: Vector3::zeros(),
             angular_momentum: Vector3::zeros(),
         }],
+        spin_integrals: None,
     };
     match ModalAppendage::new(&mut sys, "w", "array", f, data) {
         Err(LagrangeError::NonPositiveModalMass {
@@ -242,6 +243,7 @@ fn expansions_about_singular_points_are_errors() {
             momentum: Vector3::zeros(),
             angular_momentum: Vector3::new(1.0, 0.0, 0.0),
         }],
+        spin_integrals: None,
     };
     let app = ModalAppendage::new(&mut sys, "w", "array", s, data).unwrap();
     sys.add(app);
