@@ -13,9 +13,8 @@ use nutate::config::{ConfigError, NutateConfig, spacecraft_problems};
 use nutate::modes::array_frequencies;
 use nutate::orbit::OrbitError;
 use nutate::orbit::simulate::Scenario;
-use nutate::spacecraft::SpacecraftError;
 use nutate::stability::boundary::{BoundaryOptions, cd_band};
-use nutate::stability::{AnalysisOptions, StabilityError, analyze};
+use nutate::stability::{AnalysisOptions, analyze};
 use proptest::prelude::*;
 use toml::Value;
 
@@ -257,13 +256,6 @@ fn run_commands(cfg: &NutateConfig) -> Result<(), String> {
                 let limits = [band.lower, band.upper].into_iter().flatten();
                 assert!(all_finite(limits.chain([band.best.0, band.best.1])));
             }
-            // The boundary solvers run on the hand-derived model, which covers the paper's
-            // topology only (damper hinged on the spin axis, arm along it): a documented
-            // capability limit of `boundary`/`sweep`, refused naming the key.
-            Err(StabilityError::Spacecraft(SpacecraftError::ReferenceUnsupported {
-                field,
-                ..
-            })) => assert!(field.starts_with("satellite."), "{field}"),
             Err(e) => panic!("boundary cd after check: {}", chain(&e)),
         }
     }

@@ -2,12 +2,25 @@
 //! main path) and the hand-derived reference path (the test oracle) — behind one trait,
 //! [`nutate_core::Assembler`], and their common output [`Transverse`].
 
+use crate::config::SatelliteConfig;
 use crate::error::SpacecraftError;
 use crate::satellite::Satellite;
 pub use crate::transverse::{AssemblyKind, Transverse};
 use nutate_core::Assembler;
 
 impl AssemblyKind {
+    /// The fastest assembly that covers `cfg`: the hand-derived model inside the paper's
+    /// topology ([`crate::reference::covers`]), the component assembly elsewhere. Both give
+    /// the same matrices where both apply.
+    #[must_use]
+    pub fn fastest_for(cfg: &SatelliteConfig) -> Self {
+        if crate::reference::covers(cfg).is_ok() {
+            Self::Reference
+        } else {
+            Self::Lagrange
+        }
+    }
+
     /// The transverse model of `sat` by this assembly.
     ///
     /// # Errors

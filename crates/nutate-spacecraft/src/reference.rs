@@ -18,6 +18,7 @@
 //! (fuel body inertia included, damper particle at its nominal place); it carries I12 if the
 //! platform has a transverse product of inertia.
 
+use crate::config::SatelliteConfig;
 use crate::error::SpacecraftError;
 use crate::groups;
 use crate::satellite::Satellite;
@@ -37,9 +38,13 @@ fn add_block(m: &mut DMatrix<f64>, r: usize, c: usize, value: f64, skew: bool) {
     }
 }
 
-/// What the hand model assumes of the damper and the fuel tank; the first violation.
-fn check_topology(sat: &Satellite) -> Result<(), SpacecraftError> {
-    let cfg = sat.config();
+/// Whether the hand-derived model covers a satellite section: the damper hinged on the spin
+/// axis with its arm along +a3 (or no damper). Outside it the component assembly is the
+/// only model.
+///
+/// # Errors
+/// [`SpacecraftError::ReferenceUnsupported`] naming the first field outside the hand model.
+pub fn covers(cfg: &SatelliteConfig) -> Result<(), SpacecraftError> {
     let unsupported = |field: &str, reason: &str| SpacecraftError::ReferenceUnsupported {
         field: field.into(),
         reason: reason.into(),
@@ -70,7 +75,7 @@ fn check_topology(sat: &Satellite) -> Result<(), SpacecraftError> {
 /// [`SpacecraftError::NotDecoupled`] if the spin variables couple to the transverse ones;
 /// [`SpacecraftError::ReferenceUnsupported`] outside the paper's topology.
 pub fn rigid_model(sat: &Satellite) -> Result<LinearModel, SpacecraftError> {
-    check_topology(sat)?;
+    covers(sat.config())?;
     if !sat.decoupling.decoupled {
         let (term, value) = sat
             .decoupling

@@ -45,12 +45,20 @@ pub struct Family {
 }
 
 impl Family {
-    /// The family of `base` (validated here, once), assembled by `assembly`.
+    /// The family of `base` (validated here, once), assembled by `assembly`. Asked for the
+    /// hand-derived [`AssemblyKind::Reference`] (the fast path of sweeps and boundaries) on a
+    /// description outside the paper's topology ([`nutate_spacecraft::reference::covers`]),
+    /// the family uses the component assembly instead: both give the same matrices where
+    /// both apply, so a description `config check` accepts is never refused here.
     ///
     /// # Errors
     /// Every problem of the description; mode-shape failures.
     pub fn new(base: &Spacecraft, assembly: AssemblyKind) -> Result<Self, StabilityError> {
         base.check()?;
+        let assembly = match assembly {
+            AssemblyKind::Reference => AssemblyKind::fastest_for(&base.satellite),
+            a => a,
+        };
         Ok(Self {
             wing: base.wing_modes()?,
             base: base.clone(),

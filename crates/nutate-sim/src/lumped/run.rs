@@ -4,9 +4,8 @@
 use super::{LumpedModel, LumpedState};
 use crate::error::{SimError, invalid, positive};
 use nalgebra::{UnitQuaternion, Vector3};
-use nutate_core::Assembler;
 use nutate_spacecraft::wing::{SatelliteMode, Symmetry, mirror_sign};
-use nutate_spacecraft::{ReferenceAssembly, Spacecraft, groups};
+use nutate_spacecraft::{AssemblyKind, Spacecraft, groups};
 use nutate_stability::analysis::state_space;
 use nutate_stability::eigen::{Solver, eigenpairs};
 use nutate_stability::{C64, StabilityError, analyze_model};
@@ -96,7 +95,7 @@ impl LumpedModel {
     pub fn linear_start(&self, desc: &Spacecraft, amplitude: f64) -> Result<LinearStart, SimError> {
         positive("amplitude", amplitude)?;
         let sat = desc.resolve()?;
-        let transverse = ReferenceAssembly.assemble(&sat)?;
+        let transverse = AssemblyKind::fastest_for(&desc.satellite).assemble(&sat)?;
         let kept = &transverse.modes;
         let nut = analyze_model(&sat, &transverse, Solver::Auto)?
             .nutation()

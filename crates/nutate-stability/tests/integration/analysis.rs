@@ -143,3 +143,31 @@ fn stiff_modes_give_the_rigid_answer_for_a_custom_tip_piece() {
         "{d4:?}"
     );
 }
+
+/// A damper arm pointing along −a3 is outside the hand-derived model (arm along +a3); the
+/// boundary search then runs on the component assembly (issue 15: a description `config
+/// check` accepts is not refused by `boundary`). Second method: the particle at hinge h − b a3
+/// swinging on an arm along −a3 has, under δ → −δ, the Lagrangian of an arm along +a3 hinged
+/// at h − 2b a3 (same particle position, same arm length, same spring and dashpot), which the
+/// hand model covers. The two bands agree to the root finder's tolerance (`cd_rel_tol` 1e-8
+/// in ln c_d) plus the assemblies' rounding (matrices equal to ~1e-13); checked at 1e-6.
+#[test]
+fn a_reversed_damper_arm_gets_its_band_from_the_component_assembly() {
+    let mut up = Spacecraft::default();
+    up.satellite.rotor.inertia_ratio = Some(0.5);
+    let b = up.satellite.damper.arm_length;
+    let mut down = up.clone();
+    down.satellite.damper.arm_direction = [0.0, 0.0, -1.0];
+    up.satellite.damper.hinge_position[2] -= 2.0 * b;
+    let opts = BoundaryOptions::default();
+    let (a, r) = (cd_band(&down, &opts).unwrap(), cd_band(&up, &opts).unwrap());
+    let rep = analyze(&down, &AnalysisOptions::default()).unwrap();
+    assert_eq!(rep.assembly, AssemblyKind::Lagrange);
+    assert_eq!(a.lower.is_some(), r.lower.is_some());
+    assert_eq!(a.upper.is_some(), r.upper.is_some());
+    let limits = [(a.lower, r.lower), (a.upper, r.upper)];
+    for (x, y) in limits.into_iter().filter_map(|(x, y)| x.zip(y)) {
+        assert!((x - y).abs() < 1e-6 * y, "{x} vs {y}");
+    }
+    assert!(a.lower.is_some(), "R = 0.5 has a lower limit");
+}
