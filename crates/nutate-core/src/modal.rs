@@ -81,6 +81,56 @@ impl SpinIntegrals {
 }
 
 impl ModalData {
+    /// The same appendage described in another frame: its mount at `position` (m) in that
+    /// frame's axes, with `dcm` taking mount-axis components to the frame's (v_frame = C
+    /// v_mount, C orthonormal). Every integral is moved exactly (r' = p + C r): S' = C S + m p,
+    /// J' = C J Cᵀ + m(|p|² 𝟙 − p pᵀ) + 2(p·C S)𝟙 − p (C S)ᵀ − (C S) pᵀ, P_i' = C P_i,
+    /// H_i' = C H_i + p × P_i', E_i' = C E_i Cᵀ + p P_i'ᵀ, F_ij' = C F_ij Cᵀ. Frequencies and
+    /// modal masses are unchanged.
+    #[must_use]
+    pub fn placed(&self, position: &Vector3<f64>, dcm: &Matrix3<f64>) -> Self {
+        let p = *position;
+        let s_rot = dcm * self.first_moment;
+        // ∫ |p + r|² 𝟙 − (p + r)(p + r)ᵀ dm with ∫ r dm = S (rotated), ∫ r rᵀ-terms in J.
+        let cross = 2.0 * p.dot(&s_rot) * Matrix3::identity()
+            - p * s_rot.transpose()
+            - s_rot * p.transpose();
+        let point = self.mass * (p.norm_squared() * Matrix3::identity() - p * p.transpose());
+        let inertia = dcm * self.inertia * dcm.transpose() + point + cross;
+        let modes = self
+            .modes
+            .iter()
+            .map(|m| {
+                let momentum = dcm * m.momentum;
+                AppendageMode {
+                    momentum,
+                    angular_momentum: dcm * m.angular_momentum + p.cross(&momentum),
+                    ..m.clone()
+                }
+            })
+            .collect::<Vec<_>>();
+        let spin_integrals = self.spin_integrals.as_ref().map(|si| SpinIntegrals {
+            shape_moments: si
+                .shape_moments
+                .iter()
+                .zip(&modes)
+                .map(|(e, m)| dcm * e * dcm.transpose() + p * m.momentum.transpose())
+                .collect(),
+            shape_products: si
+                .shape_products
+                .iter()
+                .map(|f| dcm * f * dcm.transpose())
+                .collect(),
+        });
+        Self {
+            mass: self.mass,
+            first_moment: s_rot + self.mass * p,
+            inertia,
+            modes,
+            spin_integrals,
+        }
+    }
+
     /// Checks the data of an appendage named `name`: positive finite mass, finite first
     /// moment, a symmetric inertia tensor whose principal moments are non-negative and obey
     /// the triangle inequality, positive modal masses, non-negative frequencies, finite

@@ -10,7 +10,7 @@ use crate::frame_state::FrameId;
 use crate::jet::Jet;
 use crate::series::Series;
 use crate::system::System;
-use nalgebra::Vector3;
+use nalgebra::{Matrix3, Vector3};
 
 pub use nutate_core::{AppendageMode, ModalData};
 
@@ -48,9 +48,13 @@ pub fn validate_modal_data(name: &str, data: &ModalData) -> Result<(), LagrangeE
 /// ```
 ///
 /// — the appendage terms of Eq. 7 (the −(1/m)(Σ m ρ̇)·∫ḋ dm and −(1/2m)|∫ḋ dm|² terms follow
-/// from [`System::about_mass_centre`]). The omitted terms ∫(ω×r)·(ω×d), ∫|ω×d|² and ∫(ω×d)·ḋ
-/// are of third order when the frame's nominal angular velocity is zero (a despun array, as in
-/// the paper), which is therefore required.
+/// from [`System::about_mass_centre`]). The terms ∫(ω×r)·(ω×d), ∫|ω×d|² and ∫(ω×d)·ḋ are of
+/// third order when the frame's nominal angular velocity is zero (a despun array, as in the
+/// paper); on a spinning frame they are added from the data's
+/// [`SpinIntegrals`](nutate_core::SpinIntegrals), which are then required. The geometric
+/// stiffening by a centrifugal preload is not part of modal data and is not modelled: mount a
+/// spinning appendage where the nominal centrifugal load on its modes vanishes (a boom along
+/// the spin axis), otherwise the nominal motion is reported as no solution.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ModalAppendage {
     name: String,
@@ -101,6 +105,81 @@ fn dot(a: &Vector3<Series>, b: &Vector3<Series>) -> Series {
     s
 }
 
+/// ωᵀ A ω for a constant matrix A.
+fn quadratic(a: &Matrix3<f64>, omega: &Vector3<Series>) -> Series {
+    let mut s = Series::constant(0.0);
+    for r in 0..3 {
+        for c in 0..3 {
+            if a[(r, c)] != 0.0 {
+                s.add_product(&omega[r], &omega[c], a[(r, c)]);
+            }
+        }
+    }
+    s
+}
+
+/// tr(A) 𝟙 − A: with A = ∫ r dᵀ dm, ωᵀ(tr(A) 𝟙 − A)ω = ∫ (ω×r)·(ω×d) dm.
+fn centrifugal(a: &Matrix3<f64>) -> Matrix3<f64> {
+    Matrix3::identity() * a.trace() - a
+}
+
+/// The axial vector of ∫ φ_i × φ_j dm from F_ij = ∫ φ_i φ_jᵀ dm.
+fn coriolis(f: &Matrix3<f64>) -> Vector3<f64> {
+    Vector3::new(
+        f[(1, 2)] - f[(2, 1)],
+        f[(2, 0)] - f[(0, 2)],
+        f[(0, 1)] - f[(1, 0)],
+    )
+}
+
+impl ModalAppendage {
+    /// The kinetic-energy terms of the deformation on a spinning frame (ω frame axes):
+    ///
+    /// ```text
+    /// ∫(ω×r)·(ω×d) dm + ½∫|ω×d|² dm + ∫(ω×d)·ḋ dm
+    ///   = Σ_i η_i ωᵀ(tr E_i 𝟙 − E_i)ω + ½ Σ_ij η_i η_j ωᵀ(tr F_ij 𝟙 − F_ij)ω
+    ///   + Σ_ij η_i η̇_j ω·∫φ_i×φ_j dm.
+    /// ```
+    ///
+    /// The first is the centrifugal load on the undeformed shape (a nominal force unless the
+    /// mount is balanced, e.g. a boom along the spin axis), the second the centrifugal
+    /// softening, the third the Coriolis coupling. The geometric stiffening by a centrifugal
+    /// preload is not in modal data and is therefore not modelled.
+    fn spin_terms(
+        &self,
+        ctx: &Context<'_>,
+        omega: &Vector3<Series>,
+    ) -> Result<Series, LagrangeError> {
+        let si = self
+            .data
+            .spin_integrals
+            .as_ref()
+            .ok_or_else(|| LagrangeError::Unsupported {
+                component: self.name.clone(),
+                reason: "spin integrals missing".into(),
+            })?;
+        let mut eta = Vec::with_capacity(self.coordinates.len());
+        for id in &self.coordinates {
+            let j = ctx.coordinate(*id)?;
+            eta.push((j.value.perturbation(), j.rate));
+        }
+        let mut t = Series::constant(0.0);
+        for (i, (ei, _)) in eta.iter().enumerate() {
+            let load = quadratic(&centrifugal(&si.shape_moments[i]), omega);
+            t.add_product(ei, &load, 1.0);
+            for (j, (ej, rj)) in eta.iter().enumerate() {
+                let f = si.product(i, j);
+                let soft = quadratic(&centrifugal(f), omega);
+                t.add_product(&(ei * ej), &soft, 0.5);
+                let g = coriolis(f);
+                let w = &(&omega[0] * g.x + &omega[1] * g.y) + &(&omega[2] * g.z);
+                t.add_product(&(ei * rj), &w, 1.0);
+            }
+        }
+        Ok(t)
+    }
+}
+
 impl Component for ModalAppendage {
     fn name(&self) -> &str {
         &self.name
@@ -109,12 +188,12 @@ impl Component for ModalAppendage {
         let f = ctx.frame(self.frame)?;
         let omega = &f.angular_velocity;
         let spin = omega.map(|w| w.constant_term()).amax();
-        if spin != 0.0 {
+        if spin != 0.0 && self.data.spin_integrals.is_none() {
             return Err(LagrangeError::Unsupported {
                 component: self.name.clone(),
                 reason: format!(
-                    "the attachment frame spins at {spin} rad/s nominally; modal data without \
-                     centrifugal and geometric-stiffness integrals need a despun frame"
+                    "the attachment frame spins at {spin:e} rad/s nominally; the modal data need \
+                     their spin integrals (shape moments E_i and products F_ij) there"
                 ),
             });
         }
@@ -138,6 +217,10 @@ impl Component for ModalAppendage {
             }
             t.add_scaled(&(&eta.rate * &eta.rate), 0.5 * mode.modal_mass);
             u_pot.add_scaled(&(&deta * &deta), 0.5 * mode.modal_stiffness());
+        }
+        if spin != 0.0 {
+            // On a despun frame these terms are of third order and vanish.
+            t += self.spin_terms(ctx, omega)?;
         }
         let s = self.data.first_moment.map(Series::constant);
         let j = self.data.inertia;

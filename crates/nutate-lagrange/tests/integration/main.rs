@@ -8,3 +8,4 @@ mod prescribed_and_appendage;
 mod second_method;
 mod second_method_fuel;
 mod series_and_errors;
+mod spinning_appendage;
