@@ -40,6 +40,7 @@ pub mod reference;
 pub mod satellite;
 mod spacecraft;
 mod transverse;
+pub mod vehicle;
 pub mod wing;
 
 pub use assembly::{AssemblyKind, ComponentAssembly, ReferenceAssembly, Transverse};
@@ -51,4 +52,5 @@ pub use error::SpacecraftError;
 pub use hybrid::{MassMover, ModalDecoupling, couple_modes};
 pub use satellite::{Damper, DecouplingReport, FlexibleWings, Fuel, Satellite};
 pub use spacecraft::Spacecraft;
+pub use vehicle::Vehicle;
 pub use wing::{SatelliteMode, Symmetry};

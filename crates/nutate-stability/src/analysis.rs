@@ -135,7 +135,7 @@ pub fn nutation_share(sys: &StateSpace, v: &[C64]) -> f64 {
     if total > 0.0 { nutation / total } else { 0.0 }
 }
 
-fn make_mode(sys: &StateSpace, l: C64, v: &[C64]) -> Mode {
+pub(crate) fn make_mode(sys: &StateSpace, l: C64, v: &[C64]) -> Mode {
     let participation = participation(sys, v);
     let label = participation
         .iter()

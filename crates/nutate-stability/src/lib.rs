@@ -34,6 +34,7 @@ pub mod refine;
 mod roots;
 pub mod sweep;
 pub mod track;
+pub mod vehicle;
 
 pub use analysis::{AnalysisOptions, EigenReport, Mode, Verdict, analyze, analyze_model};
 pub use eigen::C64;
@@ -41,3 +42,4 @@ pub use eigen::Solver;
 pub use error::StabilityError;
 pub use family::{Family, Parameter, with_parameter};
 pub use nutate_eigen::EigenError;
+pub use vehicle::{VehicleOptions, VehicleReport, analyze_vehicle};

@@ -4,3 +4,4 @@
 mod analysis;
 mod flexible_invariants;
 mod rigid_claims;
+mod vehicle;

@@ -1,0 +1,504 @@
+//! A [`Vehicle`] as `nutate-lagrange` components, linearized about its nominal motion.
+
+use super::parts::{Appendage, AppendageModel, FuelSlug, PendulumDamper, Rotor};
+use super::{BUS, Vehicle};
+use crate::error::SpacecraftError;
+use crate::groups;
+use nalgebra::{Matrix3, Vector3};
+use nutate_core::{LinearModel, ModalData};
+use nutate_damping::components::{RotorSpin, attach_fuel, attach_pendulum_damper};
+use nutate_damping::fuel::{FuelBody, FuelDamper};
+use nutate_damping::{BodyMode, ModalDamper, attach_dissipator};
+use nutate_kinematics::{InertiaTensor, MassProperties};
+use nutate_lagrange::components::{ModalAppendage, Particle, RigidBody};
+use nutate_lagrange::{
+    Angle, Axis, EulerSequence, FrameDef, FrameId, LinearSystem, Offset, System,
+};
+use nutate_modes::Wing;
+
+/// Relative size (of the largest stiffness entry) below which a coordinate's stiffness and
+/// circulatory columns count as zero, making it cyclic: the builder's expansions leave
+/// rounding of ~1e-16 relative where a term cancels.
+pub const CYCLIC_TOL: f64 = 1e-12;
+
+/// The cyclic coordinates of a linear model: those whose own value enters no force (zero K
+/// and H columns and rows), so that only their rates are states (the paper's treatment of the
+/// attitude angles of a despun platform; a spinning bus's tilt angles are not cyclic).
+#[must_use]
+pub fn cyclic_coordinates(model: &LinearModel) -> Vec<bool> {
+    let (k, h) = (&model.stiffness, &model.circulatory);
+    let scale = k.amax().max(h.amax()).max(f64::MIN_POSITIVE);
+    (0..model.dof())
+        .map(|i| {
+            let line = |m: &nalgebra::DMatrix<f64>| m.column(i).amax().max(m.row(i).amax());
+            line(k).max(line(h)) <= CYCLIC_TOL * scale
+        })
+        .collect()
+}
+
+/// A rigid body's mass properties in its carrier's axes, from the part's own axes.
+fn placed_body(
+    mass: f64,
+    centre: &[f64; 3],
+    inertia: &[[f64; 3]; 3],
+    at: &Vector3<f64>,
+    c: &Matrix3<f64>,
+) -> (Vector3<f64>, Matrix3<f64>) {
+    let j = Matrix3::from_fn(|r, k| inertia[r][k]);
+    let _ = mass;
+    (
+        at + c.transpose() * Vector3::from(*centre),
+        c.transpose() * j * c,
+    )
+}
+
+/// The modal data of an appendage in its own axes (FRUSA modes computed here).
+///
+/// # Errors
+/// A mode-shape failure; [`SpacecraftError::InvalidSetting`] for a file not yet loaded.
+pub(crate) fn appendage_data(
+    a: &Appendage,
+    field: &str,
+) -> Result<Option<ModalData>, SpacecraftError> {
+    Ok(match &a.model {
+        AppendageModel::Rigid { .. } => None,
+        AppendageModel::Frusa { array, modes } => Some(Wing::new(array, *modes)?.modal_data()),
+        AppendageModel::Modal { data } => Some(data.clone()),
+        AppendageModel::ModalFile { file } => {
+            return Err(SpacecraftError::InvalidSetting {
+                field: format!("{field}.model.modal_file"),
+                constraint: format!(
+                    "{} must be loaded before assembly (Vehicle::load_files)",
+                    file.display()
+                ),
+            });
+        }
+    })
+}
+
+/// The frames of the assembled vehicle, by carrier name.
+struct Frames {
+    bus: FrameId,
+    rotors: Vec<(String, FrameId, RotorSpin, f64)>,
+}
+
+impl Frames {
+    fn carrier(&self, on: &str) -> Option<(FrameId, f64)> {
+        if on == BUS {
+            return Some((self.bus, 0.0));
+        }
+        self.rotors.iter().find(|r| r.0 == on).map(|r| (r.1, r.3))
+    }
+}
+
+impl Vehicle {
+    /// The total mass properties (kg, m, kg·m² about the mass centre, bus axes) of the
+    /// undeformed vehicle at its nominal configuration.
+    ///
+    /// # Errors
+    /// Invalid parts; mode-shape failures of FRUSA appendages.
+    pub fn mass_properties(&self) -> Result<MassProperties, SpacecraftError> {
+        let frames_dcm = |on: &str| -> Matrix3<f64> {
+            self.rotors
+                .iter()
+                .find(|r| r.name == on)
+                .map_or(Matrix3::identity(), Rotor::dcm)
+        };
+        let origin = |on: &str| -> Vector3<f64> {
+            self.rotors
+                .iter()
+                .find(|r| r.name == on)
+                .map_or(Vector3::zeros(), |r| Vector3::from(r.position))
+        };
+        let tensor = |j: Matrix3<f64>| InertiaTensor::new(j);
+        let b = &self.bus;
+        let mut parts = vec![MassProperties::new(
+            b.mass,
+            Vector3::from(b.centre),
+            tensor(Matrix3::from_fn(|r, c| b.inertia[r][c]))?,
+        )?];
+        for body in &self.bodies {
+            parts.push(MassProperties::new(
+                body.mass,
+                Vector3::from(body.centre),
+                tensor(Matrix3::from_fn(|r, c| body.inertia[r][c]))?,
+            )?);
+        }
+        for r in &self.rotors {
+            let c = r.dcm();
+            let j = Matrix3::from_diagonal(&Vector3::new(
+                r.transverse_inertia,
+                r.transverse_inertia,
+                r.axial_inertia,
+            ));
+            parts.push(MassProperties::new(
+                r.mass,
+                Vector3::from(r.position),
+                tensor(c.transpose() * j * c)?,
+            )?);
+        }
+        for (i, a) in self.appendages.iter().enumerate() {
+            let field = format!("vehicle.appendages[{i}]");
+            let cc = a.orientation.dcm(&format!("{field}.orientation"))?;
+            // Carrier axes to bus axes, and the carrier origin in bus axes.
+            let (ct, o) = (frames_dcm(&a.on).transpose(), origin(&a.on));
+            let at = Vector3::from(a.position);
+            match (&a.model, appendage_data(a, &field)?) {
+                (
+                    AppendageModel::Rigid {
+                        mass,
+                        centre,
+                        inertia,
+                    },
+                    _,
+                ) => {
+                    let (p, j) = placed_body(*mass, centre, inertia, &at, &cc);
+                    parts.push(MassProperties::new(
+                        *mass,
+                        o + ct * p,
+                        tensor(ct * j * ct.transpose())?,
+                    )?);
+                }
+                (_, Some(d)) => {
+                    let d = d.placed(&at, &cc.transpose()).placed(&o, &ct);
+                    let centre = d.first_moment / d.mass;
+                    let central = d.inertia - InertiaTensor::point_mass_term(d.mass, &centre);
+                    parts.push(MassProperties::new(d.mass, centre, tensor(central)?)?);
+                }
+                (_, None) => {}
+            }
+        }
+        for d in &self.dampers {
+            if d.pendulum.mode != BodyMode::Absent {
+                let p = d
+                    .pendulum
+                    .damper(1.0, ["a", "b"])?
+                    .nominal_particle_position();
+                parts.push(MassProperties::point_mass(
+                    d.pendulum.mass,
+                    origin(&d.on) + frames_dcm(&d.on).transpose() * p,
+                )?);
+            }
+        }
+        for f in &self.fuel {
+            let (c, o) = (frames_dcm(&f.rotor), origin(&f.rotor));
+            let j = Matrix3::from_diagonal(&Vector3::new(
+                f.transverse_inertia,
+                f.transverse_inertia,
+                f.axial_inertia,
+            ));
+            parts.push(MassProperties::new(
+                f.mass,
+                o + c.transpose() * Vector3::from(f.position),
+                tensor(c.transpose() * j * c)?,
+            )?);
+        }
+        Ok(MassProperties::composite(&parts)?)
+    }
+
+    /// The rigid vehicle's nutation frequency in inertial space (rad/s): H/√(I1 I2) with H
+    /// the spin angular momentum along a3 (bus, rotors and the fuel they carry) and I1, I2 the
+    /// principal transverse moments about the mass centre (Eq. 3's ω_N for the paper's
+    /// dual-spin satellite; I3 Ω/I_t for a single spinner).
+    ///
+    /// # Errors
+    /// As [`Self::mass_properties`].
+    pub fn inertial_nutation_frequency(&self) -> Result<f64, SpacecraftError> {
+        let mp = self.mass_properties()?;
+        let j = mp.inertia.matrix();
+        let t = nalgebra::Matrix2::new(j[(0, 0)], j[(0, 1)], j[(1, 0)], j[(1, 1)])
+            .symmetric_eigen()
+            .eigenvalues;
+        let omega = self.bus.spin_rate;
+        let mut h = j[(2, 2)] * omega;
+        for r in &self.rotors {
+            let axial = r.axial_inertia
+                + self
+                    .fuel
+                    .iter()
+                    .filter(|f| f.rotor == r.name && f.active)
+                    .map(|f| f.axial_inertia)
+                    .sum::<f64>();
+            h += axial * r.spin_rate * r.unit_axis().map_or(0.0, |u| u.z);
+        }
+        Ok(h.abs() / (t[0] * t[1]).sqrt())
+    }
+
+    /// The components of the vehicle in a `nutate-lagrange` system (kinetic energy about the
+    /// system mass centre).
+    ///
+    /// # Errors
+    /// The first problem of [`Self::validate`]; builder and damper failures.
+    pub fn build_system(&self) -> Result<System, SpacecraftError> {
+        self.check()?;
+        let omega_inertial = self.inertial_nutation_frequency()?;
+        let mut sys = System::new();
+        let spinning = self.bus.spin_rate != 0.0;
+        let a3 = sys.add_coordinate(
+            "alpha3",
+            if spinning {
+                groups::SPIN
+            } else {
+                groups::DESPIN
+            },
+        )?;
+        let a2 = sys.add_coordinate("alpha2", groups::NUTATION)?;
+        let a1 = sys.add_coordinate("alpha1", groups::NUTATION)?;
+        let yaw = if spinning {
+            Angle::Spinning {
+                rate: self.bus.spin_rate,
+                phase: 0.0,
+                perturbation: Some(a3),
+            }
+        } else {
+            Angle::Coordinate(a3)
+        };
+        let bus = sys.add_frame(FrameDef::new(BUS, None).euler(
+            EulerSequence::S321,
+            [yaw, Angle::Coordinate(a2), Angle::Coordinate(a1)],
+        ))?;
+        let b = &self.bus;
+        sys.add(RigidBody::new(
+            BUS,
+            bus,
+            b.mass,
+            Vector3::from(b.centre),
+            Matrix3::from_fn(|r, c| b.inertia[r][c]),
+        )?);
+        for body in &self.bodies {
+            sys.add(RigidBody::new(
+                &body.name,
+                bus,
+                body.mass,
+                Vector3::from(body.centre),
+                Matrix3::from_fn(|r, c| body.inertia[r][c]),
+            )?);
+        }
+        let mut frames = Frames {
+            bus,
+            rotors: Vec::new(),
+        };
+        for r in &self.rotors {
+            let (frame, spin) = add_rotor(&mut sys, bus, r)?;
+            frames
+                .rotors
+                .push((r.name.clone(), frame, spin, r.spin_rate));
+        }
+        for (i, a) in self.appendages.iter().enumerate() {
+            add_appendage(&mut sys, &frames, a, &format!("vehicle.appendages[{i}]"))?;
+        }
+        for d in &self.dampers {
+            add_damper(&mut sys, &frames, d, self.bus.spin_rate, omega_inertial)?;
+        }
+        for f in &self.fuel {
+            add_fuel(&mut sys, &frames, f)?;
+        }
+        sys.about_mass_centre(true);
+        Ok(sys)
+    }
+
+    /// The linear equations of the whole vehicle about its nominal motion (every coordinate:
+    /// attitude angles, rotor spin perturbations, appendage modes, damper and fuel angles).
+    ///
+    /// # Errors
+    /// [`SpacecraftError::NotEquilibrium`] when the nominal motion is not a solution (an
+    /// unbalanced spinning part, a centrifugal load on a spinning appendage's modes);
+    /// as [`Self::build_system`].
+    pub fn linearize(&self) -> Result<LinearSystem, SpacecraftError> {
+        let sys = self.build_system()?;
+        match sys.linearize() {
+            Ok(l) => Ok(l),
+            Err(nutate_lagrange::LagrangeError::NominalNotSolution { residuals }) => {
+                let (term, value) = residuals
+                    .into_iter()
+                    .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))
+                    .unwrap_or_default();
+                Err(SpacecraftError::NotEquilibrium {
+                    term: format!("generalized force on {term}"),
+                    value,
+                    reason: "the nominal motion does not satisfy the equations of motion: a \
+                             spinning part is unbalanced (its mass centre off its spin axis, or \
+                             the spin axis not principal) or a spinning appendage's modes carry a \
+                             centrifugal load"
+                        .into(),
+                })
+            }
+            Err(e) => Err(e.into()),
+        }
+    }
+}
+
+/// A rotor frame: the rotor's axes fixed in the bus (3 along the spin axis, origin at its
+/// mass centre), then the spin about 3.
+fn add_rotor(
+    sys: &mut System,
+    bus: FrameId,
+    r: &Rotor,
+) -> Result<(FrameId, RotorSpin), SpacecraftError> {
+    let c = r.dcm();
+    let mut def = FrameDef::new(&format!("{}.axes", r.name), Some(bus)).at(Offset::fixed(
+        r.position[0],
+        r.position[1],
+        r.position[2],
+    ));
+    if c != Matrix3::identity() {
+        let angles = EulerSequence::S321.angles_from_dcm(&c)?.angles;
+        def = def.euler(EulerSequence::S321, angles.map(Angle::Fixed));
+    }
+    let axes = sys.add_frame(def)?;
+    let beta = if r.free {
+        Some(sys.add_coordinate(&format!("{}.beta", r.name), groups::SPIN)?)
+    } else {
+        None
+    };
+    let spin = RotorSpin {
+        rate: r.spin_rate,
+        phase: 0.0,
+        perturbation: beta,
+    };
+    let frame = sys.add_frame(FrameDef::new(&r.name, Some(axes)).rotate(
+        Axis::Three,
+        Angle::Spinning {
+            rate: spin.rate,
+            phase: spin.phase,
+            perturbation: spin.perturbation,
+        },
+    ))?;
+    let j = Matrix3::from_diagonal(&Vector3::new(
+        r.transverse_inertia,
+        r.transverse_inertia,
+        r.axial_inertia,
+    ));
+    sys.add(RigidBody::new(&r.name, frame, r.mass, Vector3::zeros(), j)?);
+    Ok((frame, spin))
+}
+
+fn add_appendage(
+    sys: &mut System,
+    frames: &Frames,
+    a: &Appendage,
+    field: &str,
+) -> Result<(), SpacecraftError> {
+    let (frame, _) = frames
+        .carrier(&a.on)
+        .ok_or_else(|| SpacecraftError::InvalidSetting {
+            field: format!("{field}.on"),
+            constraint: format!("{:?} is neither \"bus\" nor a rotor", a.on),
+        })?;
+    let c = a.orientation.dcm(&format!("{field}.orientation"))?;
+    let at = Vector3::from(a.position);
+    if let AppendageModel::Rigid {
+        mass,
+        centre,
+        inertia,
+    } = &a.model
+    {
+        let (p, j) = placed_body(*mass, centre, inertia, &at, &c);
+        sys.add(RigidBody::new(&a.name, frame, *mass, p, j)?);
+        return Ok(());
+    }
+    let Some(data) = appendage_data(a, field)? else {
+        return Ok(());
+    };
+    let data = data.placed(&at, &c.transpose());
+    let n = data.modes.len();
+    let ratios: Vec<f64> = match a.damping_ratios.len() {
+        0 => vec![0.0; n],
+        1 => vec![a.damping_ratios[0]; n],
+        k if k == n => a.damping_ratios.clone(),
+        k => {
+            return Err(SpacecraftError::InvalidParameter {
+                field: format!("{field}.damping_ratios"),
+                value: k as f64,
+                constraint: format!("one ratio for all modes or one per mode ({n})"),
+            });
+        }
+    };
+    let names: Vec<String> = data
+        .modes
+        .iter()
+        .map(|m| format!("{}.{}", a.name, m.name))
+        .collect();
+    let masses: Vec<f64> = data.modes.iter().map(|m| m.modal_mass).collect();
+    let freqs: Vec<f64> = data.modes.iter().map(|m| m.frequency).collect();
+    let app = ModalAppendage::new(sys, &a.name, groups::APPENDAGE, frame, data)?;
+    sys.add(app);
+    if ratios.iter().any(|z| *z > 0.0) {
+        let refs: Vec<&str> = names.iter().map(String::as_str).collect();
+        let damper = ModalDamper::new(&refs, &masses, &freqs, &ratios)?;
+        attach_dissipator(sys, &format!("{} structural damping", a.name), &damper)?;
+    }
+    Ok(())
+}
+
+fn add_damper(
+    sys: &mut System,
+    frames: &Frames,
+    d: &PendulumDamper,
+    bus_rate: f64,
+    omega_inertial: f64,
+) -> Result<(), SpacecraftError> {
+    let (frame, rate) = frames
+        .carrier(&d.on)
+        .ok_or_else(|| SpacecraftError::InvalidSetting {
+            field: format!("vehicle.dampers.{}.on", d.name),
+            constraint: format!("{:?} is neither \"bus\" nor a rotor", d.on),
+        })?;
+    // The nutation frequency the carrier sees: inertial minus the carrier's own spin.
+    let seen = (omega_inertial - bus_rate - rate).abs();
+    let names = [format!("{}.delta1", d.name), format!("{}.delta2", d.name)];
+    match d.pendulum.mode {
+        BodyMode::Absent => {}
+        BodyMode::Active => {
+            let pd = d.pendulum.damper(seen, [&names[0], &names[1]])?;
+            attach_pendulum_damper(sys, &pd, frame)?;
+        }
+        _ => {
+            let p = d
+                .pendulum
+                .damper(seen.max(1.0), [&names[0], &names[1]])?
+                .nominal_particle_position();
+            sys.add(Particle::new(
+                &format!("{} (locked)", d.name),
+                frame,
+                d.pendulum.mass,
+                Offset::fixed(p.x, p.y, p.z),
+            )?);
+        }
+    }
+    Ok(())
+}
+
+fn add_fuel(sys: &mut System, frames: &Frames, f: &FuelSlug) -> Result<(), SpacecraftError> {
+    let Some((_, frame, spin, _)) = frames.rotors.iter().find(|r| r.0 == f.rotor) else {
+        return Err(SpacecraftError::InvalidSetting {
+            field: format!("vehicle.fuel.{}.rotor", f.name),
+            constraint: format!("{:?} is not a rotor", f.rotor),
+        });
+    };
+    let body = FuelBody {
+        mass: f.mass,
+        transverse_inertia: f.transverse_inertia,
+        axial_inertia: f.axial_inertia,
+        position: f.position,
+    };
+    if f.active {
+        let names = vec![format!("{}.xi1", f.name), format!("{}.xi2", f.name)];
+        let damper = FuelDamper::new(f.transverse_damping, f.axial_damping, spin.rate, names)?;
+        attach_fuel(sys, &body, &damper, *frame, *spin)?;
+    } else {
+        let j = Matrix3::from_diagonal(&Vector3::new(
+            f.transverse_inertia,
+            f.transverse_inertia,
+            f.axial_inertia,
+        ));
+        sys.add(RigidBody::new(
+            &format!("{} (locked)", f.name),
+            *frame,
+            f.mass,
+            Vector3::from(f.position),
+            j,
+        )?);
+    }
+    Ok(())
+}

@@ -1,0 +1,215 @@
+//! The general spacecraft description (`Vehicle`) through the component builder: the paper's
+//! satellite as a preset against its transverse model, and closed forms of other topologies.
+#![allow(clippy::field_reassign_with_default)] // tests build variants of the default
+
+use nalgebra::{Matrix3, Vector3};
+use nutate_core::Assembler;
+use nutate_damping::{DamperConfig, DamperSpring};
+use nutate_spacecraft::vehicle::{
+    Appendage, AppendageModel, Body, Bus, Orientation, PendulumDamper, Rotor,
+};
+use nutate_spacecraft::{
+    ComponentAssembly, FlexibleConfig, ModeCounts, ReferenceAssembly, Spacecraft, Vehicle,
+};
+use nutate_stability::analysis::state_space;
+use nutate_stability::eigen::eigenvalues;
+use nutate_stability::vehicle::vehicle_state_space;
+use nutate_stability::{C64, Solver, VehicleOptions, analyze_vehicle};
+
+fn spectrum(v: &Vehicle) -> Vec<C64> {
+    let (sys, _) = vehicle_state_space(v).unwrap();
+    eigenvalues(&sys.a, Solver::Auto).unwrap()
+}
+
+/// Every eigenvalue of `sub` has a partner in `all` within `tol`·max(1, |λ|).
+fn contains(all: &[C64], sub: &[C64], tol: f64) {
+    for l in sub {
+        let best = all
+            .iter()
+            .map(|x| (x - l).norm())
+            .fold(f64::INFINITY, f64::min);
+        assert!(
+            best <= tol * l.norm().max(1.0),
+            "{l} missing (nearest at {best:e}) in {all:?}"
+        );
+    }
+}
+
+fn diag(a: f64, b: f64, c: f64) -> [[f64; 3]; 3] {
+    [[a, 0.0, 0.0], [0.0, b, 0.0], [0.0, 0.0, c]]
+}
+
+/// The paper's satellite as a `Vehicle` (whole model: transverse and spin subsystems
+/// together) has every eigenvalue of its transverse model, rigid and flexible. Tolerance: the
+/// two assemblies' matrices agree to ~1e-13 (different energy bookkeeping, same Lagrangian);
+/// eigenvalue condition numbers up to 1e4 near the damper/nutation avoided crossing give
+/// ~1e-9; checked at 1e-8 relative.
+#[test]
+fn the_paper_preset_has_the_transverse_spectrum() {
+    let mut flexible = Spacecraft::default();
+    flexible.satellite.flexible = FlexibleConfig::new(ModeCounts::new(2, 2, 1), 0.002);
+    for desc in [Spacecraft::default(), flexible] {
+        let sat = desc.resolve().unwrap();
+        let v = Vehicle::from_satellite(&sat).unwrap();
+        let all = spectrum(&v);
+        for t in [
+            ComponentAssembly.assemble(&sat).unwrap(),
+            ReferenceAssembly.assemble(&sat).unwrap(),
+        ] {
+            let sys = state_space(&t.model).unwrap();
+            contains(&all, &eigenvalues(&sys.a, Solver::Auto).unwrap(), 1e-8);
+        }
+        // And the report's nutation mode is the paper model's.
+        let rep = analyze_vehicle(&v, &VehicleOptions::default()).unwrap();
+        let paper = nutate_stability::analyze(&desc, &Default::default()).unwrap();
+        let (a, b) = (rep.nutation(), paper.nutation());
+        assert!(
+            (a.re - b.re).abs() < 1e-8 * b.frequency && (a.im - b.im).abs() < 1e-8 * b.frequency,
+            "{a:?} vs {b:?}"
+        );
+        assert!((rep.inertial_nutation_frequency / sat.nutation_frequency - 1.0).abs() < 1e-12);
+    }
+}
+
+/// A gyrostat (despun bus, rotor along a3, nothing else): the undamped nutation frequency is
+/// h/√(I1 I2) exactly (Eq. 3 with the rotor's momentum h = I_a ω_s; I1, I2 about the mass
+/// centre include the rotor's transverse inertia).
+fn gyrostat() -> Vehicle {
+    Vehicle {
+        bus: Bus {
+            mass: 300.0,
+            centre: [0.0, 0.0, 0.4],
+            inertia: diag(120.0, 150.0, 90.0),
+            spin_rate: 0.0,
+        },
+        rotors: vec![Rotor {
+            name: "rotor".into(),
+            mass: 200.0,
+            axial_inertia: 80.0,
+            transverse_inertia: 50.0,
+            spin_rate: 6.0,
+            ..Rotor::default()
+        }],
+        ..Vehicle::default()
+    }
+}
+
+#[test]
+fn a_gyrostat_nutates_at_eq3s_frequency() {
+    let v = gyrostat();
+    // Mass centre at z = 300·0.4/500 = 0.24 m: I1 = 120 + 50 + 300·0.16² + 200·0.24² … by
+    // the parallel-axis rule, computed here independently of the builder.
+    let (mb, mr, zb): (f64, f64, f64) = (300.0, 200.0, 0.4);
+    let zc = mb * zb / (mb + mr);
+    let shift = mb * (zb - zc) * (zb - zc) + mr * zc * zc;
+    let (i1, i2) = (120.0 + 50.0 + shift, 150.0 + 50.0 + shift);
+    let omega = 80.0 * 6.0 / (i1 * i2).sqrt();
+    let rep = analyze_vehicle(&v, &VehicleOptions::default()).unwrap();
+    approx::assert_relative_eq!(rep.nutation().frequency, omega, max_relative = 1e-12);
+    approx::assert_relative_eq!(rep.inertial_nutation_frequency, omega, max_relative = 1e-12);
+    assert_eq!(rep.cyclic, ["alpha3", "alpha2", "alpha1", "rotor.beta"]);
+}
+
+/// A single-spin rigid body with a pendulum damper on its spin axis (an energy sink): spin
+/// about the major axis is asymptotically stable, about the minor axis the nutation grows
+/// (the energy-sink rule; Likins 1967), and with the damper locked the body-frame nutation
+/// frequency is |I3/I_t − 1| Ω (torque-free symmetric top, about the system mass centre).
+#[test]
+fn a_single_spinner_obeys_the_major_axis_rule() {
+    let spinner = |i3: f64, mode: nutate_damping::BodyMode| Vehicle {
+        bus: Bus {
+            mass: 400.0,
+            centre: [0.0; 3],
+            inertia: diag(100.0, 100.0, i3),
+            spin_rate: 3.0,
+        },
+        dampers: vec![PendulumDamper {
+            name: "sink".into(),
+            on: "bus".into(),
+            pendulum: DamperConfig {
+                mode,
+                mass: 2.0,
+                arm_length: 0.2,
+                hinge_position: [0.0, 0.0, 0.8],
+                arm_direction: [0.0, 0.0, 1.0],
+                spring: DamperSpring::Stiffness(5.0),
+                damping_coefficient: 20.0,
+            },
+        }],
+        ..Vehicle::default()
+    };
+    use nutate_damping::BodyMode::{Active, Locked};
+    let opts = VehicleOptions::default();
+    let major = analyze_vehicle(&spinner(140.0, Active), &opts).unwrap();
+    let minor = analyze_vehicle(&spinner(70.0, Active), &opts).unwrap();
+    assert!(
+        major.nutation().re < 0.0 && major.verdict.unstable_modes.is_empty(),
+        "{:?}",
+        major.nutation()
+    );
+    assert!(
+        minor.nutation().re > 0.0 && !minor.verdict.unstable_modes.is_empty(),
+        "{:?}",
+        minor.nutation()
+    );
+    for i3 in [140.0, 70.0] {
+        let locked = spinner(i3, Locked);
+        let mp = locked.mass_properties().unwrap();
+        let j = mp.inertia.matrix();
+        let want = (j[(2, 2)] / j[(0, 0)] - 1.0).abs() * 3.0;
+        let rep = analyze_vehicle(&locked, &opts).unwrap();
+        approx::assert_relative_eq!(rep.nutation().frequency, want, max_relative = 1e-10);
+        assert!(rep.nutation().re.abs() < 1e-12, "{:?}", rep.nutation());
+    }
+}
+
+/// A rigid appendage equals the same mass properties added to the bus as a body.
+#[test]
+fn a_rigid_appendage_equals_the_same_mass_as_a_body() {
+    let turn = nutate_kinematics::EulerSequence::S321;
+    let angles = [0.3, -0.2, 0.5];
+    let c = turn.dcm(&angles).unwrap();
+    let (mass, centre, j) = (
+        12.0,
+        Vector3::new(1.5, 0.1, 0.0),
+        Matrix3::from_diagonal(&Vector3::new(0.4, 9.0, 9.2)),
+    );
+    // Balance: two opposite appendages keep the spin axis principal.
+    let app = |name: &str, at: [f64; 3], angles: [f64; 3]| Appendage {
+        name: name.into(),
+        on: "bus".into(),
+        position: at,
+        orientation: Orientation::Euler {
+            sequence: turn,
+            angles,
+        },
+        damping_ratios: Vec::new(),
+        model: AppendageModel::Rigid {
+            mass,
+            centre: centre.into(),
+            inertia: [0, 1, 2].map(|r| [j[(r, 0)], j[(r, 1)], j[(r, 2)]]),
+        },
+    };
+    let mut a = gyrostat();
+    let neg = [angles[0] + std::f64::consts::PI, -angles[1], -angles[2]];
+    a.appendages = vec![
+        app("a", [0.8, 0.0, 0.3], angles),
+        app("b", [-0.8, 0.0, 0.3], neg),
+    ];
+    let mut b = gyrostat();
+    for p in &a.appendages {
+        let cp = p.orientation.dcm("x").unwrap();
+        let at = Vector3::from(p.position) + cp.transpose() * centre;
+        let jj = cp.transpose() * j * cp;
+        b.bodies.push(Body {
+            name: p.name.clone(),
+            mass,
+            centre: at.into(),
+            inertia: [0, 1, 2].map(|r| [jj[(r, 0)], jj[(r, 1)], jj[(r, 2)]]),
+        });
+    }
+    let _ = c;
+    let (sa, sb) = (spectrum(&a), spectrum(&b));
+    contains(&sa, &sb, 1e-11);
+    contains(&sb, &sa, 1e-11);
+}
