@@ -189,19 +189,91 @@ impl EigenOutput {
                 frequency: n.frequency,
                 decay_time: decay_time(n.re, eps),
             },
-            verdict: VerdictOutput {
-                stable: rep.verdict.is_stable(),
-                epsilon: eps,
-                max_growth_rate: rep.verdict.max_growth_rate,
-                unstable_modes: rep.verdict.unstable_modes.clone(),
-                neutral_modes: rep.verdict.neutral_modes.clone(),
-            },
+            verdict: VerdictOutput::new(&rep.verdict),
             solver: rep.solver.clone(),
             max_residual: rep.max_residual,
             state_names: rep.state_names.clone(),
             decoupling: rep.decoupling.clone(),
             builder_coupling: rep.builder_coupling.clone(),
             assembly: rep.assembly,
+        }
+    }
+}
+
+/// `nutate eigen --json` for a `[vehicle]` description (schema `nutate/eigen-vehicle/1`).
+#[derive(Debug, Clone, Serialize)]
+pub struct VehicleEigenOutput {
+    /// `nutate/eigen-vehicle/1`.
+    pub schema: String,
+    /// The vehicle's name.
+    pub name: String,
+    /// The rigid vehicle's inertial nutation frequency H/√(I1 I2), rad/s.
+    pub inertial_nutation_frequency: f64,
+    /// The same as seen in bus axes, rad/s.
+    pub bus_nutation_frequency: f64,
+    /// Every eigenvalue λ (re 1/s, im rad/s), in the order of `modes`.
+    pub eigenvalues: Vec<Complex>,
+    /// The modes, by frequency then growth rate.
+    pub modes: Vec<ModeOutput>,
+    /// Index of the nutation mode in `modes` and `eigenvalues`.
+    pub nutation_mode: usize,
+    /// The nutation mode.
+    pub nutation: NutationOutput,
+    /// The ε verdict.
+    pub verdict: VerdictOutput,
+    /// Eigen-solver that produced the eigenvalues.
+    pub solver: String,
+    /// Largest relative eigen-residual ‖Av − λv‖/(‖A‖‖v‖).
+    pub max_residual: f64,
+    /// Names of the state variables.
+    pub state_names: Vec<String>,
+    /// The coordinates found cyclic (only their rates are states).
+    pub cyclic: Vec<String>,
+}
+
+impl VehicleEigenOutput {
+    /// The output of one vehicle analysis.
+    #[must_use]
+    pub fn new(rep: &nutate_stability::VehicleReport) -> Self {
+        let eps = rep.verdict.epsilon;
+        let n = rep.nutation();
+        Self {
+            schema: schema("eigen-vehicle"),
+            name: rep.name.clone(),
+            inertial_nutation_frequency: rep.inertial_nutation_frequency,
+            bus_nutation_frequency: rep.bus_nutation_frequency,
+            eigenvalues: rep
+                .modes
+                .iter()
+                .map(|m| Complex { re: m.re, im: m.im })
+                .collect(),
+            modes: rep.modes.iter().map(|m| ModeOutput::new(m, eps)).collect(),
+            nutation_mode: rep.nutation_mode,
+            nutation: NutationOutput {
+                re: n.re,
+                im: n.im,
+                frequency: n.frequency,
+                decay_time: decay_time(n.re, eps),
+            },
+            verdict: VerdictOutput::new(&rep.verdict),
+            solver: rep.solver.clone(),
+            max_residual: rep.max_residual,
+            state_names: rep.state_names.clone(),
+            cyclic: rep.cyclic.clone(),
+        }
+    }
+}
+
+impl VerdictOutput {
+    /// From an analysis verdict.
+    #[must_use]
+    pub fn new(v: &nutate_stability::Verdict) -> Self {
+        Self {
+            stable: v.is_stable(),
+            epsilon: v.epsilon,
+            max_growth_rate: v.max_growth_rate,
+            unstable_modes: v.unstable_modes.clone(),
+            neutral_modes: v.neutral_modes.clone(),
         }
     }
 }

@@ -151,6 +151,46 @@ fn stability_outputs_match_their_schemas() {
     );
 }
 
+/// Every spacecraft example runs with `nutate eigen --config FILE` and its output matches the
+/// vehicle schema; the paper preset gives the nutation eigenvalue of the paper model with
+/// flexible wings (to 1e-9 of its frequency: same Lagrangian, matrices equal to ~1e-13,
+/// eigenvalue condition ≲ 1e4).
+#[test]
+fn spacecraft_examples_run_and_match_the_vehicle_schema() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/spacecraft");
+    let mut files: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .collect();
+    files.sort();
+    assert!(files.len() >= 3, "{files:?}");
+    for f in &files {
+        check(
+            "eigen-vehicle",
+            &["eigen", "--config", f.to_str().unwrap(), "--json"],
+        );
+    }
+    let preset = json(&nutate(&[
+        "eigen",
+        "--json",
+        "--config",
+        dir.join("paper.toml").to_str().unwrap(),
+    ]));
+    let paper = json(&nutate(&[
+        "eigen",
+        "--json",
+        "--set",
+        "satellite.flexible.enabled=true",
+    ]));
+    let (a, b) = (&preset["nutation"], &paper["nutation"]);
+    let f = b["frequency"].as_f64().unwrap();
+    for k in ["re", "im"] {
+        let d = a[k].as_f64().unwrap() - b[k].as_f64().unwrap();
+        assert!(d.abs() < 1e-9 * f, "{k}: {a} vs {b}");
+    }
+}
+
 #[test]
 fn other_outputs_match_their_schemas() {
     check("modes", &["modes", "--json"]);

@@ -15,6 +15,10 @@ enum Action {
     Default,
     /// Validate a configuration (with --config) and name each problem.
     Check,
+    /// Print the configured paper satellite (`[satellite]`, `[array]`) as a `[vehicle]`
+    /// description of any topology (TOML; JSON with --json): the starting point for your own
+    /// spacecraft.
+    Vehicle,
 }
 
 /// Runs `nutate config`.
@@ -27,6 +31,22 @@ pub fn run(args: &Args, g: &Global) -> anyhow::Result<()> {
                 print_json(&nutate::output::Tagged::new("config", &cfg))
             } else {
                 print!("{}", cfg.to_toml()?);
+                Ok(())
+            }
+        }
+        Action::Vehicle => {
+            let cfg = g.config()?;
+            let sat = cfg.spacecraft().resolve()?;
+            let vehicle = nutate_spacecraft::Vehicle::from_satellite(&sat)?;
+            #[derive(serde::Serialize)]
+            struct Section {
+                vehicle: nutate_spacecraft::Vehicle,
+            }
+            let section = Section { vehicle };
+            if g.json {
+                print_json(&section)
+            } else {
+                print!("{}", toml::to_string(&section)?);
                 Ok(())
             }
         }

@@ -66,6 +66,8 @@ struct Output<'a> {
 
 const SATELLITE: &str =
     "spacecraft configuration, assembled by nutate_spacecraft::component::build_system";
+const VEHICLE: &str =
+    "vehicle description ([vehicle]), assembled by nutate_spacecraft::Vehicle::build_system";
 const EXAMPLE: &str = "built-in example nutate_lagrange::example::DualSpinExample";
 
 /// The model to linearize, its description and its parameters as JSON.
@@ -85,7 +87,12 @@ fn model(args: &Args, g: &Global) -> anyhow::Result<(System, &'static str, serde
         args.spin_rate.is_none(),
         "--spin-rate applies to --example; set the satellite's spin with --set satellite.…"
     );
-    let desc = g.config()?.spacecraft();
+    let cfg = g.config()?;
+    if let Some(v) = &cfg.vehicle {
+        let sys = v.build_system().context("assembling the vehicle")?;
+        return Ok((sys, VEHICLE, serde_json::to_value(v)?));
+    }
+    let desc = cfg.spacecraft();
     let sys = satellite_system(&desc).context("resolving and assembling the spacecraft")?;
     Ok((sys, SATELLITE, serde_json::to_value(&desc)?))
 }

@@ -120,9 +120,86 @@ fn solver(s: SolverArg) -> Solver {
     }
 }
 
+/// `nutate eigen` on a `[vehicle]` description: the whole model through nutate-lagrange.
+fn run_vehicle_eigen(
+    v: &nutate_spacecraft::Vehicle,
+    analysis: &nutate_spacecraft::AnalysisConfig,
+    args: &EigenArgs,
+    g: &Global,
+) -> anyhow::Result<()> {
+    anyhow::ensure!(
+        args.assembly == AssemblyArg::Lagrange,
+        "--assembly reference covers the paper's satellite only, not a [vehicle] description"
+    );
+    let opts = nutate_stability::VehicleOptions {
+        solver: solver(args.solver),
+        epsilon: analysis.epsilon,
+        residual_tolerance: analysis.residual_tolerance,
+    };
+    let rep =
+        nutate_stability::analyze_vehicle(v, &opts).context("eigen-analysis of the vehicle")?;
+    if g.json {
+        return print_json(&nutate::output::VehicleEigenOutput::new(&rep));
+    }
+    println!(
+        "vehicle {:?}: rigid nutation frequency {:.6} rad/s inertial, {:.6} rad/s in bus axes; solver {} (max residual {:.1e}); cyclic: {}",
+        rep.name,
+        rep.inertial_nutation_frequency,
+        rep.bus_nutation_frequency,
+        rep.solver,
+        rep.max_residual,
+        rep.cyclic.join(", ")
+    );
+    println!(
+        "{:>3} {:>14} {:>12} {:>12}  {:<14} participation",
+        "#", "Re [1/s]", "Im [rad/s]", "decay [s]", "label"
+    );
+    for (i, m) in rep.modes.iter().enumerate() {
+        let parts: Vec<String> = m
+            .participation
+            .iter()
+            .filter(|(_, p)| **p >= 0.005)
+            .map(|(k, p)| format!("{k} {p:.3}"))
+            .collect();
+        println!(
+            "{:>3} {:>14.6e} {:>12.6} {:>12}  {:<14} {}{}",
+            i,
+            m.re,
+            m.im,
+            if m.re.abs() <= rep.verdict.epsilon {
+                "neutral".to_string()
+            } else {
+                format!("{:.4e}", m.decay_time)
+            },
+            m.label,
+            parts.join(", "),
+            if i == rep.nutation_mode { "  <- N" } else { "" }
+        );
+    }
+    let n = rep.nutation();
+    println!(
+        "nutation mode N = {:.6e} ± {:.6}i: decay time {:.4} s; verdict: {} (max Re {:.3e}, ε = {:e})",
+        n.re,
+        n.frequency,
+        n.decay_time,
+        if rep.verdict.is_stable() {
+            "stable"
+        } else {
+            "UNSTABLE"
+        },
+        rep.verdict.max_growth_rate,
+        rep.verdict.epsilon
+    );
+    Ok(())
+}
+
 /// Runs `nutate eigen`.
 pub fn run_eigen(args: &EigenArgs, g: &Global) -> anyhow::Result<()> {
-    let desc = g.config()?.spacecraft();
+    let cfg = g.config()?;
+    if let Some(v) = &cfg.vehicle {
+        return run_vehicle_eigen(v, &cfg.satellite.analysis, args, g);
+    }
+    let desc = cfg.spacecraft();
     // Either assembly carries the flexible wings when `satellite.flexible.enabled`.
     let options = AnalysisOptions {
         assembly: match args.assembly {

@@ -40,6 +40,11 @@ pub struct NutateConfig {
     pub od: nutate_orbit::OdConfig,
     /// The uncertain parameters and settings of `nutate montecarlo` (see `nutate_montecarlo`).
     pub montecarlo: nutate_montecarlo::MonteCarloConfig,
+    /// A spacecraft of any topology (see `nutate_spacecraft::vehicle` and
+    /// `docs/spacecraft.md`); when given, `nutate eigen` and `nutate linearize` analyse it
+    /// instead of the paper's satellite of `[satellite]` and `[array]`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub vehicle: Option<nutate_spacecraft::Vehicle>,
 }
 
 /// Keys of earlier configurations that are gone, with what replaces them (reported when a
@@ -230,6 +235,9 @@ impl NutateConfig {
     #[must_use]
     pub fn problems(&self) -> Vec<String> {
         let mut out = spacecraft_problems(&self.spacecraft());
+        if let Some(v) = &self.vehicle {
+            out.extend(vehicle_problems(v));
+        }
         out.extend(od_problems(&self.od));
         out.extend(
             self.montecarlo
@@ -460,6 +468,19 @@ pub fn spacecraft_problems(desc: &nutate_spacecraft::Spacecraft) -> Vec<String> 
             };
             out.push(format!("the model: {text}{hint}"));
         }
+    }
+    out
+}
+
+/// Every problem of a vehicle description: its parts' checks, then, once those hold, the
+/// assembly and linearization through nutate-lagrange (nominal motion).
+#[must_use]
+pub fn vehicle_problems(v: &nutate_spacecraft::Vehicle) -> Vec<String> {
+    let mut out: Vec<String> = v.validate().iter().map(ToString::to_string).collect();
+    if out.is_empty()
+        && let Err(e) = v.linearize()
+    {
+        out.push(format!("the vehicle model: {e}"));
     }
     out
 }
