@@ -5,3 +5,4 @@ mod analysis;
 mod flexible_invariants;
 mod rigid_claims;
 mod vehicle;
+mod vehicle_invariants;

@@ -213,3 +213,73 @@ fn a_rigid_appendage_equals_the_same_mass_as_a_body() {
     contains(&sa, &sb, 1e-11);
     contains(&sb, &sa, 1e-11);
 }
+
+/// Bad input is refused naming the field: a bus inertia that is not positive definite, a
+/// rotor axis of zero length, an appendage on an unknown carrier, a repeated name, a
+/// non-orthonormal DCM.
+#[test]
+fn bad_descriptions_name_their_field() {
+    let problems = |v: &Vehicle| {
+        v.validate()
+            .iter()
+            .map(ToString::to_string)
+            .collect::<Vec<_>>()
+            .join("\n")
+    };
+    let mut v = gyrostat();
+    v.bus.inertia = diag(10.0, 10.0, 0.0);
+    assert!(
+        problems(&v).contains("vehicle.bus.inertia"),
+        "{}",
+        problems(&v)
+    );
+    let mut v = gyrostat();
+    v.rotors[0].axis = [0.0; 3];
+    assert!(
+        problems(&v).contains("vehicle.rotors[0].axis"),
+        "{}",
+        problems(&v)
+    );
+    let mut v = gyrostat();
+    let rigid = AppendageModel::Rigid {
+        mass: 1.0,
+        centre: [1.0, 0.0, 0.0],
+        inertia: diag(0.0, 0.1, 0.1),
+    };
+    v.appendages.push(Appendage {
+        name: "mast".into(),
+        on: "arm".into(),
+        position: [0.0; 3],
+        orientation: Orientation::default(),
+        damping_ratios: Vec::new(),
+        model: rigid.clone(),
+    });
+    assert!(
+        problems(&v).contains("vehicle.appendages[0].on"),
+        "{}",
+        problems(&v)
+    );
+    v.appendages[0].on = "rotor".into();
+    v.appendages[0].name = "rotor".into();
+    assert!(
+        problems(&v).contains("vehicle.appendages[0].name"),
+        "{}",
+        problems(&v)
+    );
+    v.appendages[0].name = "mast".into();
+    v.appendages[0].orientation = Orientation::Dcm {
+        dcm: diag(1.0, 1.0, 1.1),
+    };
+    assert!(
+        problems(&v).contains("vehicle.appendages[0].orientation"),
+        "{}",
+        problems(&v)
+    );
+    // And the builder is never reached with them: the first problem is the error.
+    assert!(
+        v.linearize()
+            .unwrap_err()
+            .to_string()
+            .contains("vehicle.appendages[0].orientation")
+    );
+}
