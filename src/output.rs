@@ -278,6 +278,18 @@ impl VerdictOutput {
     }
 }
 
+/// `nutate eigen --mode-convergence N --json` (schema `nutate/eigen-mode-convergence/1`).
+#[derive(Debug, Clone, Serialize)]
+pub struct ModeConvergenceOutput {
+    /// `nutate/eigen-mode-convergence/1`.
+    pub schema: String,
+    /// The vehicle's name.
+    pub name: String,
+    /// One step per number of modes retained: `modes_per_appendage`, `total_modes`, `re`
+    /// (1/s), `im` (rad/s) of the nutation eigenvalue, `change` (relative, `null` first).
+    pub steps: Vec<nutate_stability::vehicle::ConvergenceStep>,
+}
+
 /// `nutate boundary cd --json` (schema `nutate/boundary-cd/1`).
 #[derive(Debug, Clone, Serialize)]
 pub struct BoundaryCdOutput {

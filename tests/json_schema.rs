@@ -141,6 +141,17 @@ fn the_validator_catches_missing_retyped_and_wrong_constant_fields() {
 fn stability_outputs_match_their_schemas() {
     check("eigen", &["eigen", "--json"]);
     check(
+        "eigen-mode-convergence",
+        &[
+            "eigen",
+            "--mode-convergence",
+            "3",
+            "--set",
+            "satellite.flexible.enabled=true",
+            "--json",
+        ],
+    );
+    check(
         "boundary-cd",
         &["boundary", "cd", "--ratio", "0.8", "--json"],
     );

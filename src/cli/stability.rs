@@ -44,6 +44,11 @@ pub struct EigenArgs {
     /// reference model (identical matrices, tested).
     #[arg(long, value_enum, default_value_t = AssemblyArg::Lagrange)]
     pub assembly: AssemblyArg,
+    /// Report the nutation eigenvalue for 1, 2, …, N modes per flexible appendage (FRUSA:
+    /// per class; modal data: the N lowest) with the change per step, instead of one
+    /// analysis. The paper's satellite (no `[vehicle]`) is taken as its vehicle preset.
+    #[arg(long, value_name = "N")]
+    pub mode_convergence: Option<usize>,
 }
 
 /// Assembly choice on the command line.
@@ -118,6 +123,70 @@ fn solver(s: SolverArg) -> Solver {
         SolverArg::Nutate => Solver::Nutate,
         SolverArg::Faer => Solver::Faer,
     }
+}
+
+fn vehicle_options(
+    a: &nutate_spacecraft::AnalysisConfig,
+    args: &EigenArgs,
+) -> nutate_stability::VehicleOptions {
+    nutate_stability::VehicleOptions {
+        solver: solver(args.solver),
+        epsilon: a.epsilon,
+        residual_tolerance: a.residual_tolerance,
+    }
+}
+
+/// `nutate eigen --mode-convergence N`.
+fn run_mode_convergence(
+    cfg: &nutate::config::NutateConfig,
+    n: usize,
+    args: &EigenArgs,
+    g: &Global,
+) -> anyhow::Result<()> {
+    anyhow::ensure!(
+        (1..=20).contains(&n),
+        "--mode-convergence {n}: must be in 1..=20 (the FRUSA mode limit per class)"
+    );
+    let v = match &cfg.vehicle {
+        Some(v) => v.clone(),
+        None => {
+            let sat = cfg.spacecraft().resolve()?;
+            anyhow::ensure!(
+                sat.flexible.is_some(),
+                "--mode-convergence needs flexible appendages: set satellite.flexible.enabled=true or give a [vehicle]"
+            );
+            nutate_spacecraft::Vehicle::from_satellite(&sat)?
+        }
+    };
+    let opts = vehicle_options(&cfg.satellite.analysis, args);
+    let steps =
+        nutate_stability::vehicle::mode_convergence(&v, n, &opts).context("mode convergence")?;
+    if g.json {
+        return print_json(&nutate::output::ModeConvergenceOutput {
+            schema: nutate::output::schema("eigen-mode-convergence"),
+            name: v.name.clone(),
+            steps,
+        });
+    }
+    println!(
+        "nutation eigenvalue N against the appendage modes retained ({:?})",
+        v.name
+    );
+    println!(
+        "{:>6} {:>7} {:>16} {:>14} {:>12}",
+        "k", "modes", "Re N [1/s]", "Im N [rad/s]", "|ΔN|/|N|"
+    );
+    for s in &steps {
+        println!(
+            "{:>6} {:>7} {:>16.9e} {:>14.9} {:>12}",
+            s.modes_per_appendage,
+            s.total_modes,
+            s.re,
+            s.im,
+            s.change.map_or("—".to_string(), |c| format!("{c:.2e}"))
+        );
+    }
+    Ok(())
 }
 
 /// `nutate eigen` on a `[vehicle]` description: the whole model through nutate-lagrange.
@@ -196,6 +265,9 @@ fn run_vehicle_eigen(
 /// Runs `nutate eigen`.
 pub fn run_eigen(args: &EigenArgs, g: &Global) -> anyhow::Result<()> {
     let cfg = g.config()?;
+    if let Some(n) = args.mode_convergence {
+        return run_mode_convergence(&cfg, n, args, g);
+    }
     if let Some(v) = &cfg.vehicle {
         return run_vehicle_eigen(v, &cfg.satellite.analysis, args, g);
     }

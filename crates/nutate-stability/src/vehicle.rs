@@ -124,3 +124,93 @@ pub fn analyze_vehicle(
         cyclic,
     })
 }
+
+/// One step of a mode-convergence study.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ConvergenceStep {
+    /// Retained modes per class of each FRUSA appendage, and the first this many modes (by
+    /// frequency) of each modal appendage.
+    pub modes_per_appendage: usize,
+    /// Appendage modes in the model at this step.
+    pub total_modes: usize,
+    /// Re N (1/s).
+    pub re: f64,
+    /// Im N (rad/s).
+    pub im: f64,
+    /// |N_k − N_{k−1}| / |N_k| (none at the first step).
+    pub change: Option<f64>,
+}
+
+/// The vehicle with its flexible appendages truncated to `k` modes: a FRUSA appendage keeps
+/// `min(k, 20)` modes per class (a class it leaves out stays out), a modal appendage its `k`
+/// lowest-frequency modes (with their spin integrals and damping ratios).
+#[must_use]
+pub fn truncated(v: &Vehicle, k: usize) -> Vehicle {
+    use nutate_spacecraft::vehicle::AppendageModel;
+    let mut w = v.clone();
+    for a in &mut w.appendages {
+        match &mut a.model {
+            AppendageModel::Frusa { modes, .. } => {
+                for m in modes.iter_mut().filter(|m| **m > 0) {
+                    *m = k.min(20);
+                }
+                if a.damping_ratios.len() > 1 {
+                    a.damping_ratios.truncate(1);
+                }
+            }
+            AppendageModel::Modal { data } => {
+                let mut order: Vec<usize> = (0..data.modes.len()).collect();
+                order.sort_by(|&i, &j| data.modes[i].frequency.total_cmp(&data.modes[j].frequency));
+                order.truncate(k);
+                order.sort_unstable();
+                let n = data.modes.len();
+                if let Some(si) = &mut data.spin_integrals {
+                    si.shape_products = order
+                        .iter()
+                        .flat_map(|&i| order.iter().map(move |&j| (i, j)))
+                        .map(|(i, j)| si.shape_products[i * n + j])
+                        .collect();
+                    si.shape_moments = order.iter().map(|&i| si.shape_moments[i]).collect();
+                }
+                data.modes = order.iter().map(|&i| data.modes[i].clone()).collect();
+                if a.damping_ratios.len() == n {
+                    a.damping_ratios = order.iter().map(|&i| a.damping_ratios[i]).collect();
+                }
+            }
+            _ => {}
+        }
+    }
+    w
+}
+
+/// The nutation eigenvalue for 1, 2, …, `max_modes` modes per appendage ([`truncated`]), with
+/// the relative change per step: how many appendage modes the answer needs (the
+/// hybrid-coordinate model converges slowly with truncation).
+///
+/// # Errors
+/// As [`analyze_vehicle`] at any step.
+pub fn mode_convergence(
+    v: &Vehicle,
+    max_modes: usize,
+    opts: &VehicleOptions,
+) -> Result<Vec<ConvergenceStep>, StabilityError> {
+    let mut out: Vec<ConvergenceStep> = Vec::with_capacity(max_modes);
+    for k in 1..=max_modes {
+        let w = truncated(v, k);
+        let rep = analyze_vehicle(&w, opts)?;
+        let n = rep.nutation();
+        let total_modes = nutate_spacecraft::vehicle::appendage_mode_count(&w)?;
+        let change = out.last().map(|p: &ConvergenceStep| {
+            let (dr, di) = (n.re - p.re, n.im - p.im);
+            dr.hypot(di) / n.re.hypot(n.im)
+        });
+        out.push(ConvergenceStep {
+            modes_per_appendage: k,
+            total_modes,
+            re: n.re,
+            im: n.im,
+            change,
+        });
+    }
+    Ok(out)
+}

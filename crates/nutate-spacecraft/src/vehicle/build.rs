@@ -76,6 +76,23 @@ pub(crate) fn appendage_data(
     })
 }
 
+/// The number of appendage modes of a vehicle (FRUSA modes as retained, modal data as given).
+///
+/// # Errors
+/// Mode-shape failures of FRUSA appendages; a modal file not loaded.
+pub fn appendage_mode_count(v: &Vehicle) -> Result<usize, SpacecraftError> {
+    let mut n = 0;
+    for (i, a) in v.appendages.iter().enumerate() {
+        n += match &a.model {
+            AppendageModel::Frusa { modes, .. } => modes.iter().sum(),
+            _ => {
+                appendage_data(a, &format!("vehicle.appendages[{i}]"))?.map_or(0, |d| d.modes.len())
+            }
+        };
+    }
+    Ok(n)
+}
+
 /// The frames of the assembled vehicle, by carrier name.
 struct Frames {
     bus: FrameId,

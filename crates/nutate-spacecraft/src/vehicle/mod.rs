@@ -28,7 +28,7 @@ mod build;
 mod parts;
 mod preset;
 
-pub use build::{CYCLIC_TOL, cyclic_coordinates};
+pub use build::{CYCLIC_TOL, appendage_mode_count, cyclic_coordinates};
 pub use parts::{
     Appendage, AppendageModel, Body, Bus, FuelSlug, Orientation, PendulumDamper, Rotor,
 };

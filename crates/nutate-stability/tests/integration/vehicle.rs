@@ -283,3 +283,39 @@ fn bad_descriptions_name_their_field() {
             .contains("vehicle.appendages[0].orientation")
     );
 }
+
+/// Each step of the mode-convergence study is the paper model with that many modes per class
+/// (an independent path: the hand-derived transverse model), and the reported change is the
+/// step's relative difference.
+#[test]
+fn mode_convergence_steps_are_the_truncated_models() {
+    let mut flex = Spacecraft::default();
+    flex.satellite.flexible = FlexibleConfig::new(ModeCounts::new(1, 1, 1), 0.0);
+    let v = Vehicle::from_satellite(&flex.resolve().unwrap()).unwrap();
+    let steps =
+        nutate_stability::vehicle::mode_convergence(&v, 3, &VehicleOptions::default()).unwrap();
+    assert_eq!(
+        steps.iter().map(|s| s.total_modes).collect::<Vec<_>>(),
+        [6, 12, 18]
+    );
+    for (k, s) in steps.iter().enumerate() {
+        let mut d = flex.clone();
+        d.satellite.flexible.modes = ModeCounts::new(k + 1, k + 1, k + 1);
+        let opts = nutate_stability::AnalysisOptions {
+            assembly: nutate_spacecraft::AssemblyKind::Reference,
+            ..Default::default()
+        };
+        let n = nutate_stability::analyze(&d, &opts)
+            .unwrap()
+            .nutation()
+            .clone();
+        assert!(
+            (s.re - n.re).abs() < 1e-8 * n.frequency && (s.im - n.im).abs() < 1e-8 * n.frequency,
+            "{s:?} vs {n:?}"
+        );
+    }
+    let (a, b) = (&steps[0], &steps[1]);
+    let want = (b.re - a.re).hypot(b.im - a.im) / b.re.hypot(b.im);
+    approx::assert_relative_eq!(b.change.unwrap(), want, max_relative = 1e-12);
+    assert!(a.change.is_none());
+}
