@@ -36,6 +36,28 @@ pub fn cyclic_coordinates(model: &LinearModel) -> Vec<bool> {
         .collect()
 }
 
+/// A rigid body, or a particle when its inertia about its centre is zero (a point mass).
+fn add_rigid(
+    sys: &mut System,
+    name: &str,
+    frame: FrameId,
+    mass: f64,
+    centre: Vector3<f64>,
+    inertia: Matrix3<f64>,
+) -> Result<(), SpacecraftError> {
+    if inertia == Matrix3::zeros() {
+        sys.add(Particle::new(
+            name,
+            frame,
+            mass,
+            Offset::fixed(centre.x, centre.y, centre.z),
+        )?);
+    } else {
+        sys.add(RigidBody::new(name, frame, mass, centre, inertia)?);
+    }
+    Ok(())
+}
+
 /// A rigid body's mass properties in its carrier's axes, from the part's own axes.
 fn placed_body(
     mass: f64,
@@ -283,13 +305,14 @@ impl Vehicle {
             Matrix3::from_fn(|r, c| b.inertia[r][c]),
         )?);
         for body in &self.bodies {
-            sys.add(RigidBody::new(
+            add_rigid(
+                &mut sys,
                 &body.name,
                 bus,
                 body.mass,
                 Vector3::from(body.centre),
                 Matrix3::from_fn(|r, c| body.inertia[r][c]),
-            )?);
+            )?;
         }
         let mut frames = Frames {
             bus,
@@ -411,8 +434,7 @@ fn add_appendage(
     } = &a.model
     {
         let (p, j) = placed_body(*mass, centre, inertia, &at, &c);
-        sys.add(RigidBody::new(&a.name, frame, *mass, p, j)?);
-        return Ok(());
+        return add_rigid(sys, &a.name, frame, *mass, p, j);
     }
     let Some(data) = appendage_data(a, field)? else {
         return Ok(());

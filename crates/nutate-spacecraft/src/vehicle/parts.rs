@@ -25,14 +25,19 @@ fn non_negative(field: &str, x: f64) -> Option<SpacecraftError> {
     (!(x.is_finite() && x >= 0.0)).then(|| invalid(field, x, "must be finite and >= 0"))
 }
 
-/// A physical inertia tensor (symmetric, principal moments ≥ 0 obeying the triangle
-/// inequality), through `nutate-kinematics`; `positive_definite` also refuses a zero moment.
+/// A physical, positive definite inertia tensor (symmetric, principal moments > 0 obeying the
+/// triangle inequality), through `nutate-kinematics`. All zeros (a point mass) is accepted
+/// when `point_mass_allowed`: the energy builder takes it as a particle. A single zero moment
+/// (a thin rod) is refused: the builder's rigid body needs all three.
 fn inertia_problem(
     field: &str,
     j: &[[f64; 3]; 3],
-    positive_definite: bool,
+    point_mass_allowed: bool,
 ) -> Option<SpacecraftError> {
     let m = Matrix3::from_fn(|r, c| j[r][c]);
+    if point_mass_allowed && m == Matrix3::zeros() {
+        return None;
+    }
     if let Some(x) = m.iter().find(|x| !x.is_finite()) {
         return Some(invalid(field, *x, "must be finite"));
     }
@@ -45,7 +50,7 @@ fn inertia_problem(
             });
         }
     };
-    if positive_definite && t.require_positive_definite().is_err() {
+    if t.require_positive_definite().is_err() {
         let min = m.symmetric_eigen().eigenvalues.min();
         return Some(invalid(
             field,
@@ -91,7 +96,7 @@ impl Bus {
         out.extend(inertia_problem(
             &format!("{field}.inertia"),
             &self.inertia,
-            true,
+            false,
         ));
         if !self.spin_rate.is_finite() {
             out.push(invalid(
@@ -114,7 +119,8 @@ pub struct Body {
     pub mass: f64,
     /// Mass centre in bus axes (m).
     pub centre: [f64; 3],
-    /// Inertia tensor about the mass centre, bus axes (kg·m², rows; a point mass has zeros).
+    /// Inertia tensor about the mass centre, bus axes (kg·m², rows; positive definite, or all
+    /// zeros for a point mass).
     #[serde(default)]
     pub inertia: [[f64; 3]; 3],
 }
@@ -128,7 +134,7 @@ impl Body {
         out.extend(inertia_problem(
             &format!("{field}.inertia"),
             &self.inertia,
-            false,
+            true,
         ));
         out
     }
@@ -319,7 +325,8 @@ pub enum AppendageModel {
         mass: f64,
         /// Mass centre in appendage axes from the mount point (m).
         centre: [f64; 3],
-        /// Inertia tensor about the mass centre, appendage axes (kg·m², rows).
+        /// Inertia tensor about the mass centre, appendage axes (kg·m², rows; positive
+        /// definite, or all zeros for a point mass).
         #[serde(default)]
         inertia: [[f64; 3]; 3],
     },
@@ -395,7 +402,7 @@ impl Appendage {
             } => {
                 out.extend(positive(&f("mass"), *mass));
                 out.extend(finite3(&f("centre"), centre));
-                out.extend(inertia_problem(&f("inertia"), inertia, false));
+                out.extend(inertia_problem(&f("inertia"), inertia, true));
             }
             AppendageModel::Frusa { array, modes } => {
                 out.extend(array.validate().into_iter().map(SpacecraftError::from));

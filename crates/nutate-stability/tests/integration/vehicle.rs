@@ -319,3 +319,93 @@ fn mode_convergence_steps_are_the_truncated_models() {
     approx::assert_relative_eq!(b.change.unwrap(), want, max_relative = 1e-12);
     assert!(a.change.is_none());
 }
+
+/// A modal appendage with very stiff modes equals its rigid version: a 4 kg tip body on a
+/// massless boom along the spin axis of a spinner with an energy sink, its two transverse
+/// modes at ω_b, against the same mass as a rigid appendage. The modes' quasi-static response
+/// changes the nutation eigenvalue by O((ω_N/ω_b)²); with ω_b = 1e4 rad/s and ω_N ≈ 1 rad/s
+/// that is ~1e-8, checked at 1e-6. With ω_b = 3 rad/s (near the nutation) the answer moves
+/// by far more: the check can fail.
+#[test]
+fn a_stiff_modal_appendage_equals_its_rigid_version() {
+    use nutate_core::{AppendageMode, ModalData, SpinIntegrals};
+    // The tip a small sphere (radius 5 cm): the builder takes no body with a zero moment.
+    let (m, z) = (4.0, 1.2);
+    let j_tip = 0.4 * m * 0.05 * 0.05;
+    let tip = |omega_b: f64| {
+        let r = Vector3::new(0.0, 0.0, z);
+        let modes: Vec<AppendageMode> = [Vector3::x(), Vector3::y()]
+            .iter()
+            .enumerate()
+            .map(|(i, e)| AppendageMode {
+                name: format!("bend{i}"),
+                frequency: omega_b,
+                modal_mass: m,
+                momentum: m * e,
+                angular_momentum: m * r.cross(e),
+            })
+            .collect();
+        let dirs = [Vector3::x(), Vector3::y()];
+        let spin_integrals = Some(SpinIntegrals {
+            shape_moments: dirs.iter().map(|e| m * r * e.transpose()).collect(),
+            shape_products: (0..4)
+                .map(|k| m * dirs[k / 2] * dirs[k % 2].transpose())
+                .collect(),
+        });
+        let point = m * (r.norm_squared() * Matrix3::identity() - r * r.transpose());
+        let data = ModalData {
+            mass: m,
+            first_moment: m * r,
+            inertia: point + Matrix3::identity() * j_tip,
+            modes,
+            spin_integrals,
+        };
+        AppendageModel::Modal { data }
+    };
+    let spinner = |model: AppendageModel| Vehicle {
+        bus: Bus {
+            mass: 400.0,
+            centre: [0.0; 3],
+            inertia: diag(100.0, 100.0, 140.0),
+            spin_rate: 3.0,
+        },
+        appendages: vec![Appendage {
+            name: "boom".into(),
+            on: "bus".into(),
+            position: [0.0, 0.0, 0.5],
+            orientation: Orientation::default(),
+            damping_ratios: vec![0.01],
+            model,
+        }],
+        dampers: vec![PendulumDamper {
+            name: "sink".into(),
+            on: "bus".into(),
+            pendulum: DamperConfig {
+                mode: nutate_damping::BodyMode::Active,
+                mass: 2.0,
+                arm_length: 0.2,
+                hinge_position: [0.0, 0.0, 0.8],
+                arm_direction: [0.0, 0.0, 1.0],
+                spring: DamperSpring::Stiffness(5.0),
+                damping_coefficient: 20.0,
+            },
+        }],
+        ..Vehicle::default()
+    };
+    let rigid = spinner(AppendageModel::Rigid {
+        mass: m,
+        centre: [0.0, 0.0, z],
+        inertia: diag(j_tip, j_tip, j_tip),
+    });
+    let opts = VehicleOptions::default();
+    let n_rigid = analyze_vehicle(&rigid, &opts).unwrap().nutation().clone();
+    let close = |omega_b: f64| {
+        let n = analyze_vehicle(&spinner(tip(omega_b)), &opts)
+            .unwrap()
+            .nutation()
+            .clone();
+        (n.re - n_rigid.re).hypot(n.im - n_rigid.im) / n_rigid.frequency
+    };
+    assert!(close(1e4) < 1e-6, "{}", close(1e4));
+    assert!(close(3.0) > 1e-3, "{}", close(3.0));
+}
