@@ -43,6 +43,8 @@ enum Command {
     Reproduce(cli::reproduce::Args),
     /// Probability of instability under parameter uncertainty (section [montecarlo]).
     Montecarlo(cli::montecarlo::Args),
+    /// Any numeric configuration value varied by its dotted key: sweep or boundary.
+    Vary(cli::vary::Args),
 }
 
 fn main() -> ExitCode {
@@ -60,6 +62,7 @@ fn main() -> ExitCode {
         Command::Od(a) => cli::od::run(a, g),
         Command::Reproduce(a) => cli::reproduce::run(a, g),
         Command::Montecarlo(a) => cli::montecarlo::run_montecarlo(a, g),
+        Command::Vary(a) => cli::vary::run(a, g),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -202,6 +202,62 @@ fn spacecraft_examples_run_and_match_the_vehicle_schema() {
     }
 }
 
+/// `nutate vary boundary` on the damper coefficient finds the two limits of `nutate boundary
+/// cd` by an independent route (Brent on the nutation family re-identified at each point,
+/// against the tracked family of the c_d band): both to their root tolerances (1e-8 in
+/// ln c_d for the band, 1e-10 relative here), checked at 1e-7 relative.
+#[test]
+fn vary_finds_the_damper_band_and_matches_its_schemas() {
+    let r = ["--set", "satellite.rotor.inertia_ratio=0.5"];
+    let band = json(&nutate(&[&r[..], &["boundary", "cd", "--json"]].concat()));
+    let key = "satellite.damper.damping_coefficient";
+    for (limit, range) in [("lower", "1e-5:1e-2"), ("upper", "1:10")] {
+        let args = [
+            &r[..],
+            &["vary", "boundary", "--key", key, "--range", range, "--json"],
+        ]
+        .concat();
+        check("vary-boundary", &args);
+        let b = json(&nutate(&args));
+        let (x, want) = (
+            b["boundary"]["value"].as_f64().unwrap(),
+            band[limit].as_f64().unwrap(),
+        );
+        assert!((x / want - 1.0).abs() < 1e-7, "{limit}: {x} vs {want}");
+    }
+    check(
+        "vary-sweep",
+        &[
+            "vary",
+            "sweep",
+            "--key",
+            key,
+            "--values",
+            "1e-5,1e-3",
+            "--json",
+        ],
+    );
+    let spinner =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/spacecraft/single_spin_sink.toml");
+    let s = spinner.to_str().unwrap();
+    let v = json(&nutate(&[
+        "--config",
+        s,
+        "vary",
+        "sweep",
+        "--key",
+        "vehicle.bus.inertia.2.2",
+        "--values",
+        "70,140",
+        "--json",
+    ]));
+    let pts = v["points"].as_array().unwrap();
+    assert!(
+        pts[0]["re"].as_f64().unwrap() > 0.0 && pts[1]["re"].as_f64().unwrap() < 0.0,
+        "{v}"
+    );
+}
+
 #[test]
 fn other_outputs_match_their_schemas() {
     check("modes", &["modes", "--json"]);

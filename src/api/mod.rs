@@ -18,6 +18,7 @@ pub mod linearize;
 pub mod montecarlo;
 pub mod od;
 pub mod stability;
+pub mod vary;
 
 use crate::config::{ConfigError, NutateConfig};
 use std::path::Path;

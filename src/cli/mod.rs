@@ -8,6 +8,7 @@ pub mod od;
 pub mod reproduce;
 pub mod simulate;
 pub mod stability;
+pub mod vary;
 
 use anyhow::Context;
 use nutate::config::NutateConfig;

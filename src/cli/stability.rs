@@ -476,7 +476,12 @@ fn revalidate(desc: &nutate_spacecraft::Spacecraft, options: &str) -> anyhow::Re
 
 /// Parses `start:stop:count` or a comma list of quantities in `unit` (bare numbers are SI);
 /// `max` caps the count.
-fn parse_list(option: &str, s: &str, unit: &str, max: usize) -> anyhow::Result<Vec<f64>> {
+pub(super) fn parse_list(
+    option: &str,
+    s: &str,
+    unit: &str,
+    max: usize,
+) -> anyhow::Result<Vec<f64>> {
     let parts: Vec<&str> = s.split(':').collect();
     let list = if parts.len() == 3 {
         let a = quantity(option, parts[0], unit).context("range start")?;

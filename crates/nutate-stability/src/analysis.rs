@@ -184,6 +184,34 @@ pub fn nutation_index(modes: &[Mode], omega_n: f64) -> Result<usize, StabilityEr
         .ok_or(StabilityError::NoNutationMode)
 }
 
+/// The nutation family: the oscillatory modes (Im λ > 0) whose nutation share is at least half
+/// the largest and whose frequency is within a factor 2 of the rigid estimate `omega_n` — both
+/// members of a tuned damper's hybrid pair, not the fuel, damper-only or (for a spinner) the
+/// inertial coning modes. The largest Re λ over it is the growth rate whose sign change is a
+/// stability boundary.
+#[must_use]
+pub fn nutation_family(modes: &[Mode], omega_n: f64) -> Vec<usize> {
+    let share = |m: &Mode| {
+        m.participation
+            .get(groups::NUTATION)
+            .copied()
+            .unwrap_or(0.0)
+    };
+    let best = modes
+        .iter()
+        .filter(|m| m.im > 0.0)
+        .map(share)
+        .fold(0.0, f64::max);
+    (0..modes.len())
+        .filter(|&i| {
+            let m = &modes[i];
+            m.im > 0.0
+                && share(m) >= 0.5 * best
+                && (m.frequency / omega_n).ln().abs() <= std::f64::consts::LN_2
+        })
+        .collect()
+}
+
 /// The ε verdict over all modes.
 #[must_use]
 pub fn verdict(modes: &[Mode], epsilon: f64) -> Verdict {
