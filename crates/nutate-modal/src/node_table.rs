@@ -81,14 +81,11 @@ impl NodeTable {
         only(&secs, &SECTIONS, origin)?;
         let nodes = read_nodes(require(&secs, "nodes", origin)?, origin)?;
         let freq = require(&secs, "frequencies", origin)?;
-        let scale = match freq.header.fields.get(1).map(String::as_str) {
-            Some("frequency_hz") => 2.0 * std::f64::consts::PI,
-            _ => 1.0,
-        };
-        let unit = if scale == 1.0 {
-            "frequency_rad_s"
+        let hz = freq.header.fields.get(1).map(String::as_str) == Some("frequency_hz");
+        let (unit, scale) = if hz {
+            ("frequency_hz", 2.0 * std::f64::consts::PI)
         } else {
-            "frequency_hz"
+            ("frequency_rad_s", 1.0)
         };
         freq.expect_header(origin, &["mode", unit])?;
         let mut modes: Vec<NodeMode> = Vec::with_capacity(freq.rows.len());

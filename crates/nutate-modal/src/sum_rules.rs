@@ -61,10 +61,11 @@ pub struct SumRuleReport {
     pub translation_excess: f64,
     /// Largest eigenvalue of Σ H_i H_iᵀ/m_i − J_mount (kg·m²).
     pub rotation_excess: f64,
-    /// Smallest eigenvalue of m𝟙 − Σ P_i P_iᵀ/m_i relative to m: the mass fraction the
-    /// retained modes miss in their least-represented direction (dimensionless).
+    /// Largest eigenvalue of m𝟙 − Σ P_i P_iᵀ/m_i relative to m: the share of the mass the
+    /// retained modes miss in the direction they represent worst (dimensionless; 0 for a
+    /// complete set, > 0 when any mode that moves mass is left out).
     pub translation_missing: f64,
-    /// Smallest eigenvalue of J − Σ H_i H_iᵀ/m_i relative to the largest principal moment
+    /// Largest eigenvalue of J − Σ H_i H_iᵀ/m_i relative to the largest principal moment
     /// of J (dimensionless).
     pub rotation_missing: f64,
     /// The relative tolerance applied, [`SUM_RULE_TOL`].
@@ -93,10 +94,8 @@ impl SumRuleReport {
         }
         let j = &data.inertia;
         let j_max = SymmetricEigen::new(*j).eigenvalues.max().max(0.0);
-        let dp = SymmetricEigen::new(tp - Matrix3::identity() * data.mass)
-            .eigenvalues
-            .max();
-        let dh = SymmetricEigen::new(th - j).eigenvalues.max();
+        let dp = SymmetricEigen::new(tp - Matrix3::identity() * data.mass).eigenvalues;
+        let dh = SymmetricEigen::new(th - j).eigenvalues;
         Self {
             mass: data.mass,
             inertia_diagonal: [j[(0, 0)], j[(1, 1)], j[(2, 2)]],
@@ -105,10 +104,10 @@ impl SumRuleReport {
             rotation_fraction: std::array::from_fn(|k| {
                 (j[(k, k)] > 0.0).then(|| th[(k, k)] / j[(k, k)])
             }),
-            translation_excess: dp,
-            rotation_excess: dh,
-            translation_missing: -dp / data.mass,
-            rotation_missing: if j_max > 0.0 { -dh / j_max } else { 0.0 },
+            translation_excess: dp.max(),
+            rotation_excess: dh.max(),
+            translation_missing: -dp.min() / data.mass,
+            rotation_missing: if j_max > 0.0 { -dh.min() / j_max } else { 0.0 },
             tolerance: SUM_RULE_TOL,
             modes,
         }
