@@ -8,6 +8,7 @@
 //! | [`units`] | `nutate-units` | explicit English ↔ SI conversions at the edges |
 //! | [`kinematics`] | `nutate-kinematics` | rotations, Euler sequences, frame chain, inertia |
 //! | [`modes`] | `nutate-modes` | exact natural modes of a FRUSA-type solar array |
+//! | [`modal`] | `nutate-modal` | modal data files of an appendage: JSON, CSV, node tables, sum rules |
 //! | [`lagrange`] | `nutate-lagrange` | energies → labelled linearized equations |
 //! | [`damping`] | `nutate-damping` | nutation damper, rotor fuel, structural damping |
 //! | [`core`] | `nutate-core` | shared types: linear model, modal data, ODE integrators, traits |
@@ -35,6 +36,7 @@ pub use nutate_core as core;
 pub use nutate_damping as damping;
 pub use nutate_kinematics as kinematics;
 pub use nutate_lagrange as lagrange;
+pub use nutate_modal as modal;
 pub use nutate_modes as modes;
 pub use nutate_montecarlo as montecarlo;
 pub use nutate_orbit as orbit;

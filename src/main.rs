@@ -27,6 +27,8 @@ enum Command {
     Config(cli::config_cmd::Args),
     /// Natural frequencies of the solar array (Fig. 3 with --sweep-tension).
     Modes(cli::modes::Args),
+    /// Modal data files of an appendage: export the configured wing, check a file.
+    Modal(cli::modal::Args),
     /// Labelled linearized equations of motion of the satellite.
     Linearize(cli::linearize::Args),
     /// Eigenvalues, mode labels, nutation mode, decay time and stability verdict.
@@ -52,6 +54,7 @@ fn main() -> ExitCode {
     let result = match &cli.command {
         Command::Config(a) => cli::config_cmd::run(a, g),
         Command::Modes(a) => cli::modes::run(a, g),
+        Command::Modal(a) => cli::modal::run(a, g),
         Command::Linearize(a) => cli::linearize::run(a, g),
         Command::Eigen(a) => cli::stability::run_eigen(a, g),
         Command::Boundary(a) => cli::stability::run_boundary(a, g),

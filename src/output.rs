@@ -325,3 +325,36 @@ pub struct ConfigCheckOutput {
     /// One line per problem, naming the dotted key, the value and the constraint.
     pub problems: Vec<String>,
 }
+
+/// The appendage summary of `nutate modal check --json`.
+#[derive(Debug, Clone, Serialize)]
+pub struct ModalAppendageSummary {
+    /// Mass, kg.
+    pub mass: f64,
+    /// First moment ∫ r dm about the mount, mount axes, kg·m.
+    pub first_moment: [f64; 3],
+    /// Inertia about the mount, rows, kg·m².
+    pub inertia: [[f64; 3]; 3],
+    /// Mode names, in file order.
+    pub modes: Vec<String>,
+    /// Natural frequencies, rad/s, in file order.
+    pub frequencies: Vec<f64>,
+    /// Whether the spin integrals (E_i, F_ij) are present (and consistent: checked).
+    pub spin_integrals: bool,
+}
+
+/// `nutate modal check --json` (schema `nutate/modal-check/1`).
+#[derive(Debug, Clone, Serialize)]
+pub struct ModalCheckOutput {
+    /// `nutate/modal-check/1`.
+    pub schema: String,
+    /// The file checked.
+    pub file: String,
+    /// Its form: `json`, `csv` or `node-table`.
+    pub format: nutate_modal::Format,
+    /// The appendage read (SI, mount axes).
+    pub appendage: ModalAppendageSummary,
+    /// The effective-mass sum rules (`nutate_modal::SumRuleReport`: fractions
+    /// dimensionless, excesses kg and kg·m², per-mode effective masses kg and kg·m²).
+    pub sum_rules: nutate_modal::SumRuleReport,
+}

@@ -177,6 +177,24 @@ fn other_outputs_match_their_schemas() {
     );
 }
 
+/// `nutate modal check --json` matches its schema, and the modal file `nutate modal export`
+/// writes matches `docs/schema/modal.json`.
+#[test]
+fn modal_file_and_check_output_match_their_schemas() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("wing.json");
+    let p = path.to_str().unwrap();
+    let o = nutate(&["modal", "export", "--out", p, "-q"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let file: Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+    let s = schema("modal");
+    assert_eq!(s["properties"]["schema"]["const"], "nutate/modal/1");
+    let mut out = Vec::new();
+    violations(&s, &file, "$", &mut out);
+    assert!(out.is_empty(), "modal: {out:#?}");
+    check("modal-check", &["modal", "check", p, "--json"]);
+}
+
 /// Neutral modes have `decay_time: null` (not a huge number of either sign).
 #[test]
 fn neutral_modes_have_a_null_decay_time() {

@@ -2,6 +2,7 @@
 
 pub mod config_cmd;
 pub mod linearize;
+pub mod modal;
 pub mod modes;
 pub mod montecarlo;
 pub mod od;
