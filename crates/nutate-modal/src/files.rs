@@ -139,7 +139,7 @@ pub fn load(path: &Path, appendage: &str) -> Result<ModalData, ModalFileError> {
     load_with(path, appendage, Reduction::default()).map(|l| l.data)
 }
 
-/// The form [`to_text`] and [`write`] write modal data in.
+/// The form [`to_text`] and [`write()`] write modal data in.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum WriteFormat {
     /// JSON document, schema `nutate/modal/1`.
