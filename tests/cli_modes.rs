@@ -71,6 +71,22 @@ fn modal_export_check_and_reread_the_configured_wing() {
         let o = nutate(&["modal", "check", p]);
         assert!(String::from_utf8_lossy(&o.stdout).contains("effective-mass fractions"));
     }
+    // Explicit mode counts: the default flexible satellite's (1, 1, 1).
+    let small = dir.path().join("small.json");
+    let o = nutate(&[
+        "modal",
+        "export",
+        "--out",
+        small.to_str().unwrap(),
+        "--modes",
+        "1,1,1",
+        "-q",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let want = nutate::modes::Wing::new(&a, [1, 1, 1])
+        .unwrap()
+        .modal_data();
+    assert_eq!(nutate::modal::load(&small, "small").unwrap(), want);
     // A configuration override changes the exported wing.
     let heavy = dir.path().join("heavy.json");
     let o = nutate(&[

@@ -1,8 +1,8 @@
 //! `nutate modal`: modal data files of an appendage (`nutate-modal`, docs/modal.md).
 //!
 //! * `nutate modal export --out FILE [--format json|csv]` writes the configured FRUSA wing
-//!   (`array` section of the configuration, its mode counts per class, as `nutate modes`
-//!   uses them) as a modal file: rigid mass properties about the wing root, the modes with
+//!   (`array` section of the configuration, its mode counts per class as `nutate modes`
+//!   uses them, or `--modes B,T,L`) as a modal file: rigid mass properties about the wing root, the modes with
 //!   P_i and H_i, wing axes, SI.
 //! * `nutate modal check FILE [--mass-normalise] [--json]` reads a modal file (JSON, modal
 //!   CSV or node table, told apart by content), validates it and prints the effective-mass
@@ -44,6 +44,11 @@ enum Command {
         /// Form of the file.
         #[arg(long, value_enum, default_value_t = Format::Json)]
         format: Format,
+        /// Mode counts bending,twisting,lateral (e.g. `1,1,1`, the default flexible
+        /// satellite's `satellite.flexible.modes`); without it the array's own counts
+        /// (`array.bending_modes`, …), as `nutate modes` uses them.
+        #[arg(long, value_name = "B,T,L", value_delimiter = ',')]
+        modes: Option<Vec<usize>>,
     },
     /// Read and validate a modal file or node table; print the sum-rule report.
     Check {
@@ -58,7 +63,7 @@ enum Command {
 /// Runs `nutate modal`.
 pub fn run(args: &Args, g: &Global) -> anyhow::Result<()> {
     match &args.command {
-        Command::Export { out, format } => export(out, *format, g),
+        Command::Export { out, format, modes } => export(out, *format, modes.as_deref(), g),
         Command::Check {
             file,
             mass_normalise,
@@ -66,10 +71,14 @@ pub fn run(args: &Args, g: &Global) -> anyhow::Result<()> {
     }
 }
 
-fn export(out: &Path, format: Format, g: &Global) -> anyhow::Result<()> {
+fn export(out: &Path, format: Format, modes: Option<&[usize]>, g: &Global) -> anyhow::Result<()> {
     let cfg = g.config()?;
     let a = &cfg.array;
-    let counts = [a.bending_modes, a.twisting_modes, a.lateral_modes];
+    let counts = match modes {
+        Some(&[b, t, l]) => [b, t, l],
+        Some(other) => anyhow::bail!("--modes needs three counts B,T,L, got {other:?}"),
+        None => [a.bending_modes, a.twisting_modes, a.lateral_modes],
+    };
     let wing = Wing::new(a, counts).context("wing modes of the configured array")?;
     let data = wing.modal_data();
     let form = match format {
