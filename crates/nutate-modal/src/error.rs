@@ -47,7 +47,7 @@ pub enum ModalFileError {
     },
     /// The JSON text is not a modal document: a syntax error, an unknown or missing key or a
     /// value of the wrong type.
-    #[error("{origin}: line {line}, column {column}: at `{field}`: {message}")]
+    #[error("{origin}: line {line}, column {column}: at `{field}`")]
     Json {
         /// File name or other origin of the text.
         origin: String,
@@ -58,9 +58,7 @@ pub enum ModalFileError {
         /// Dotted path of the offending field (`appendage.modes[0].frequency`; `.` for the
         /// document itself).
         field: String,
-        /// serde_json's description (it names the offending value or key).
-        message: String,
-        /// The underlying error.
+        /// serde_json's error: it names the offending key or value.
         #[source]
         source: serde_json::Error,
     },

@@ -167,7 +167,6 @@ fn json_error(origin: &str, field: String, source: serde_json::Error) -> ModalFi
         line: source.line(),
         column: source.column(),
         field,
-        message: source.to_string(),
         source,
     }
 }

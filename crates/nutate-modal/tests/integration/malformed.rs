@@ -10,7 +10,13 @@ fn sample_json() -> String {
 
 fn refused(text: &str, needles: &[&str]) -> ModalFileError {
     let e = parse(text, "f.txt", Reduction::default()).unwrap_err();
-    let msg = e.to_string();
+    // The message with its chain of sources, as `nutate` prints it.
+    let mut msg = e.to_string();
+    let mut cause = std::error::Error::source(&e);
+    while let Some(c) = cause {
+        msg.push_str(&format!(": {c}"));
+        cause = c.source();
+    }
     for n in needles {
         assert!(msg.contains(n), "{n:?} not in {msg:?}");
     }
