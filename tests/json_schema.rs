@@ -200,6 +200,28 @@ fn spacecraft_examples_run_and_match_the_vehicle_schema() {
         let d = a[k].as_f64().unwrap() - b[k].as_f64().unwrap();
         assert!(d.abs() < 1e-9 * f, "{k}: {a} vs {b}");
     }
+    // The wings from the exported modal file (FRUSA → nutate/modal/1 → modal appendage):
+    // every eigenvalue equal to the preset's to 1e-9 relative (the JSON round trip is
+    // bit-exact, so any difference would be the path's, not the file's).
+    let from_file = json(&nutate(&[
+        "eigen",
+        "--json",
+        "--config",
+        dir.join("paper_modal.toml").to_str().unwrap(),
+    ]));
+    let (x, y) = (
+        preset["eigenvalues"].as_array().unwrap(),
+        from_file["eigenvalues"].as_array().unwrap(),
+    );
+    assert_eq!(x.len(), y.len());
+    for (p, q) in x.iter().zip(y) {
+        let (pr, pi) = (p["re"].as_f64().unwrap(), p["im"].as_f64().unwrap());
+        let (qr, qi) = (q["re"].as_f64().unwrap(), q["im"].as_f64().unwrap());
+        assert!(
+            (pr - qr).hypot(pi - qi) <= 1e-9 * pr.hypot(pi).max(1.0),
+            "{p} vs {q}"
+        );
+    }
 }
 
 /// `nutate vary boundary` on the damper coefficient finds the two limits of `nutate boundary

@@ -166,6 +166,15 @@ fn parse_hint(message: &str, input: &Value) -> Option<String> {
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum ConfigError {
+    /// A `[vehicle]` appendage's modal file could not be loaded.
+    #[error("configuration {path}: loading the vehicle's modal files")]
+    Vehicle {
+        /// The configuration file.
+        path: PathBuf,
+        /// What failed.
+        #[source]
+        source: Box<nutate_spacecraft::SpacecraftError>,
+    },
     /// The file could not be read.
     #[error("cannot read configuration {path}")]
     Io {
@@ -368,7 +377,15 @@ impl NutateConfig {
                     }
                 };
                 let text = read_regular_file(p)?;
-                Self::from_text(&text, toml, &p.display().to_string())?
+                let mut cfg = Self::from_text(&text, toml, &p.display().to_string())?;
+                if let Some(v) = &mut cfg.vehicle {
+                    let dir = p.parent().unwrap_or_else(|| Path::new("."));
+                    v.load_files(dir).map_err(|source| ConfigError::Vehicle {
+                        path: p.to_path_buf(),
+                        source: Box::new(source),
+                    })?;
+                }
+                cfg
             }
         };
         base.with_overrides(overrides)

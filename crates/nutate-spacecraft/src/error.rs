@@ -90,6 +90,38 @@ pub enum SpacecraftError {
     /// A linear-model operation failed.
     #[error(transparent)]
     Core(#[from] nutate_core::CoreError),
+    /// A modal file of an appendage could not be read or fails its checks.
+    #[error("{field}")]
+    ModalFile {
+        /// The appendage's field (`vehicle.appendages[i].model.modal_file.file`).
+        field: String,
+        /// The reader's error.
+        #[source]
+        source: ModalFileSource,
+    },
+}
+
+/// A `nutate-modal` error shared behind an `Arc`, so that [`SpacecraftError`] stays `Clone`
+/// and `PartialEq` (two are equal when they say the same).
+#[derive(Debug, Clone)]
+pub struct ModalFileSource(pub std::sync::Arc<nutate_modal::ModalFileError>);
+
+impl std::fmt::Display for ModalFileSource {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        self.0.fmt(f)
+    }
+}
+
+impl std::error::Error for ModalFileSource {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        self.0.source()
+    }
+}
+
+impl PartialEq for ModalFileSource {
+    fn eq(&self, other: &Self) -> bool {
+        self.0.to_string() == other.0.to_string()
+    }
 }
 
 /// Checks `value` is finite and `>= 0`.

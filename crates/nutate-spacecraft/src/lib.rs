@@ -48,7 +48,7 @@ pub use config::{
     AnalysisConfig, ArrayMountConfig, FlexibleConfig, ModeCounts, ModeDamping, PlatformConfig,
     RotorConfig, SatelliteConfig,
 };
-pub use error::SpacecraftError;
+pub use error::{ModalFileSource, SpacecraftError};
 pub use hybrid::{MassMover, ModalDecoupling, couple_modes};
 pub use satellite::{Damper, DecouplingReport, FlexibleWings, Fuel, Satellite};
 pub use spacecraft::Spacecraft;

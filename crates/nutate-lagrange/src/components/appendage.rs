@@ -1,7 +1,7 @@
 //! An elastic appendage in hybrid coordinates (Likins): a body attached to a frame, deforming
 //! in fixed-base modes with modal coordinates ηᵢ.
 
-use super::bodies::{rotational_energy, validate_inertia};
+use super::bodies::rotational_energy;
 use super::check_nonneg;
 use crate::component::{Component, Context, Contribution};
 use crate::coords::CoordId;
@@ -34,7 +34,9 @@ pub fn validate_modal_data(name: &str, data: &ModalData) -> Result<(), LagrangeE
         }
         check_nonneg(name, "modal frequency", m.frequency, false)?;
     }
-    validate_inertia(name, &data.inertia)?;
+    // The inertia about the mount may have a zero moment (a boom's about its own axis): the
+    // shared check (symmetric, moments ≥ 0, triangle inequality) is the right one here, not a
+    // rigid body's positive definiteness.
     data.validate(name)?;
     Ok(())
 }

@@ -92,6 +92,31 @@ impl Vehicle {
         self.validate().into_iter().next().map_or(Ok(()), Err)
     }
 
+    /// Reads every `modal_file` appendage (`nutate-modal`: JSON, modal CSV or node table,
+    /// validated and sum-rule checked) and puts its data inline, relative paths taken from
+    /// `base` (the configuration file's folder).
+    ///
+    /// # Errors
+    /// [`SpacecraftError::ModalFile`] naming the appendage's field.
+    pub fn load_files(&mut self, base: &std::path::Path) -> Result<(), SpacecraftError> {
+        for (i, a) in self.appendages.iter_mut().enumerate() {
+            if let AppendageModel::ModalFile { file } = &a.model {
+                let path = base.join(file);
+                let data = nutate_modal::load(&path, &a.name).map_err(|source| {
+                    SpacecraftError::ModalFile {
+                        field: format!(
+                            "vehicle.appendages[{i}].model.modal_file.file = {}",
+                            path.display()
+                        ),
+                        source: crate::error::ModalFileSource(std::sync::Arc::new(source)),
+                    }
+                })?;
+                a.model = AppendageModel::Modal { data };
+            }
+        }
+        Ok(())
+    }
+
     /// Unknown carriers and repeated names.
     fn name_problems(&self) -> Vec<SpacecraftError> {
         let mut out = Vec::new();
