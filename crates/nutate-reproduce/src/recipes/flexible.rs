@@ -721,7 +721,7 @@ pub fn fig10_flexible(ctx: &Ctx, spins: &[f64]) -> Result<(Vec<Series>, Finding)
         )
         .color(1),
         Series::new(
-            "rigid twin (same wing), Re(N) > 10⁻⁶",
+            "rigid twin (same wing), Re(N) > 10⁻⁶ (on the ▲: the high array has the default's mass)",
             Style::Points,
             spins.to_vec(),
             get(|p| p.rigid),
