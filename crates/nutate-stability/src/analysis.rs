@@ -155,22 +155,29 @@ pub(crate) fn make_mode(sys: &StateSpace, l: C64, v: &[C64]) -> Mode {
     }
 }
 
+/// A mode's nutation (α̇) share.
+fn share(m: &Mode) -> f64 {
+    m.participation
+        .get(groups::NUTATION)
+        .copied()
+        .unwrap_or(0.0)
+}
+
+/// The largest nutation share among the oscillatory modes (Im λ > 0).
+fn best_share(modes: &[Mode]) -> f64 {
+    modes
+        .iter()
+        .filter(|m| m.im > 0.0)
+        .map(share)
+        .fold(0.0, f64::max)
+}
+
 /// The nutation mode's index among `modes`, relative to the expected frequency `omega_n`.
 ///
 /// # Errors
 /// [`StabilityError::NoNutationMode`] if no oscillatory mode has α̇ content.
 pub fn nutation_index(modes: &[Mode], omega_n: f64) -> Result<usize, StabilityError> {
-    let share = |m: &Mode| {
-        m.participation
-            .get(groups::NUTATION)
-            .copied()
-            .unwrap_or(0.0)
-    };
-    let best = modes
-        .iter()
-        .filter(|m| m.im > 0.0)
-        .map(share)
-        .fold(0.0, f64::max);
+    let best = best_share(modes);
     if best.is_nan() || best <= 0.0 {
         return Err(StabilityError::NoNutationMode);
     }
@@ -191,17 +198,7 @@ pub fn nutation_index(modes: &[Mode], omega_n: f64) -> Result<usize, StabilityEr
 /// stability boundary.
 #[must_use]
 pub fn nutation_family(modes: &[Mode], omega_n: f64) -> Vec<usize> {
-    let share = |m: &Mode| {
-        m.participation
-            .get(groups::NUTATION)
-            .copied()
-            .unwrap_or(0.0)
-    };
-    let best = modes
-        .iter()
-        .filter(|m| m.im > 0.0)
-        .map(share)
-        .fold(0.0, f64::max);
+    let best = best_share(modes);
     (0..modes.len())
         .filter(|&i| {
             let m = &modes[i];
