@@ -220,6 +220,20 @@ pub struct BoundaryCdOutput {
     pub upper_lb_s_per_ft: Option<f64>,
 }
 
+impl BoundaryCdOutput {
+    /// The output of one band search, with the limits also in lbf·s/ft.
+    #[must_use]
+    pub fn new(band: nutate_stability::boundary::CdBand) -> Self {
+        let lb = |x: Option<f64>| x.map(nutate_units::n_s_per_m_to_lbf_s_per_ft);
+        Self {
+            schema: schema("boundary-cd"),
+            lower_lb_s_per_ft: lb(band.lower),
+            upper_lb_s_per_ft: lb(band.upper),
+            band,
+        }
+    }
+}
+
 /// `nutate boundary ratio --json` (schema `nutate/boundary-ratio/1`).
 #[derive(Debug, Clone, Serialize)]
 pub struct BoundaryRatioOutput {
@@ -233,6 +247,20 @@ pub struct BoundaryRatioOutput {
     pub threshold: f64,
     /// The boundary R*; `null` if stable over the whole searched range.
     pub inertia_ratio: Option<f64>,
+}
+
+impl BoundaryRatioOutput {
+    /// The output of one inertia-ratio boundary search.
+    #[must_use]
+    pub fn new(r: &crate::api::stability::RatioBoundary) -> Self {
+        Self {
+            schema: schema("boundary-ratio"),
+            damping_coefficient: r.damping_coefficient,
+            spin_rate: r.spin_rate,
+            threshold: r.threshold,
+            inertia_ratio: r.inertia_ratio,
+        }
+    }
 }
 
 /// `nutate sweep --json` (schema `nutate/sweep/1`).

@@ -88,6 +88,15 @@ classify!(nutate::orbit::OrbitError, OrbitError);
 classify!(nutate::montecarlo::MonteCarloError, MonteCarloError);
 classify!(nutate::reproduce::ReproduceError, NutateError);
 
+impl Classified for nutate::api::stability::QueryError {
+    fn exception(&self, message: String) -> PyErr {
+        match self {
+            Self::Input(e) => e.exception(message),
+            Self::Stability(e) => e.exception(message),
+        }
+    }
+}
+
 /// The Python exception of a library error.
 pub(crate) fn to_py_err<E: Classified>(e: &E) -> PyErr {
     e.exception(chain(e))

@@ -4,11 +4,11 @@ use crate::convert::{load_config, numbers, ser_to_py, vector};
 use crate::errors::{self, to_py_err};
 use numpy::{Complex64, PyArray1};
 use nutate::api::stability::{
-    RatioQuery, boundary_cd as band, boundary_ratio as ratio, sweep as grid,
+    RatioQuery, SweepAxes, boundary_cd as band, boundary_ratio as ratio, eigen as analyze,
+    sweep as grid,
 };
 use nutate::spacecraft::AssemblyKind;
-use nutate::stability::{AnalysisOptions, Solver, analyze};
-use nutate::units::n_s_per_m_to_lbf_s_per_ft;
+use nutate::stability::{AnalysisOptions, Solver};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
@@ -134,17 +134,18 @@ pub(crate) fn boundary_cd<'py>(
     let b = py
         .detach(|| band(&desc, ratio, spin))
         .map_err(|e| to_py_err(&e))?;
-    let out = ser_to_py(py, &b)?;
+    let best = b.best;
+    // The command's JSON object, without its schema tag.
+    let out = ser_to_py(py, &nutate::output::BoundaryCdOutput::new(b))?;
     let d = out.cast::<PyDict>()?;
-    d.set_item("lower_lb_s_per_ft", b.lower.map(n_s_per_m_to_lbf_s_per_ft))?;
-    d.set_item("upper_lb_s_per_ft", b.upper.map(n_s_per_m_to_lbf_s_per_ft))?;
-    d.set_item("best", (b.best.0, b.best.1))?;
+    d.del_item("schema")?;
+    d.set_item("best", best)?;
     Ok(out)
 }
 
 /// The inertia-ratio boundary R* at one damper coefficient (``nutate boundary ratio``).
 ///
-/// ``cd``: damper coefficient [N s/m] (SI; the command line's ``--cd`` is in lb-s/ft);
+/// ``cd``: damper coefficient [N s/m] (SI, as a bare ``--cd`` of the command line);
 /// ``spin``: spin rate [rad/s]; ``rotor_only``: damper locked (the paper's Fig. 10);
 /// ``epsilon``: instability threshold ε [1/s]. Returns a dict: ``damping_coefficient``
 /// [N s/m], ``spin_rate`` [rad/s], ``threshold`` [1/s], ``inertia_ratio`` (R*, unstable
@@ -195,16 +196,11 @@ pub(crate) fn sweep<'py>(
     let ratios = numbers(ratios, "ratios")?;
     let spins = spins.map(|s| numbers(s, "spins")).transpose()?;
     let cds = cds.map(|c| numbers(c, "cds")).transpose()?;
-    let shape = (
-        ratios.len(),
-        spins
-            .as_ref()
-            .map_or(desc.satellite.spin_rates.len(), Vec::len),
-        cds.as_ref().map_or(1, Vec::len),
-    );
+    let axes = SweepAxes::new(&desc, &ratios, spins.as_deref(), cds.as_deref());
+    let shape = (axes.ratios.len(), axes.spins.len(), axes.cds.len());
     let none = |_: usize, _: usize| {};
     let points = py
-        .detach(|| grid(&desc, &ratios, spins.as_deref(), cds.as_deref(), &none))
+        .detach(|| grid(&desc, &axes, &none))
         .map_err(|e| to_py_err(&e))?;
     let d = PyDict::new(py);
     let col = |f: fn(&nutate::stability::sweep::SweepPoint) -> f64| {

@@ -15,11 +15,13 @@
 use super::{Global, print_json};
 use anyhow::Context;
 use indicatif::{ProgressBar, ProgressStyle};
+use nutate::api::stability::{
+    RatioQuery, SweepAxes, boundary_cd, boundary_ratio, eigen, ratio_search_range, sweep,
+};
 use nutate_spacecraft::{AssemblyKind, groups};
-use nutate_stability::boundary::{BoundaryOptions, cd_band, ratio_boundary};
 use nutate_stability::eigen::Solver;
-use nutate_stability::sweep::{SweepPoint, grid, linspace};
-use nutate_stability::{AnalysisOptions, EigenReport, analyze};
+use nutate_stability::sweep::{SweepPoint, linspace};
+use nutate_stability::{AnalysisOptions, EigenReport};
 use nutate_units::n_s_per_m_to_lbf_s_per_ft;
 
 /// Eigen-solver choice on the command line.
@@ -131,7 +133,7 @@ pub fn run_eigen(args: &EigenArgs, g: &Global) -> anyhow::Result<()> {
         },
         solver: solver(args.solver),
     };
-    let rep: EigenReport = analyze(&desc, &options).context("eigen-analysis")?;
+    let rep: EigenReport = eigen(&desc, &options).context("eigen-analysis")?;
     let n = rep.nutation();
     if g.json {
         return print_json(&nutate::output::EigenOutput::new(&rep));
@@ -200,25 +202,16 @@ pub fn run_eigen(args: &EigenArgs, g: &Global) -> anyhow::Result<()> {
 
 /// Runs `nutate boundary`.
 pub fn run_boundary(args: &BoundaryArgs, g: &Global) -> anyhow::Result<()> {
-    let mut desc = g.config()?.spacecraft();
-    let cfg = &mut desc.satellite;
+    let desc = g.config()?.spacecraft();
     match &args.kind {
         BoundaryKind::Cd { ratio, spin } => {
-            if let Some(r) = ratio {
-                cfg.rotor.inertia_ratio = Some(*r);
-            }
-            if let Some(w) = spin {
-                cfg.spin_rate = quantity("--spin", w, "rad/s")?;
-            }
-            revalidate(&desc, "--ratio/--spin")?;
-            let band = cd_band(&desc, &BoundaryOptions::default())?;
-            let lb = |x: Option<f64>| x.map(n_s_per_m_to_lbf_s_per_ft);
-            let out = nutate::output::BoundaryCdOutput {
-                schema: nutate::output::schema("boundary-cd"),
-                lower_lb_s_per_ft: lb(band.lower),
-                upper_lb_s_per_ft: lb(band.upper),
-                band,
-            };
+            let spin = spin
+                .as_deref()
+                .map(|w| quantity("--spin", w, "rad/s"))
+                .transpose()?;
+            let band = boundary_cd(&desc, *ratio, spin)
+                .with_context(|| options_given(&[("--ratio", *ratio), ("--spin", spin)]))?;
+            let out = nutate::output::BoundaryCdOutput::new(band);
             if g.json {
                 return print_json(&out);
             }
@@ -261,46 +254,39 @@ pub fn run_boundary(args: &BoundaryArgs, g: &Global) -> anyhow::Result<()> {
             rotor_only,
             epsilon,
         } => {
-            if let Some(c) = cd {
-                cfg.damper.damping_coefficient = quantity("--cd", c, "N*s/m")?;
-            }
-            if let Some(w) = spin {
-                cfg.spin_rate = quantity("--spin", w, "rad/s")?;
-            }
-            if *rotor_only {
-                cfg.damper.mode = nutate_damping::BodyMode::Locked;
-            }
-            anyhow::ensure!(
-                epsilon.is_finite() && *epsilon >= 0.0,
-                "--epsilon = {epsilon:e}: must be finite and >= 0 (1/s)"
-            );
-            let opts = BoundaryOptions {
-                threshold: *epsilon,
-                ..BoundaryOptions::default()
+            let query = RatioQuery {
+                damping_coefficient: cd
+                    .as_deref()
+                    .map(|c| quantity("--cd", c, "N*s/m"))
+                    .transpose()?,
+                spin_rate: spin
+                    .as_deref()
+                    .map(|w| quantity("--spin", w, "rad/s"))
+                    .transpose()?,
+                rotor_only: *rotor_only,
+                epsilon: *epsilon,
             };
-            let (damping_coefficient, spin_rate) = (cfg.damper.damping_coefficient, cfg.spin_rate);
-            revalidate(&desc, "--cd/--spin")?;
-            let r = ratio_boundary(&desc, &opts)?;
-            let out = nutate::output::BoundaryRatioOutput {
-                schema: nutate::output::schema("boundary-ratio"),
-                damping_coefficient,
-                spin_rate,
-                threshold: *epsilon,
-                inertia_ratio: r,
-            };
+            let r = boundary_ratio(&desc, &query).with_context(|| {
+                options_given(&[
+                    ("--cd", query.damping_coefficient),
+                    ("--spin", query.spin_rate),
+                    ("--epsilon", Some(query.epsilon)),
+                ])
+            })?;
+            let out = nutate::output::BoundaryRatioOutput::new(&r);
             if g.json {
                 return print_json(&out);
             }
-            match r {
-                Some(r) => println!(
-                    "inertia-ratio boundary R* = {r:.10} (c_d = {:.6e} lb-s/ft, ω_s = {} rad/s, Re N > {:e}): unstable below, stable above",
+            match r.inertia_ratio {
+                Some(ratio) => println!(
+                    "inertia-ratio boundary R* = {ratio:.10} (c_d = {:.6e} lb-s/ft, ω_s = {} rad/s, Re N > {:e}): unstable below, stable above",
                     n_s_per_m_to_lbf_s_per_ft(out.damping_coefficient),
                     out.spin_rate,
                     epsilon
                 ),
                 None => println!(
                     "stable over the whole searched range {:?}",
-                    opts.ratio_range
+                    ratio_search_range()
                 ),
             }
         }
@@ -308,21 +294,22 @@ pub fn run_boundary(args: &BoundaryArgs, g: &Global) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// The command-line options given, with their SI values, for an error's context.
+fn options_given(options: &[(&str, Option<f64>)]) -> String {
+    let given: Vec<String> = options
+        .iter()
+        .filter_map(|(name, v)| v.map(|x| format!("{name} {x:e}")))
+        .collect();
+    if given.is_empty() {
+        "with the configured values".into()
+    } else {
+        format!("with {}", given.join(", "))
+    }
+}
+
 /// A command-line quantity: a bare number in `unit` (SI), or a number with its unit.
 fn quantity(option: &str, text: &str, unit: &str) -> anyhow::Result<f64> {
     nutate_units::quantity::to_si(text, unit).with_context(|| format!("{option} {text}"))
-}
-
-/// The configuration check of `nutate config check`, again, on a description that
-/// command-line options changed.
-fn revalidate(desc: &nutate_spacecraft::Spacecraft, options: &str) -> anyhow::Result<()> {
-    let problems = nutate::config::spacecraft_problems(desc);
-    anyhow::ensure!(
-        problems.is_empty(),
-        "invalid configuration with {options}:\n  {}",
-        problems.join("\n  ")
-    );
-    Ok(())
 }
 
 /// Parses `start:stop:count` or a comma list of quantities in `unit` (bare numbers are SI);
@@ -357,48 +344,40 @@ fn parse_list(option: &str, s: &str, unit: &str, max: usize) -> anyhow::Result<V
 /// Runs `nutate sweep`.
 pub fn run_sweep(args: &SweepArgs, g: &Global) -> anyhow::Result<()> {
     let desc = g.config()?.spacecraft();
-    let cfg = &desc.satellite;
     let max = g.max_points;
     let ratios = parse_list("--ratios", &args.ratios, "1", max)?;
-    let spins = match &args.spins {
-        Some(s) => parse_list("--spins", s, "rad/s", max)?,
-        None => cfg.spin_rates.clone(),
-    };
-    let cds = match &args.cds {
-        Some(s) => parse_list("--cds", s, "N*s/m", max)?,
-        None => vec![cfg.damper.damping_coefficient],
-    };
-    let total = ratios.len() * spins.len() * cds.len();
+    let spins = args
+        .spins
+        .as_deref()
+        .map(|s| parse_list("--spins", s, "rad/s", max))
+        .transpose()?;
+    let cds = args
+        .cds
+        .as_deref()
+        .map(|s| parse_list("--cds", s, "N*s/m", max))
+        .transpose()?;
+    let axes = SweepAxes::new(&desc, &ratios, spins.as_deref(), cds.as_deref());
+    let total = axes.points();
     anyhow::ensure!(
         total <= max,
         "sweep of {} ratios × {} spin rates × {} c_d = {total} grid points exceeds \
          --max-points {max}",
-        ratios.len(),
-        spins.len(),
-        cds.len()
+        axes.ratios.len(),
+        axes.spins.len(),
+        axes.cds.len()
     );
-    // Every grid point must be a configuration `config check` accepts.
-    for (name, values, unit) in [
-        ("--ratios", &ratios, ""),
-        ("--spins", &spins, "rad/s"),
-        ("--cds", &cds, "N s/m"),
-    ] {
-        if let Some(x) = values.iter().find(|x| !x.is_finite() || **x < 0.0) {
-            anyhow::bail!("{name}: {x:e} {unit} must be finite and >= 0");
-        }
-    }
-    let total = total as u64;
     let bar = if g.quiet {
         ProgressBar::hidden()
     } else {
-        ProgressBar::new(total)
+        ProgressBar::new(total as u64)
     };
     bar.set_style(
         ProgressStyle::with_template("sweep {bar:40} {pos}/{len} {elapsed}")
             .unwrap_or_else(|_| ProgressStyle::default_bar()),
     );
     let progress = |done: usize, _total: usize| bar.set_position(done as u64);
-    let points: Vec<SweepPoint> = grid(&desc, &ratios, &spins, &cds, &progress)?;
+    let points: Vec<SweepPoint> =
+        sweep(&desc, &axes, &progress).context("sweep of --ratios × --spins × --cds")?;
     bar.finish_and_clear();
     if g.json {
         return print_json(&nutate::output::SweepOutput {
