@@ -44,13 +44,13 @@ pub(crate) fn to_py<'py>(py: Python<'py>, v: &Value) -> PyResult<Bound<'py, PyAn
     })
 }
 
-/// A serialisable value as Python objects (through its JSON tree).
-pub(crate) fn ser_to_py<'py, T: serde::Serialize>(
+/// A serialisable value as Python objects: what [`to_py`] gives for its JSON tree, built
+/// directly ([`crate::pyser`]).
+pub(crate) fn ser_to_py<'py, T: serde::Serialize + ?Sized>(
     py: Python<'py>,
     v: &T,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let tree = serde_json::to_value(v).map_err(|e| errors::internal(&e.to_string()))?;
-    to_py(py, &tree)
+    Ok(crate::pyser::to_python(py, v)?)
 }
 
 /// A Python object as a JSON tree: dict (str keys), list/tuple, bool, int, float (finite),

@@ -9,6 +9,7 @@ mod errors;
 mod model;
 mod montecarlo;
 mod od;
+mod pyser;
 mod stability;
 
 use pyo3::prelude::*;
