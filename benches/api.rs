@@ -6,9 +6,10 @@
 #![allow(missing_docs)]
 
 use criterion::{Criterion, criterion_group, criterion_main};
+use nutate::config::NutateConfig;
 use nutate::montecarlo::{MonteCarloConfig, Plan, Uncertain, no_progress};
 use nutate::spacecraft::AssemblyKind;
-use nutate::stability::{AnalysisOptions, Solver, analyze};
+use nutate::stability::{AnalysisOptions, Family, Solver, analyze};
 use std::hint::black_box;
 
 fn python_baseline(c: &mut Criterion) {
@@ -32,7 +33,7 @@ fn python_baseline(c: &mut Criterion) {
 /// The rigid satellite with a log-normal damper coefficient (σ of ln c_d = 1) and a normal
 /// spin rate (σ = 0.3 rad/s), as in the crate's tests.
 fn rigid_plan() -> Plan {
-    let cfg = nutate::config::NutateConfig::default();
+    let cfg = NutateConfig::default();
     let mc = MonteCarloConfig {
         parameters: vec![
             Uncertain::log_normal("satellite.damper.damping_coefficient", None, 1.0),
@@ -46,6 +47,36 @@ fn rigid_plan() -> Plan {
 fn montecarlo(c: &mut Criterion) {
     let plan = rigid_plan();
     let mut g = c.benchmark_group("montecarlo_rigid");
+    // The stages of one sample: the draw, the sample's description, its resolution (the
+    // satellite section's check and the derived numbers), assembly and eigen-analysis.
+    let values = plan.draw(7);
+    g.bench_function("stage_draw", |b| {
+        b.iter(|| black_box(plan.draw(black_box(7))))
+    });
+    g.bench_function("stage_description", |b| {
+        b.iter(|| black_box(plan.description(black_box(&values)).unwrap()))
+    });
+    // The same description read back from the whole nominal tree (the definition the
+    // per-section read is tested equal to).
+    g.bench_function("stage_description_whole_tree", |b| {
+        b.iter(|| black_box(plan.description_from_tree(black_box(&values)).unwrap()))
+    });
+    let family = Family::new(
+        &NutateConfig::default().spacecraft(),
+        AssemblyKind::Reference,
+    )
+    .unwrap();
+    let desc = plan.description(&values).unwrap();
+    g.bench_function("stage_resolve", |b| {
+        b.iter(|| black_box(family.resolve(black_box(&desc)).unwrap()))
+    });
+    let sat = family.resolve(&desc).unwrap();
+    g.bench_function("stage_assemble", |b| {
+        b.iter(|| black_box(family.model(black_box(&sat)).unwrap()))
+    });
+    g.bench_function("stage_analyze", |b| {
+        b.iter(|| black_box(family.analyze(black_box(&sat)).unwrap()))
+    });
     let mut i = 0u64;
     g.bench_function("one_sample", |b| {
         b.iter(|| {

@@ -59,6 +59,44 @@ impl KeyPath {
         }
     }
 
+    /// The leading object fields of the path (at most `depth` of them) and the path below
+    /// them.
+    pub(crate) fn split(&self, depth: usize) -> (Vec<String>, Self) {
+        let fields = self
+            .steps
+            .iter()
+            .take(depth)
+            .map_while(|s| match s {
+                Step::Field(f) => Some(f.clone()),
+                Step::Index(_) => None,
+            })
+            .collect::<Vec<_>>();
+        let rest = Self {
+            steps: self.steps[fields.len()..].to_vec(),
+        };
+        (fields, rest)
+    }
+
+    /// The node at this path (`None` if the tree has another shape).
+    pub(crate) fn get<'a>(&self, tree: &'a Value) -> Option<&'a Value> {
+        let mut node = tree;
+        for step in &self.steps {
+            node = match (step, node) {
+                (Step::Field(f), Value::Object(map)) => map.get(f)?,
+                (Step::Index(i), Value::Array(items)) => items.get(*i)?,
+                _ => return None,
+            };
+        }
+        Some(node)
+    }
+
+    /// The path of object fields `fields`.
+    pub(crate) fn fields(fields: &[String]) -> Self {
+        Self {
+            steps: fields.iter().cloned().map(Step::Field).collect(),
+        }
+    }
+
     /// Sets the leaf to `x` (a finite number; the tree was resolved against, so every step
     /// exists). Returns false if the tree has changed shape.
     pub(crate) fn set(&self, tree: &mut Value, x: f64) -> bool {

@@ -49,6 +49,7 @@ mod distribution;
 mod error;
 mod keys;
 mod run;
+mod sections;
 pub mod stats;
 mod summary;
 

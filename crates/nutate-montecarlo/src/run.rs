@@ -6,6 +6,7 @@ use crate::config::{InvalidSamples, MonteCarloConfig, check_samples};
 use crate::distribution::{Resolved, stream};
 use crate::error::{MonteCarloError, SampleProblem};
 use crate::keys::KeyPath;
+use crate::sections::{Sections, cannot_store};
 use nutate_spacecraft::Spacecraft;
 use nutate_stability::Family;
 use rayon::prelude::*;
@@ -67,6 +68,8 @@ pub struct Plan {
     paths: Vec<KeyPath>,
     distributions: Vec<Resolved>,
     family: Family,
+    /// The sections the keys lie in, re-read per sample (`None`: the whole tree is).
+    sections: Option<Sections>,
     /// Whether every sample has the nominal wing (no key under `array.` or
     /// `satellite.flexible.`), so the family's wing modes serve every sample.
     shared_wing: bool,
@@ -121,6 +124,7 @@ impl Plan {
         let family =
             Family::new(base, cfg.assembly).map_err(|e| MonteCarloError::Nominal(Box::new(e)))?;
         Ok(Self {
+            sections: Sections::new(base, &tree, &paths),
             tree,
             keys: cfg.parameters.iter().map(|p| p.key.clone()).collect(),
             paths,
@@ -167,18 +171,40 @@ impl Plan {
             .collect()
     }
 
-    /// The description of sample `index` with its drawn values.
+    /// The description of a sample with the drawn `values`: the nominal description with
+    /// the sections holding the keys re-read with the values set (the same description as
+    /// [`Self::description_from_tree`], to the bit, for less work).
     ///
     /// # Errors
     /// [`SampleProblem::Type`] if a value does not fit its field.
     pub fn description(&self, values: &[f64]) -> Result<Spacecraft, SampleProblem> {
+        match &self.sections {
+            Some(sections) => sections.description(self.family.base(), values),
+            None => self.description_from_tree(values),
+        }
+    }
+
+    /// The description of a sample with the drawn `values`, read back from the whole
+    /// nominal description's JSON tree with the values set: the definition of a sample's
+    /// description (the keys mean what `--set` means), which [`Self::description`] follows.
+    ///
+    /// # Errors
+    /// [`SampleProblem::Type`] if a value does not fit its field.
+    pub fn description_from_tree(&self, values: &[f64]) -> Result<Spacecraft, SampleProblem> {
         let mut tree = self.tree.clone();
         for (path, &x) in self.paths.iter().zip(values) {
             if !path.set(&mut tree, x) {
-                return Err(SampleProblem::Type(format!("{x:e} cannot be stored")));
+                return Err(cannot_store(x));
             }
         }
         Spacecraft::deserialize(tree).map_err(|e| SampleProblem::Type(e.to_string()))
+    }
+
+    /// Whether [`Self::description`] re-reads only the sections of the keys (otherwise it
+    /// is [`Self::description_from_tree`]).
+    #[must_use]
+    pub fn reads_sections(&self) -> bool {
+        self.sections.is_some()
     }
 
     fn label(&self, values: &[f64]) -> String {

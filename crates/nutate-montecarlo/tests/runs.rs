@@ -204,3 +204,110 @@ fn configuration_errors_name_the_field() {
         .unwrap_err();
     assert!(matches!(e, MonteCarloError::TooManySamples { .. }), "{e}");
 }
+
+/// Keys in six sections (list entries, an optional given its centre, the wing, an integer
+/// mode count that no real draw fits, a spread wide enough for unphysical samples), so that
+/// every kind of sample occurs.
+fn many_sections_plan(seed: u64) -> Plan {
+    let base = Spacecraft::default();
+    let mut cfg = config(vec![
+        Uncertain::log_normal(CD, None, 1.0),
+        Uncertain::normal("satellite.spin_rate", None, 2.0),
+        Uncertain::normal("satellite.spin_rates.1", None, 0.5),
+        Uncertain::log_normal("satellite.fuel.viscosity", None, 0.5),
+        Uncertain::normal("satellite.rotor.inertia_ratio", Some(0.9), 0.2),
+        Uncertain::uniform("array.length", 10.0, 20.0),
+        Uncertain::normal("satellite.damper.mass", None, 0.5),
+    ]);
+    cfg.seed = seed;
+    cfg.invalid_samples = InvalidSamples::Discard;
+    Plan::new(&base, &cfg).unwrap()
+}
+
+#[test]
+fn section_descriptions_equal_the_whole_tree_read_back() {
+    // The per-sample description re-reads only the sections of the keys; the definition is
+    // the whole description's JSON tree with the values set, read back. Same value, same
+    // error, for every sample (valid or not).
+    let plan = many_sections_plan(3);
+    assert!(plan.reads_sections());
+    let (mut valid, mut invalid) = (0, 0);
+    for index in 0..300 {
+        let values = plan.draw(index);
+        let fast = plan.description(&values);
+        let tree = plan.description_from_tree(&values);
+        assert_eq!(fast, tree, "sample {index}");
+        // Field by field equality of f64 is bitwise here except for signed zeros and NaN,
+        // neither of which a finite description holds; compare the JSON text as well.
+        assert_eq!(
+            fast.as_ref()
+                .map(|d| serde_json::to_string(d).unwrap())
+                .ok(),
+            tree.as_ref()
+                .map(|d| serde_json::to_string(d).unwrap())
+                .ok()
+        );
+        match plan.evaluate(index).unwrap().outcome {
+            Some(_) => valid += 1,
+            None => invalid += 1,
+        }
+    }
+    // Both kinds of sample occurred, so both paths were compared on both.
+    assert!(
+        valid > 0 && invalid > 0,
+        "{valid} valid, {invalid} discarded"
+    );
+    // An integer field: no drawn float fits it, the same refusal on both paths.
+    let base = Spacecraft::default();
+    let cfg = MonteCarloConfig {
+        invalid_samples: InvalidSamples::Discard,
+        ..config(vec![Uncertain::normal(
+            "satellite.flexible.modes.bending",
+            Some(2.0),
+            0.5,
+        )])
+    };
+    let plan = Plan::new(&base, &cfg).unwrap();
+    assert!(plan.reads_sections());
+    let values = plan.draw(0);
+    let fast = plan.description(&values).unwrap_err();
+    assert_eq!(fast, plan.description_from_tree(&values).unwrap_err());
+    assert!(fast.to_string().contains("expected usize"), "{fast}");
+    // A non-finite value cannot be stored, the same message on both paths.
+    let inf = [f64::INFINITY];
+    assert_eq!(
+        plan.description(&inf).unwrap_err(),
+        plan.description_from_tree(&inf).unwrap_err()
+    );
+}
+
+#[test]
+fn sample_outcomes_equal_the_single_sample_analysis() {
+    // Each sample's outcome is the deterministic analysis of its description (the whole
+    // tree read back, then analysed as `analyze` does with the reference assembly), bit
+    // for bit.
+    let plan = many_sections_plan(8);
+    let samples = plan.run(0, 60, &no_progress).unwrap();
+    let options = AnalysisOptions {
+        assembly: AssemblyKind::Reference,
+        ..AnalysisOptions::default()
+    };
+    let mut compared = 0;
+    for e in &samples.evaluations {
+        let Some(o) = e.outcome else { continue };
+        let desc = plan.description_from_tree(&e.values).unwrap();
+        let rep = analyze(&desc, &options).unwrap();
+        let n = rep.nutation();
+        assert_eq!(o.stable, rep.verdict.is_stable());
+        for (a, b) in [
+            (o.max_growth_rate, rep.verdict.max_growth_rate),
+            (o.nutation_re, n.re),
+            (o.nutation_frequency, n.frequency),
+            (o.decay_time, n.decay_time),
+        ] {
+            assert_eq!(a.to_bits(), b.to_bits(), "sample {}", e.index);
+        }
+        compared += 1;
+    }
+    assert!(compared > 10, "{compared}");
+}
