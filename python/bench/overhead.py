@@ -26,6 +26,8 @@ def per_call(stmt, number):
 
 def main():
     samples = int(sys.argv[1]) if len(sys.argv) > 1 else 100_000
+    load = ", ".join(f"{x:.2f}" for x in os.getloadavg())
+    print(f"load average (1, 5, 15 min): {load}")
     nutate.eigen()  # warm up (first-touch allocations, the per-thread eigen workspace)
     t_eigen = per_call(nutate.eigen, 2000)
     t_noop = per_call(nutate.config_default, 2000)
