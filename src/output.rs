@@ -169,27 +169,18 @@ impl EigenOutput {
     /// The output of one eigen-analysis.
     #[must_use]
     pub fn new(rep: &EigenReport) -> Self {
-        let eps = rep.verdict.epsilon;
-        let n = rep.nutation();
+        let (eigenvalues, modes, nutation, verdict) =
+            spectrum(&rep.modes, rep.nutation_mode, &rep.verdict);
         Self {
             schema: schema("eigen"),
             inertia_ratio: rep.inertia_ratio,
             spin_rate: rep.spin_rate,
             eq3_nutation_frequency: rep.eq3_nutation_frequency,
-            eigenvalues: rep
-                .modes
-                .iter()
-                .map(|m| Complex { re: m.re, im: m.im })
-                .collect(),
-            modes: rep.modes.iter().map(|m| ModeOutput::new(m, eps)).collect(),
+            eigenvalues,
+            modes,
             nutation_mode: rep.nutation_mode,
-            nutation: NutationOutput {
-                re: n.re,
-                im: n.im,
-                frequency: n.frequency,
-                decay_time: decay_time(n.re, eps),
-            },
-            verdict: VerdictOutput::new(&rep.verdict),
+            nutation,
+            verdict,
             solver: rep.solver.clone(),
             max_residual: rep.max_residual,
             state_names: rep.state_names.clone(),
@@ -198,6 +189,31 @@ impl EigenOutput {
             assembly: rep.assembly,
         }
     }
+}
+
+/// The eigenvalues, modes, nutation mode and verdict of one analysis in output form (the
+/// neutral convention of the verdict's ε).
+fn spectrum(
+    modes: &[Mode],
+    nutation_mode: usize,
+    verdict: &nutate_stability::Verdict,
+) -> (Vec<Complex>, Vec<ModeOutput>, NutationOutput, VerdictOutput) {
+    let eps = verdict.epsilon;
+    let n = &modes[nutation_mode];
+    (
+        modes
+            .iter()
+            .map(|m| Complex { re: m.re, im: m.im })
+            .collect(),
+        modes.iter().map(|m| ModeOutput::new(m, eps)).collect(),
+        NutationOutput {
+            re: n.re,
+            im: n.im,
+            frequency: n.frequency,
+            decay_time: decay_time(n.re, eps),
+        },
+        VerdictOutput::new(verdict),
+    )
 }
 
 /// `nutate eigen --json` for a `[vehicle]` description (schema `nutate/eigen-vehicle/1`).
@@ -235,27 +251,18 @@ impl VehicleEigenOutput {
     /// The output of one vehicle analysis.
     #[must_use]
     pub fn new(rep: &nutate_stability::VehicleReport) -> Self {
-        let eps = rep.verdict.epsilon;
-        let n = rep.nutation();
+        let (eigenvalues, modes, nutation, verdict) =
+            spectrum(&rep.modes, rep.nutation_mode, &rep.verdict);
         Self {
             schema: schema("eigen-vehicle"),
             name: rep.name.clone(),
             inertial_nutation_frequency: rep.inertial_nutation_frequency,
             bus_nutation_frequency: rep.bus_nutation_frequency,
-            eigenvalues: rep
-                .modes
-                .iter()
-                .map(|m| Complex { re: m.re, im: m.im })
-                .collect(),
-            modes: rep.modes.iter().map(|m| ModeOutput::new(m, eps)).collect(),
+            eigenvalues,
+            modes,
             nutation_mode: rep.nutation_mode,
-            nutation: NutationOutput {
-                re: n.re,
-                im: n.im,
-                frequency: n.frequency,
-                decay_time: decay_time(n.re, eps),
-            },
-            verdict: VerdictOutput::new(&rep.verdict),
+            nutation,
+            verdict,
             solver: rep.solver.clone(),
             max_residual: rep.max_residual,
             state_names: rep.state_names.clone(),

@@ -248,20 +248,25 @@ fn run_vehicle_eigen(
         );
     }
     let n = rep.nutation();
+    print_nutation(n, &rep.verdict);
+    Ok(())
+}
+
+/// The closing line of `nutate eigen`: the nutation mode and the verdict.
+fn print_nutation(n: &nutate_stability::Mode, verdict: &nutate_stability::Verdict) {
     println!(
         "nutation mode N = {:.6e} ± {:.6}i: decay time {:.4} s; verdict: {} (max Re {:.3e}, ε = {:e})",
         n.re,
         n.frequency,
         n.decay_time,
-        if rep.verdict.is_stable() {
+        if verdict.is_stable() {
             "stable"
         } else {
             "UNSTABLE"
         },
-        rep.verdict.max_growth_rate,
-        rep.verdict.epsilon
+        verdict.max_growth_rate,
+        verdict.epsilon
     );
-    Ok(())
 }
 
 /// Runs `nutate eigen`.
@@ -333,19 +338,7 @@ pub fn run_eigen(args: &EigenArgs, g: &Global) -> anyhow::Result<()> {
             if i == rep.nutation_mode { "  <- N" } else { "" }
         );
     }
-    println!(
-        "nutation mode N = {:.6e} ± {:.6}i: decay time {:.4} s; verdict: {} (max Re {:.3e}, ε = {:e})",
-        n.re,
-        n.frequency,
-        n.decay_time,
-        if rep.verdict.is_stable() {
-            "stable"
-        } else {
-            "UNSTABLE"
-        },
-        rep.verdict.max_growth_rate,
-        rep.verdict.epsilon
-    );
+    print_nutation(n, &rep.verdict);
     Ok(())
 }
 

@@ -110,6 +110,24 @@ fn a_gyrostat_nutates_at_eq3s_frequency() {
     assert_eq!(rep.cyclic, ["alpha3", "alpha2", "alpha1", "rotor.beta"]);
 }
 
+/// A pendulum damper on the spin axis of a spinner (2 kg on a 0.2 m arm hinged 0.8 m up,
+/// k = 5 N m/rad, c_d = 20 N s/m): an energy sink.
+fn sink(mode: nutate_damping::BodyMode) -> PendulumDamper {
+    PendulumDamper {
+        name: "sink".into(),
+        on: "bus".into(),
+        pendulum: DamperConfig {
+            mode,
+            mass: 2.0,
+            arm_length: 0.2,
+            hinge_position: [0.0, 0.0, 0.8],
+            arm_direction: [0.0, 0.0, 1.0],
+            spring: DamperSpring::Stiffness(5.0),
+            damping_coefficient: 20.0,
+        },
+    }
+}
+
 /// A single-spin rigid body with a pendulum damper on its spin axis (an energy sink): spin
 /// about the major axis is asymptotically stable, about the minor axis the nutation grows
 /// (the energy-sink rule; Likins 1967), and with the damper locked the body-frame nutation
@@ -123,19 +141,7 @@ fn a_single_spinner_obeys_the_major_axis_rule() {
             inertia: diag(100.0, 100.0, i3),
             spin_rate: 3.0,
         },
-        dampers: vec![PendulumDamper {
-            name: "sink".into(),
-            on: "bus".into(),
-            pendulum: DamperConfig {
-                mode,
-                mass: 2.0,
-                arm_length: 0.2,
-                hinge_position: [0.0, 0.0, 0.8],
-                arm_direction: [0.0, 0.0, 1.0],
-                spring: DamperSpring::Stiffness(5.0),
-                damping_coefficient: 20.0,
-            },
-        }],
+        dampers: vec![sink(mode)],
         ..Vehicle::default()
     };
     use nutate_damping::BodyMode::{Active, Locked};
@@ -377,19 +383,7 @@ fn a_stiff_modal_appendage_equals_its_rigid_version() {
             damping_ratios: vec![0.01],
             model,
         }],
-        dampers: vec![PendulumDamper {
-            name: "sink".into(),
-            on: "bus".into(),
-            pendulum: DamperConfig {
-                mode: nutate_damping::BodyMode::Active,
-                mass: 2.0,
-                arm_length: 0.2,
-                hinge_position: [0.0, 0.0, 0.8],
-                arm_direction: [0.0, 0.0, 1.0],
-                spring: DamperSpring::Stiffness(5.0),
-                damping_coefficient: 20.0,
-            },
-        }],
+        dampers: vec![sink(nutate_damping::BodyMode::Active)],
         ..Vehicle::default()
     };
     let rigid = spinner(AppendageModel::Rigid {
