@@ -58,16 +58,15 @@ fn add_rigid(
     Ok(())
 }
 
-/// A rigid body's mass properties in its carrier's axes, from the part's own axes.
+/// A rigid part's mass centre and central inertia in its carrier's axes, from the part's own
+/// axes (mount at `at`, DCM `c` of the part's axes from the carrier's).
 fn placed_body(
-    mass: f64,
     centre: &[f64; 3],
     inertia: &[[f64; 3]; 3],
     at: &Vector3<f64>,
     c: &Matrix3<f64>,
 ) -> (Vector3<f64>, Matrix3<f64>) {
     let j = Matrix3::from_fn(|r, k| inertia[r][k]);
-    let _ = mass;
     (
         at + c.transpose() * Vector3::from(*centre),
         c.transpose() * j * c,
@@ -191,7 +190,7 @@ impl Vehicle {
                     },
                     _,
                 ) => {
-                    let (p, j) = placed_body(*mass, centre, inertia, &at, &cc);
+                    let (p, j) = placed_body(centre, inertia, &at, &cc);
                     parts.push(MassProperties::new(
                         *mass,
                         o + ct * p,
@@ -433,7 +432,7 @@ fn add_appendage(
         inertia,
     } = &a.model
     {
-        let (p, j) = placed_body(*mass, centre, inertia, &at, &c);
+        let (p, j) = placed_body(centre, inertia, &at, &c);
         return add_rigid(sys, &a.name, frame, *mass, p, j);
     }
     let Some(data) = appendage_data(a, field)? else {

@@ -174,7 +174,6 @@ fn a_single_spinner_obeys_the_major_axis_rule() {
 fn a_rigid_appendage_equals_the_same_mass_as_a_body() {
     let turn = nutate_kinematics::EulerSequence::S321;
     let angles = [0.3, -0.2, 0.5];
-    let c = turn.dcm(&angles).unwrap();
     let (mass, centre, j) = (
         12.0,
         Vector3::new(1.5, 0.1, 0.0),
@@ -214,7 +213,6 @@ fn a_rigid_appendage_equals_the_same_mass_as_a_body() {
             inertia: [0, 1, 2].map(|r| [jj[(r, 0)], jj[(r, 1)], jj[(r, 2)]]),
         });
     }
-    let _ = c;
     let (sa, sb) = (spectrum(&a), spectrum(&b));
     contains(&sa, &sb, 1e-11);
     contains(&sb, &sa, 1e-11);
