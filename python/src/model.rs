@@ -229,7 +229,9 @@ pub(crate) fn linearize(
     set: Option<&Bound<'_, PyDict>>,
     coupling_tolerance: f64,
 ) -> PyResult<LinearModel> {
-    let desc = load_config(config, set)?.spacecraft();
+    let desc = load_config(config, set)?
+        .paper_spacecraft("this function")
+        .map_err(|e| to_py_err(&e))?;
     let lin = py.detach(|| {
         let sys = satellite_system(&desc).map_err(|e| to_py_err(&e))?;
         linearize_system(&sys, coupling_tolerance).map_err(|e| to_py_err(&e))

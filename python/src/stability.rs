@@ -60,7 +60,9 @@ pub(crate) fn eigen<'py>(
         assembly: self::assembly(assembly)?,
         solver: self::solver(solver)?,
     };
-    let desc = cfg.spacecraft();
+    let desc = cfg
+        .paper_spacecraft("nutate.eigen")
+        .map_err(|e| to_py_err(&e))?;
     let rep = py
         .detach(|| analyze(&desc, &options))
         .map_err(|e| to_py_err(&e))?;
@@ -130,7 +132,9 @@ pub(crate) fn boundary_cd<'py>(
     config: Option<&Bound<'py, PyAny>>,
     set: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let desc = load_config(config, set)?.spacecraft();
+    let desc = load_config(config, set)?
+        .paper_spacecraft("this function")
+        .map_err(|e| to_py_err(&e))?;
     let b = py
         .detach(|| band(&desc, ratio, spin))
         .map_err(|e| to_py_err(&e))?;
@@ -161,7 +165,9 @@ pub(crate) fn boundary_ratio<'py>(
     config: Option<&Bound<'py, PyAny>>,
     set: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let desc = load_config(config, set)?.spacecraft();
+    let desc = load_config(config, set)?
+        .paper_spacecraft("this function")
+        .map_err(|e| to_py_err(&e))?;
     let query = RatioQuery {
         damping_coefficient: cd,
         spin_rate: spin,
@@ -192,7 +198,9 @@ pub(crate) fn sweep<'py>(
     config: Option<&Bound<'py, PyAny>>,
     set: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let desc = load_config(config, set)?.spacecraft();
+    let desc = load_config(config, set)?
+        .paper_spacecraft("this function")
+        .map_err(|e| to_py_err(&e))?;
     let ratios = numbers(ratios, "ratios")?;
     let spins = spins.map(|s| numbers(s, "spins")).transpose()?;
     let cds = cds.map(|c| numbers(c, "cds")).transpose()?;

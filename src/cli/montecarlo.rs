@@ -44,6 +44,7 @@ struct Output<'a> {
 /// Runs `nutate montecarlo`.
 pub fn run_montecarlo(args: &Args, g: &Global) -> anyhow::Result<()> {
     let cfg = g.config()?;
+    cfg.paper_spacecraft("montecarlo")?;
     let total = args.samples.unwrap_or(cfg.montecarlo.samples) as u64;
     let bar = if g.quiet {
         ProgressBar::hidden()

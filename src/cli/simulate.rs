@@ -48,7 +48,7 @@ pub struct SimulateArgs {
 /// # Errors
 /// Configuration, model, integration or fit failures; CSV write failures.
 pub fn run_simulate(args: &SimulateArgs, g: &Global) -> anyhow::Result<()> {
-    let desc = g.config()?.spacecraft();
+    let desc = g.config()?.paper_spacecraft("simulate")?;
     let cfg = &desc.satellite;
     for (name, v) in [("--step", args.step), ("--duration", args.duration)] {
         anyhow::ensure!(

@@ -344,7 +344,7 @@ pub fn run_eigen(args: &EigenArgs, g: &Global) -> anyhow::Result<()> {
 
 /// Runs `nutate boundary`.
 pub fn run_boundary(args: &BoundaryArgs, g: &Global) -> anyhow::Result<()> {
-    let desc = g.config()?.spacecraft();
+    let desc = g.config()?.paper_spacecraft("boundary")?;
     match &args.kind {
         BoundaryKind::Cd { ratio, spin } => {
             let spin = spin
@@ -490,7 +490,7 @@ pub(super) fn parse_list(
 
 /// Runs `nutate sweep`.
 pub fn run_sweep(args: &SweepArgs, g: &Global) -> anyhow::Result<()> {
-    let desc = g.config()?.spacecraft();
+    let desc = g.config()?.paper_spacecraft("sweep")?;
     let max = g.max_points;
     let ratios = parse_list("--ratios", &args.ratios, "1", max)?;
     let spins = args
