@@ -419,6 +419,13 @@ impl Appendage {
             AppendageModel::Modal { data } => {
                 if let Err(e) = data.validate(&f("data")) {
                     out.push(e.into());
+                } else if let Err(source) = nutate_modal::check(data, &self.name) {
+                    // Participation factors larger than the rigid mass properties allow (the
+                    // effective-mass sum rules): data of another appendage, or mis-scaled.
+                    out.push(SpacecraftError::ModalFile {
+                        field: f("model.modal.data"),
+                        source: crate::error::ModalFileSource(std::sync::Arc::new(source)),
+                    });
                 }
             }
             AppendageModel::ModalFile { .. } => {}
