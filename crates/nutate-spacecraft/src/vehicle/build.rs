@@ -114,6 +114,30 @@ pub fn appendage_mode_count(v: &Vehicle) -> Result<usize, SpacecraftError> {
     Ok(n)
 }
 
+/// The undeformed (rigid) part of an appendage's modal data, without its modes: what the
+/// mass properties need. A FRUSA wing's comes from `ArrayConfig::rigid_properties` (the rigid
+/// part of `Wing::modal_data`), so no mode shapes are computed for it here.
+///
+/// # Errors
+/// As [`appendage_data`] for a modal file not yet loaded.
+fn rigid_part(a: &Appendage, field: &str) -> Result<Option<ModalData>, SpacecraftError> {
+    let rigid = |mass, first_moment, inertia| ModalData {
+        mass,
+        first_moment,
+        inertia,
+        modes: Vec::new(),
+        spin_integrals: None,
+    };
+    Ok(match &a.model {
+        AppendageModel::Frusa { array, .. } => {
+            let r = array.rigid_properties();
+            Some(rigid(r.mass, r.first_moment, r.inertia))
+        }
+        AppendageModel::Modal { data } => Some(rigid(data.mass, data.first_moment, data.inertia)),
+        _ => appendage_data(a, field)?,
+    })
+}
+
 /// The frames of the assembled vehicle, by carrier name.
 struct Frames {
     bus: FrameId,
@@ -181,7 +205,7 @@ impl Vehicle {
             // Carrier axes to bus axes, and the carrier origin in bus axes.
             let (ct, o) = (frames_dcm(&a.on).transpose(), origin(&a.on));
             let at = Vector3::from(a.position);
-            match (&a.model, appendage_data(a, &field)?) {
+            match (&a.model, rigid_part(a, &field)?) {
                 (
                     AppendageModel::Rigid {
                         mass,

@@ -61,6 +61,27 @@ fn inertia_problem(
     None
 }
 
+/// The problems of a body's mass, mass centre and central inertia (`point_mass_allowed`: as
+/// [`inertia_problem`]).
+fn mass_problems(
+    field: &str,
+    mass: f64,
+    centre: &[f64; 3],
+    inertia: &[[f64; 3]; 3],
+    point_mass_allowed: bool,
+) -> Vec<SpacecraftError> {
+    let mut out: Vec<_> = positive(&format!("{field}.mass"), mass)
+        .into_iter()
+        .collect();
+    out.extend(finite3(&format!("{field}.centre"), centre));
+    out.extend(inertia_problem(
+        &format!("{field}.inertia"),
+        inertia,
+        point_mass_allowed,
+    ));
+    out
+}
+
 /// The main body: mass properties about its own mass centre and its nominal spin.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -89,15 +110,7 @@ impl Default for Bus {
 
 impl Bus {
     pub(crate) fn validate(&self, field: &str) -> Vec<SpacecraftError> {
-        let mut out: Vec<_> = positive(&format!("{field}.mass"), self.mass)
-            .into_iter()
-            .collect();
-        out.extend(finite3(&format!("{field}.centre"), &self.centre));
-        out.extend(inertia_problem(
-            &format!("{field}.inertia"),
-            &self.inertia,
-            false,
-        ));
+        let mut out = mass_problems(field, self.mass, &self.centre, &self.inertia, false);
         if !self.spin_rate.is_finite() {
             out.push(invalid(
                 &format!("{field}.spin_rate"),
@@ -127,16 +140,7 @@ pub struct Body {
 
 impl Body {
     pub(crate) fn validate(&self, field: &str) -> Vec<SpacecraftError> {
-        let mut out: Vec<_> = positive(&format!("{field}.mass"), self.mass)
-            .into_iter()
-            .collect();
-        out.extend(finite3(&format!("{field}.centre"), &self.centre));
-        out.extend(inertia_problem(
-            &format!("{field}.inertia"),
-            &self.inertia,
-            true,
-        ));
-        out
+        mass_problems(field, self.mass, &self.centre, &self.inertia, true)
     }
 }
 
@@ -400,9 +404,7 @@ impl Appendage {
                 centre,
                 inertia,
             } => {
-                out.extend(positive(&f("mass"), *mass));
-                out.extend(finite3(&f("centre"), centre));
-                out.extend(inertia_problem(&f("inertia"), inertia, true));
+                out.extend(mass_problems(field, *mass, centre, inertia, true));
             }
             AppendageModel::Frusa { array, modes } => {
                 out.extend(array.validate().into_iter().map(SpacecraftError::from));
