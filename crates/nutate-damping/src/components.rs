@@ -22,7 +22,7 @@ use nalgebra::{DMatrix, Matrix3, Vector3};
 use nutate_lagrange::components::{RigidBody, despun_to_rotor};
 use nutate_lagrange::{
     Angle, Axis, Component, Context, Contribution, CoordId, FrameDef, FrameId, Jet, LagrangeError,
-    Offset, Series, System,
+    Offset, Series, System, debug_key,
 };
 use std::sync::Arc;
 
@@ -57,6 +57,10 @@ impl PendulumDamperComponent {
 }
 
 impl Component for PendulumDamperComponent {
+    fn cache_key(&self) -> Option<String> {
+        debug_key(self)
+    }
+
     fn name(&self) -> &str {
         "pendulum damper"
     }
@@ -166,6 +170,10 @@ impl FuelBoundaryLayer {
 }
 
 impl Component for FuelBoundaryLayer {
+    fn cache_key(&self) -> Option<String> {
+        debug_key(self)
+    }
+
     fn name(&self) -> &str {
         "fuel boundary layer"
     }
@@ -225,10 +233,9 @@ pub fn attach_fuel(
         system.add_coordinate(&names[0], FUEL_GROUP)?,
         system.add_coordinate(&names[1], FUEL_GROUP)?,
     ];
-    let angle = |k: usize| {
-        Angle::Custom(Arc::new(move |ctx: &Context<'_>| {
-            Ok(spin.phi(ctx, xi)?[k].clone())
-        }))
+    let angle = |k: usize| Angle::Described {
+        description: format!("Eq. 11 fuel angle φ{} of {spin:?}, ξ = {xi:?}", k + 1),
+        angle: Arc::new(move |ctx: &Context<'_>| Ok(spin.phi(ctx, xi)?[k].clone())),
     };
     let axial = match names.get(2) {
         Some(n) => Some(system.add_coordinate(n, FUEL_AXIAL_GROUP)?),
@@ -273,6 +280,10 @@ pub struct DissipatorComponent {
 }
 
 impl Component for DissipatorComponent {
+    fn cache_key(&self) -> Option<String> {
+        debug_key(self)
+    }
+
     fn name(&self) -> &str {
         &self.name
     }

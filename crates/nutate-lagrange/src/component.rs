@@ -200,7 +200,8 @@ impl Contribution {
     pub fn add_virtual_work(&mut self, force: &[Series], through: &[Series]) {
         let dof = self.forces.len();
         for (f, x) in force.iter().zip(through) {
-            for j in 0..dof.min(x.nvars()) {
+            let support: Vec<usize> = x.support().filter(|&j| j < dof).collect();
+            for j in support {
                 // Skip coordinates the displacement does not depend on (value or gradient).
                 let d = x.partial(j);
                 if d.max_abs_coefficient() != 0.0 {
@@ -323,4 +324,20 @@ pub trait Component: Send + Sync {
     /// # Errors
     /// Any [`LagrangeError`]; the system adds no context, so name the component in messages.
     fn contribute(&self, ctx: &Context<'_>, out: &mut Contribution) -> Result<(), LagrangeError>;
+
+    /// A complete description of this component: every parameter, coordinate and frame its
+    /// contribution depends on, so that two components with the same key contribute the same
+    /// series in the same model. An [`ExpansionCache`](crate::ExpansionCache) reuses the
+    /// recorded contribution of a component whose key is unchanged. `None` (the default) means
+    /// "always expand". For a component made of plain data, [`debug_key`] is such a key.
+    fn cache_key(&self) -> Option<String> {
+        None
+    }
+}
+
+/// The `Debug` text of a component as its [`Component::cache_key`]: complete for a type whose
+/// fields are all plain data with derived `Debug` (floating-point numbers print exactly, to
+/// the last bit).
+pub fn debug_key<T: core::fmt::Debug>(component: &T) -> Option<String> {
+    Some(format!("{component:?}"))
 }

@@ -4,7 +4,7 @@
 //! the satellite configuration of `nutate-stability` is available, by the benchmark, and as a
 //! worked example of assembling a model.
 
-use crate::component::{Component, Context, Contribution};
+use crate::component::{Component, Context, Contribution, debug_key};
 use crate::components::{CoordinateDamper, CoordinateSpring, Particle, RigidBody, despun_to_rotor};
 use crate::coords::CoordId;
 use crate::error::LagrangeError;
@@ -77,6 +77,7 @@ impl Default for DualSpinExample {
 
 /// The fuel's viscous torque τ = −D_f φ̇ in fuel (rotor) axes, mapped to the despun tilts ξ by
 /// virtual work through φ = C(ψ₃) ξ (Eq. 11), which yields Eq. 12.
+#[derive(Debug)]
 struct FuelTorque {
     damping: f64,
     spin_rate: f64,
@@ -96,6 +97,10 @@ fn fuel_tilts(
 }
 
 impl Component for FuelTorque {
+    fn cache_key(&self) -> Option<String> {
+        debug_key(self)
+    }
+
     fn name(&self) -> &str {
         "fuel boundary-layer torque"
     }
@@ -146,9 +151,15 @@ impl DualSpinExample {
             sys.add_frame(FrameDef::new("rotor", Some(platform)).rotate(Axis::Three, spin))?;
         let w = self.spin_rate;
         let tilt = |k: usize| -> Angle {
-            Angle::Custom(Arc::new(move |ctx: &Context<'_>| {
-                Ok(fuel_tilts(ctx, w, beta, [x1, x2])?[k].clone())
-            }))
+            Angle::Described {
+                description: format!(
+                    "Eq. 11 fuel tilt {k} at ω = {w:?}, β = {beta:?}, ξ = {:?}",
+                    [x1, x2]
+                ),
+                angle: Arc::new(move |ctx: &Context<'_>| {
+                    Ok(fuel_tilts(ctx, w, beta, [x1, x2])?[k].clone())
+                }),
+            }
         };
         let fuel = sys.add_frame(
             FrameDef::new("fuel", Some(rotor))

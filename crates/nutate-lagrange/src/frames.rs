@@ -39,7 +39,28 @@ pub enum Angle {
         perturbation: Option<CoordId>,
     },
     /// Any expression of the coordinates and time (e.g. the paper's Eq. 11 transformation).
+    /// A frame with such an angle is never reused by an
+    /// [`ExpansionCache`](crate::ExpansionCache): the closure's parameters are unknown.
     Custom(AngleFn),
+    /// A [`Custom`](Self::Custom) angle with a complete description of what it depends on
+    /// (every parameter the closure captures, e.g. `format!("{params:?}")`): two angles with
+    /// the same description must be the same function, which lets an
+    /// [`ExpansionCache`](crate::ExpansionCache) reuse the frames that contain it.
+    Described {
+        /// Everything the function depends on besides the context.
+        description: String,
+        /// The angle.
+        angle: AngleFn,
+    },
+}
+
+impl Angle {
+    /// Whether the angle is known by its description alone (every variant but
+    /// [`Custom`](Self::Custom)).
+    #[must_use]
+    pub fn is_described(&self) -> bool {
+        !matches!(self, Self::Custom(_))
+    }
 }
 
 impl core::fmt::Debug for Angle {
@@ -53,6 +74,7 @@ impl core::fmt::Debug for Angle {
                 perturbation,
             } => write!(f, "Spinning({rate} t + {phase} + {perturbation:?})"),
             Self::Custom(_) => write!(f, "Custom(..)"),
+            Self::Described { description, .. } => write!(f, "Described({description})"),
         }
     }
 }
@@ -164,6 +186,6 @@ pub(crate) fn angle_jet(angle: &Angle, ctx: &Context<'_>) -> Result<Jet, Lagrang
             phase,
             perturbation,
         } => ctx.spinning(*rate, *phase, *perturbation),
-        Angle::Custom(f) => f(ctx),
+        Angle::Custom(f) | Angle::Described { angle: f, .. } => f(ctx),
     }
 }

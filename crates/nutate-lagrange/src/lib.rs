@@ -28,6 +28,7 @@
 //! assert!((lin.stiffness[(0, 0)] / lin.mass[(0, 0)] - 4.0).abs() < 1e-12);
 //! ```
 
+mod cache;
 mod component;
 pub mod components;
 mod coords;
@@ -42,7 +43,8 @@ pub mod listing;
 mod series;
 mod system;
 
-pub use component::{Component, Context, Contribution};
+pub use cache::ExpansionCache;
+pub use component::{Component, Context, Contribution, debug_key};
 pub use coords::{CoordId, Coordinate, CoordinateRegistry};
 pub use coupling::{CouplingEntry, CouplingReport, GroupLink};
 pub use error::{JsonError, LagrangeError};

@@ -3,7 +3,7 @@
 
 use super::bodies::rotational_energy;
 use super::check_nonneg;
-use crate::component::{Component, Context, Contribution};
+use crate::component::{Component, Context, Contribution, debug_key};
 use crate::coords::CoordId;
 use crate::error::LagrangeError;
 use crate::frame_state::FrameId;
@@ -183,6 +183,10 @@ impl ModalAppendage {
 }
 
 impl Component for ModalAppendage {
+    fn cache_key(&self) -> Option<String> {
+        debug_key(self)
+    }
+
     fn name(&self) -> &str {
         &self.name
     }

@@ -1,7 +1,7 @@
 //! Rigid bodies and particles attached to frames.
 
 use super::check_nonneg;
-use crate::component::{Component, Context, Contribution};
+use crate::component::{Component, Context, Contribution, debug_key};
 use crate::error::LagrangeError;
 use crate::frame_state::FrameId;
 use crate::frames::Offset;
@@ -130,6 +130,10 @@ impl RigidBody {
 }
 
 impl Component for RigidBody {
+    fn cache_key(&self) -> Option<String> {
+        debug_key(self)
+    }
+
     fn name(&self) -> &str {
         &self.name
     }
@@ -180,6 +184,10 @@ impl Particle {
 }
 
 impl Component for Particle {
+    fn cache_key(&self) -> Option<String> {
+        debug_key(self)
+    }
+
     fn name(&self) -> &str {
         &self.name
     }

@@ -2,7 +2,7 @@
 //! explicit linear generalized forces (for circulatory terms that no Rayleigh function gives).
 
 use super::check_nonneg;
-use crate::component::{Component, Context, Contribution};
+use crate::component::{Component, Context, Contribution, debug_key};
 use crate::coords::CoordId;
 use crate::error::LagrangeError;
 use crate::series::Series;
@@ -29,6 +29,10 @@ impl CoordinateInertia {
 }
 
 impl Component for CoordinateInertia {
+    fn cache_key(&self) -> Option<String> {
+        debug_key(self)
+    }
+
     fn name(&self) -> &str {
         "coordinate inertia"
     }
@@ -68,6 +72,10 @@ impl CoordinateSpring {
 }
 
 impl Component for CoordinateSpring {
+    fn cache_key(&self) -> Option<String> {
+        debug_key(self)
+    }
+
     fn name(&self) -> &str {
         "coordinate spring"
     }
@@ -101,6 +109,10 @@ impl CoordinateDamper {
 }
 
 impl Component for CoordinateDamper {
+    fn cache_key(&self) -> Option<String> {
+        debug_key(self)
+    }
+
     fn name(&self) -> &str {
         "coordinate damper"
     }
@@ -164,6 +176,10 @@ impl LinearForce {
 }
 
 impl Component for LinearForce {
+    fn cache_key(&self) -> Option<String> {
+        debug_key(self)
+    }
+
     fn name(&self) -> &str {
         &self.name
     }

@@ -1,7 +1,7 @@
 //! A linear spring and dashpot between two points fixed in (possibly different) frames.
 
 use super::check_nonneg;
-use crate::component::{Component, Context, Contribution};
+use crate::component::{Component, Context, Contribution, debug_key};
 use crate::error::LagrangeError;
 use crate::frame_state::FrameId;
 use crate::jet::Jet;
@@ -50,6 +50,10 @@ impl PointSpring {
 }
 
 impl Component for PointSpring {
+    fn cache_key(&self) -> Option<String> {
+        debug_key(self)
+    }
+
     fn name(&self) -> &str {
         &self.name
     }

@@ -5,6 +5,7 @@ mod closed_forms;
 mod common;
 mod example_model;
 mod prescribed_and_appendage;
+mod reuse;
 mod second_method;
 mod second_method_fuel;
 mod series_and_errors;

@@ -11,6 +11,11 @@ use crate::series::Series;
 use nalgebra::{DMatrix, DVector, Vector3};
 use nutate_core::LinearModel;
 
+mod reuse;
+
+/// A source of expansions by time: fresh ([`System::expand`]) or partly recorded.
+type Expander<'a> = dyn FnMut(f64) -> Result<Expansion, LagrangeError> + 'a;
+
 /// Relative tolerance of the checks on the extracted matrices (residual f0, time
 /// independence). Coefficients are sums of products of O(1)-conditioned terms, so rounding is
 /// ~1e-15 of the largest term; 1e-9 leaves six orders of margin yet catches any physical
@@ -247,33 +252,68 @@ impl System {
     /// contribution has non-finite coefficients.
     pub fn expand(&self, t: f64) -> Result<Expansion, LagrangeError> {
         let states = self.frame_states(t)?;
-        let names: Vec<String> = self.frames.iter().map(|f| f.name.clone()).collect();
-        let ctx = Context {
+        let names = self.frame_names();
+        let ctx = self.context(t, &states, &names);
+        let mut total = self.empty_total();
+        for c in &self.components {
+            total.absorb(&self.contribution(c.as_ref(), &ctx)?);
+        }
+        Ok(self.close(t, total))
+    }
+
+    fn frame_names(&self) -> Vec<String> {
+        self.frames.iter().map(|f| f.name.clone()).collect()
+    }
+
+    fn context<'a>(&'a self, t: f64, states: &'a [FrameState], names: &'a [String]) -> Context<'a> {
+        Context {
             registry: &self.registry,
             time: t,
-            frames: &states,
-            frame_names: &names,
-        };
+            frames: states,
+            frame_names: names,
+        }
+    }
+
+    /// The zero total, stored on every variable so that no contribution re-stores it.
+    fn empty_total(&self) -> Contribution {
         let dof = self.registry.len();
         let mut total = Contribution::new(dof);
-        for c in &self.components {
-            let mut part = Contribution::new(dof);
-            c.contribute(&ctx, &mut part)?;
-            if let Some(what) = part.first_non_finite() {
-                // Name the first singular frame if there is one: it is the cause.
-                if let Some(k) = states.iter().position(|f| !f.is_finite()) {
-                    return Err(LagrangeError::SingularExpansion {
-                        component: format!("frame {}", names[k]),
-                        what: "orientation or velocity".into(),
-                    });
-                }
+        for s in [
+            &mut total.kinetic,
+            &mut total.potential,
+            &mut total.dissipation,
+        ] {
+            *s = Series::zero_on_all(2 * dof);
+        }
+        total
+    }
+
+    /// One component's contribution in `ctx`, checked to be finite.
+    fn contribution(
+        &self,
+        c: &dyn Component,
+        ctx: &Context<'_>,
+    ) -> Result<Contribution, LagrangeError> {
+        let mut part = Contribution::new(self.registry.len());
+        c.contribute(ctx, &mut part)?;
+        if let Some(what) = part.first_non_finite() {
+            // Name the first singular frame if there is one: it is the cause.
+            if let Some(k) = ctx.frames.iter().position(|f| !f.is_finite()) {
                 return Err(LagrangeError::SingularExpansion {
-                    component: c.name().into(),
-                    what: what.into(),
+                    component: format!("frame {}", ctx.frame_names[k]),
+                    what: "orientation or velocity".into(),
                 });
             }
-            total.absorb(&part);
+            return Err(LagrangeError::SingularExpansion {
+                component: c.name().into(),
+                what: what.into(),
+            });
         }
+        Ok(part)
+    }
+
+    /// The expansion from the summed contributions: the mass-centre correction and gravity.
+    fn close(&self, t: f64, mut total: Contribution) -> Expansion {
         if self.about_mass_centre && total.mass > 0.0 {
             let k = -0.5 / total.mass;
             for j in 0..3 {
@@ -288,7 +328,7 @@ impl System {
                     .add_scaled(&total.mass_moment[k].value.clone(), -g[k]);
             }
         }
-        Ok(Expansion { time: t, total })
+        Expansion { time: t, total }
     }
 
     /// Linearizes about the nominal motion and checks it: M positive definite, coefficients
@@ -299,12 +339,7 @@ impl System {
     /// [`LagrangeError::TimeDependent`], [`LagrangeError::SingularMassMatrix`], or any
     /// expansion error.
     pub fn linearize(&self) -> Result<LinearSystem, LagrangeError> {
-        let lin = self.linearize_with_residual()?;
-        let bad = residual_violations(&lin, self.check_tolerance);
-        if !bad.is_empty() {
-            return Err(LagrangeError::NominalNotSolution { residuals: bad });
-        }
-        Ok(lin)
+        self.checked(self.linearize_with_residual()?)
     }
 
     /// As [`linearize`](Self::linearize) but returns the system even when the nominal motion
@@ -314,20 +349,68 @@ impl System {
     /// # Errors
     /// As [`linearize`](Self::linearize) except [`LagrangeError::NominalNotSolution`].
     pub fn linearize_with_residual(&self) -> Result<LinearSystem, LagrangeError> {
-        let t0 = self.reference_time;
-        let names = self.registry.names();
-        let (reference, time_dependent) = self.coefficients_at(t0)?;
-        if time_dependent {
-            for t in self.sample_times() {
-                let (other, _) = self.coefficients_at(t)?;
-                compare_in_time(&reference, &other, self.check_tolerance, &names)?;
-            }
-        }
+        self.linearize_by(&mut |t| self.expand(t))
+    }
+
+    /// The linearization with expansions from `expand` (fresh or recorded).
+    fn linearize_by(&self, expand: &mut Expander<'_>) -> Result<LinearSystem, LagrangeError> {
+        let reference = match self.steady_coefficients(expand)? {
+            Some(raw) => raw,
+            None => self.general_coefficients(expand)?,
+        };
         let lin = reference.into_linear(&self.registry);
         if lin.dof() > 0 {
             check_mass(&lin)?;
         }
         Ok(lin)
+    }
+
+    /// The residual check of [`linearize`](Self::linearize).
+    fn checked(&self, lin: LinearSystem) -> Result<LinearSystem, LagrangeError> {
+        let bad = residual_violations(&lin, self.check_tolerance);
+        if !bad.is_empty() {
+            return Err(LagrangeError::NominalNotSolution { residuals: bad });
+        }
+        Ok(lin)
+    }
+
+    /// The coefficients of a system whose equations do not change in time, from one expansion
+    /// at the reference time compared with one at each sample time; `None` if they differ (or
+    /// the check is disabled), which leaves the decision to
+    /// [`general_coefficients`](Self::general_coefficients).
+    ///
+    /// Coefficients that agree at irrational fractions of every spin period are constant, so
+    /// their explicit time derivatives vanish and the single expansion is the whole answer:
+    /// exactly what the general path returns once its time differences are cleaned to zero,
+    /// in a fifth of its expansions.
+    fn steady_coefficients(&self, expand: &mut Expander<'_>) -> Result<Option<Raw>, LagrangeError> {
+        if self.time_samples == 0 {
+            return Ok(None);
+        }
+        let names = self.registry.names();
+        let reference = extract(&self.registry, &expand(self.reference_time)?);
+        for t in self.sample_times() {
+            let other = extract(&self.registry, &expand(t)?);
+            if compare_in_time(&reference, &other, self.check_tolerance, &names).is_err() {
+                return Ok(None);
+            }
+        }
+        Ok(Some(reference))
+    }
+
+    /// The coefficients with the explicit-time terms of Lagrange's equations (Richardson time
+    /// differences about the reference time), checked for time independence at the sample
+    /// times when anything depends on time explicitly.
+    fn general_coefficients(&self, expand: &mut Expander<'_>) -> Result<Raw, LagrangeError> {
+        let names = self.registry.names();
+        let (reference, time_dependent) = self.coefficients_at(self.reference_time, expand)?;
+        if time_dependent {
+            for t in self.sample_times() {
+                let (other, _) = self.coefficients_at(t, expand)?;
+                compare_in_time(&reference, &other, self.check_tolerance, &names)?;
+            }
+        }
+        Ok(reference)
     }
 
     /// Step of the time differences: 1e-3 of the shortest spin period scale 1/ω (1 ms without
@@ -340,17 +423,21 @@ impl System {
     /// The equation coefficients at time `t`, including the explicit-time terms of
     /// d/dt ∂L/∂q̇ (Ṁ q̇ + Ḃ q + ṗ₀, see docs/lagrange.md), and whether anything depends on
     /// time explicitly (the expansions at t ± h differ).
-    fn coefficients_at(&self, t: f64) -> Result<(Raw, bool), LagrangeError> {
-        let e0 = self.expand(t)?;
+    fn coefficients_at(
+        &self,
+        t: f64,
+        expand: &mut Expander<'_>,
+    ) -> Result<(Raw, bool), LagrangeError> {
+        let e0 = expand(t)?;
         let mut raw = extract(&self.registry, &e0);
         let h = self.time_step();
-        let plus = self.expand(t + h)?;
-        let minus = self.expand(t - h)?;
+        let plus = expand(t + h)?;
+        let minus = expand(t - h)?;
         if plus.total == minus.total && plus.total == e0.total {
             return Ok((raw, false));
         }
-        let half_plus = self.expand(t + 0.5 * h)?;
-        let half_minus = self.expand(t - 0.5 * h)?;
+        let half_plus = expand(t + 0.5 * h)?;
+        let half_minus = expand(t - 0.5 * h)?;
         let n = self.registry.len();
         let parts = |e: &Expansion| momentum_parts(&e.total, n);
         let (p1, m1, p2, m2) = (
@@ -417,10 +504,13 @@ impl System {
 /// (M, B, p₀ as an n × 1 matrix).
 fn momentum_parts(t: &Contribution, n: usize) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
     let lag = &t.kinetic - &t.potential;
+    let (g, h) = lag.dense(2 * n);
     (
-        DMatrix::from_fn(n, n, |i, j| lag.hessian(n + i, n + j)),
-        DMatrix::from_fn(n, n, |i, j| lag.hessian(n + i, j)),
-        DMatrix::from_fn(n, 1, |i, _| lag.gradient(n + i)),
+        h.view((n, n), (n, n)).into_owned(),
+        h.view((n, 0), (n, n)).into_owned(),
+        g.rows(n, n)
+            .into_owned()
+            .reshape_generic(nalgebra::Dyn(n), nalgebra::Dyn(1)),
     )
 }
 
@@ -439,10 +529,11 @@ struct Raw {
 }
 
 fn quadratic(s: &Series, nv: usize) -> QuadraticForm {
+    let (gradient, hessian) = s.dense(nv);
     QuadraticForm {
         constant: s.constant_term(),
-        gradient: DVector::from_fn(nv, |i, _| s.gradient(i)),
-        hessian: DMatrix::from_fn(nv, nv, |i, j| s.hessian(i, j)),
+        gradient,
+        hessian,
     }
 }
 
@@ -456,17 +547,22 @@ fn extract(registry: &CoordinateRegistry, e: &Expansion) -> Raw {
     let t = &e.total;
     let lag = &t.kinetic - &t.potential;
     let r = &t.dissipation;
-    let m = DMatrix::from_fn(n, n, |i, j| lag.hessian(n + i, n + j));
-    let b = DMatrix::from_fn(n, n, |i, j| lag.hessian(n + i, j));
-    let mut c = &b - b.transpose();
-    let mut k = DMatrix::from_fn(n, n, |i, j| -lag.hessian(i, j));
-    let mut f0 = DVector::from_fn(n, |i, _| lag.gradient(i) - r.gradient(n + i));
-    for i in 0..n {
-        let q = &t.forces[i];
+    let (lg, lh) = lag.dense(nv);
+    let (rg, rh) = r.dense(nv);
+    let m = lh.view((n, n), (n, n)).into_owned();
+    let b = lh.view((n, 0), (n, n)).into_owned();
+    let mut c = &b - b.transpose() + rh.view((n, n), (n, n));
+    let mut k = -lh.view((0, 0), (n, n)) + rh.view((n, 0), (n, n));
+    let mut f0 = DVector::from_fn(n, |i, _| lg[i] - rg[n + i]);
+    for (i, q) in t.forces.iter().enumerate() {
         f0[i] += q.constant_term();
-        for j in 0..n {
-            c[(i, j)] += r.hessian(n + i, n + j) - q.gradient(n + j);
-            k[(i, j)] += r.hessian(n + i, j) - q.gradient(j);
+        for j in q.support() {
+            let d = q.gradient(j);
+            if j < n {
+                k[(i, j)] -= d;
+            } else if j < nv {
+                c[(i, j - n)] -= d;
+            }
         }
     }
     Raw {
@@ -475,7 +571,7 @@ fn extract(registry: &CoordinateRegistry, e: &Expansion) -> Raw {
         c,
         k,
         f0,
-        p0: DVector::from_fn(n, |i, _| lag.gradient(n + i)),
+        p0: lg.rows(n, n).into_owned(),
         kinetic: quadratic(&t.kinetic, nv),
         potential: quadratic(&t.potential, nv),
         dissipation: quadratic(r, nv),

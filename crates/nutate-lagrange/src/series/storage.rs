@@ -1,0 +1,175 @@
+//! Coefficient storage of [`Series`](super::Series): supports (sorted variable indices) and
+//! the scatter kernels that add a series stored on one support into a
+//! series stored on a larger one.
+//!
+//! A series stores coefficients only for the variables it depends on (its support), as a
+//! gradient over the support followed by the packed upper triangle of the Hessian over the
+//! support. A component's energy depends on the attitude of its frame chain and on its own
+//! coordinates only, so its series are a few variables wide even when the system has many: the
+//! products that dominate an expansion cost O(m²) in the support size m, not in 2·dof.
+
+/// Supports up to this size map their positions on the stack.
+const STACK_POSITIONS: usize = 64;
+
+/// Number of stored coefficients (gradient and packed Hessian) on a support of size `m`.
+#[inline]
+pub(super) const fn storage_len(m: usize) -> usize {
+    m + m * (m + 1) / 2
+}
+
+/// Index of `(i, j)`, `i ≤ j`, in the packed upper triangle of an `m × m` matrix.
+#[inline]
+pub(super) fn packed(m: usize, i: usize, j: usize) -> usize {
+    debug_assert!(i <= j && j < m);
+    i * (2 * m - i + 1) / 2 + (j - i)
+}
+
+/// A zeroed coefficient buffer of `len` entries and an empty support buffer. Plain
+/// allocations: supports keep most series below the allocator's per-thread cache size, so a
+/// pool of our own no longer pays (and would cost a thread-local look-up per series, which is
+/// slow in a shared library such as the Python extension).
+pub(super) fn buffers(len: usize) -> (Vec<f64>, Vec<u32>) {
+    (vec![0.0; len], Vec::new())
+}
+
+/// The sorted union of two sorted supports, written into `out`.
+pub(super) fn union_into(a: &[u32], b: &[u32], out: &mut Vec<u32>) {
+    out.clear();
+    out.reserve(a.len() + b.len());
+    let (mut i, mut j) = (0, 0);
+    while i < a.len() && j < b.len() {
+        match a[i].cmp(&b[j]) {
+            core::cmp::Ordering::Less => {
+                out.push(a[i]);
+                i += 1;
+            }
+            core::cmp::Ordering::Greater => {
+                out.push(b[j]);
+                j += 1;
+            }
+            core::cmp::Ordering::Equal => {
+                out.push(a[i]);
+                i += 1;
+                j += 1;
+            }
+        }
+    }
+    out.extend_from_slice(&a[i..]);
+    out.extend_from_slice(&b[j..]);
+}
+
+/// Writes the position in `sup` of every entry of `sub` into `out`; false if some entry of
+/// `sub` is not in `sup` (both sorted).
+fn fill_positions(sub: &[u32], sup: &[u32], out: &mut [u32]) -> bool {
+    let mut k = 0;
+    for (o, &v) in out.iter_mut().zip(sub) {
+        while k < sup.len() && sup[k] < v {
+            k += 1;
+        }
+        if k == sup.len() || sup[k] != v {
+            return false;
+        }
+        // Supports are far below u32::MAX entries (a series of 2^16 variables would need
+        // 2^31 coefficients).
+        *o = k as u32;
+    }
+    true
+}
+
+/// Calls `f` with the positions in `sup` of the entries of `sub`, or returns `None` if `sub`
+/// is not contained in `sup`.
+pub(super) fn with_positions<R>(
+    sub: &[u32],
+    sup: &[u32],
+    f: impl FnOnce(&[u32]) -> R,
+) -> Option<R> {
+    if sub.len() <= STACK_POSITIONS {
+        let mut buf = [0u32; STACK_POSITIONS];
+        let p = &mut buf[..sub.len()];
+        fill_positions(sub, sup, p).then(|| f(p))
+    } else {
+        let mut p = vec![0u32; sub.len()];
+        fill_positions(sub, sup, &mut p).then(|| f(&p))
+    }
+}
+
+/// `dst += k·src` where `src` (support size `m`) sits at positions `p` of `dst`'s support
+/// (size `big`): gradient and Hessian.
+pub(super) fn scatter(dst: &mut [f64], big: usize, src: &[f64], p: &[u32], k: f64) {
+    let m = p.len();
+    let (dg, dh) = dst.split_at_mut(big);
+    let (sg, sh) = src.split_at(m);
+    for (&pi, &v) in p.iter().zip(sg) {
+        dg[pi as usize] += k * v;
+    }
+    for i in 0..m {
+        let pi = p[i] as usize;
+        let (base_s, base_d) = (packed(m, i, i), packed(big, pi, pi));
+        for j in i..m {
+            dh[base_d + (p[j] as usize - pi)] += k * sh[base_s + (j - i)];
+        }
+    }
+}
+
+/// `h += k · sym(a bᵀ)` on a support of size `big`, where the gradients `a` and `b` sit at
+/// positions `pa` and `pb`: the coefficients of `k (a·x)(b·x)` (`hᵢⱼ += k(aᵢbⱼ + aⱼbᵢ)` for
+/// i < j, `hᵢᵢ += k aᵢbᵢ`). Zero entries are skipped: kinematic gradients are sparse.
+pub(super) fn outer(
+    h: &mut [f64],
+    big: usize,
+    a: &[f64],
+    pa: &[u32],
+    b: &[f64],
+    pb: &[u32],
+    k: f64,
+) {
+    for (&x, &p) in a.iter().zip(pa) {
+        if x == 0.0 {
+            continue;
+        }
+        let kx = k * x;
+        for (&y, &q) in b.iter().zip(pb) {
+            if y == 0.0 {
+                continue;
+            }
+            let (lo, hi) = if p <= q { (p, q) } else { (q, p) };
+            h[packed(big, lo as usize, hi as usize)] += kx * y;
+        }
+    }
+}
+
+/// `h += k · sym(a bᵀ)` for gradients on the same support as `h` (size `m`); see [`outer`].
+pub(super) fn outer_same(h: &mut [f64], m: usize, a: &[f64], b: &[f64], k: f64) {
+    let mut idx = [0usize; STACK_POSITIONS];
+    let mut nz = 0;
+    for i in 0..m {
+        if a[i] != 0.0 || b[i] != 0.0 {
+            if nz == idx.len() {
+                return outer_dense(h, m, a, b, k);
+            }
+            idx[nz] = i;
+            nz += 1;
+        }
+    }
+    let idx = &idx[..nz];
+    for (p, &i) in idx.iter().enumerate() {
+        let (ai, bi) = (k * a[i], k * b[i]);
+        let base = packed(m, i, i);
+        h[base] += ai * b[i];
+        for &j in &idx[p + 1..] {
+            h[base + (j - i)] += ai * b[j] + bi * a[j];
+        }
+    }
+}
+
+fn outer_dense(h: &mut [f64], m: usize, a: &[f64], b: &[f64], k: f64) {
+    for i in 0..m {
+        let (ai, bi) = (k * a[i], k * b[i]);
+        let base = packed(m, i, i);
+        h[base] += ai * b[i];
+        let row = &mut h[base + 1..base + (m - i)];
+        for ((hv, aj), bj) in row.iter_mut().zip(&a[i + 1..]).zip(&b[i + 1..]) {
+            *hv += ai * bj + bi * aj;
+        }
+    }
+}
