@@ -9,9 +9,10 @@ use nutate_core::Assembler;
 use nutate_modes::Wing;
 use nutate_reproduce::series::flexible::{Fig6Options, fig6};
 use nutate_spacecraft::{
-    ComponentAssembly, FlexibleConfig, ModeCounts, ReferenceAssembly, SatelliteConfig, Spacecraft,
+    AssemblyKind, ComponentAssembly, FlexibleConfig, ModeCounts, ReferenceAssembly,
+    SatelliteConfig, Spacecraft,
 };
-use nutate_stability::{Solver, analyze_model};
+use nutate_stability::{Family, Solver, analyze_model};
 use std::hint::black_box;
 
 fn flexible_221() -> Spacecraft {
@@ -49,6 +50,30 @@ fn lagrange_eigen_221(c: &mut Criterion) {
     });
 }
 
+/// A sweep point through the builder: the (2,2,1) model re-assembled after the inertia ratio
+/// changed (alternating between two values, so every iteration re-expands the rotor and the
+/// parts that follow R) with the unchanged components' expansions taken from the family's
+/// records, then the same eigen-analysis.
+fn lagrange_reassemble_221(c: &mut Criterion) {
+    let family = Family::new(&flexible_221(), AssemblyKind::Lagrange).expect("family");
+    let members: Vec<_> = [0.8, 0.9]
+        .iter()
+        .map(|&r| family.satellite(Some(r), None).expect("member"))
+        .collect();
+    let mut k = 0;
+    c.bench_function(
+        "flexible_lagrange_reassemble_and_eigen_221_new_ratio",
+        |b| {
+            b.iter(|| {
+                k += 1;
+                let sat = &members[k % 2];
+                let t = family.model(black_box(sat)).expect("assembly");
+                black_box(analyze_model(sat, &t, Solver::Auto).expect("eigen"))
+            })
+        },
+    );
+}
+
 fn fig6_set(c: &mut Criterion) {
     let base = SatelliteConfig::default();
     let opts = Fig6Options::default();
@@ -60,5 +85,11 @@ fn fig6_set(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, eigen_221, lagrange_eigen_221, fig6_set);
+criterion_group!(
+    benches,
+    eigen_221,
+    lagrange_eigen_221,
+    lagrange_reassemble_221,
+    fig6_set
+);
 criterion_main!(benches);

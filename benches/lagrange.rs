@@ -4,8 +4,8 @@
 #![allow(missing_docs)]
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use nutate_lagrange::Series;
 use nutate_lagrange::example::DualSpinExample;
+use nutate_lagrange::{ExpansionCache, Series};
 use std::hint::black_box;
 
 fn dual_spin(c: &mut Criterion) {
@@ -20,6 +20,28 @@ fn dual_spin(c: &mut Criterion) {
     c.bench_function("lagrange_dual_spin_single_expansion", |b| {
         b.iter(|| black_box(sys.expand(black_box(0.0)).expect("expansion")));
     });
+    // A sweep point: rebuilt with another damper coefficient (alternating between two values),
+    // the unchanged components' expansions taken from the cache.
+    let mut cache = ExpansionCache::new();
+    let models: Vec<_> = [1.0, 1.5]
+        .iter()
+        .map(|k| {
+            let mut e = ex.clone();
+            e.damper_coefficient *= k;
+            e
+        })
+        .collect();
+    let mut k = 0;
+    c.bench_function(
+        "lagrange_dual_spin_rebuild_reusing_after_damper_change",
+        |b| {
+            b.iter(|| {
+                k += 1;
+                let sys = models[k % 2].build().expect("model");
+                black_box(sys.linearize_reusing(&mut cache).expect("linear system"))
+            });
+        },
+    );
     let mut unchecked = ex.build().expect("model");
     unchecked.set_time_samples(0);
     c.bench_function("lagrange_dual_spin_linearize_without_time_check", |b| {

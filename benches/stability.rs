@@ -1,11 +1,12 @@
 //! Criterion benches of the rigid dual-spin stability analysis: one eigen-analysis by either
 //! assembly, the eigen-solvers on the same 10×10 state matrix, one c_d boundary to 1e-8
-//! relative, and the full Fig. 5 set (3 spin rates × 100 inertia ratios) on one core.
+//! relative, and the full Fig. 5 set (3 spin rates × 100 inertia ratios) on one core, by the
+//! hand model and through the component builder.
 #![allow(missing_docs)]
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use nutate_core::Assembler;
-use nutate_reproduce::series::rigid::fig5;
+use nutate_reproduce::series::rigid::{fig5, fig5_by};
 use nutate_spacecraft::config::PAPER_SPIN_RATES;
 use nutate_spacecraft::{AssemblyKind, ReferenceAssembly, Spacecraft};
 use nutate_stability::analysis::state_space;
@@ -72,6 +73,26 @@ fn boundaries(c: &mut Criterion) {
             })
         })
     });
+    // The same set with every member assembled by the nutate-lagrange builder, reusing the
+    // recorded expansions of the components a member shares with the previous one.
+    g.bench_function(
+        "fig5_3_spins_x_100_ratios_one_core_through_the_builder",
+        |b| {
+            b.iter(|| {
+                pool.install(|| {
+                    let set = fig5_by(
+                        &desc,
+                        &ratios,
+                        &PAPER_SPIN_RATES,
+                        &opts,
+                        &no_progress,
+                        AssemblyKind::Lagrange,
+                    );
+                    black_box(set.unwrap())
+                })
+            })
+        },
+    );
     g.finish();
 }
 

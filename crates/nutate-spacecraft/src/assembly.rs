@@ -31,6 +31,23 @@ impl AssemblyKind {
             Self::Reference => ReferenceAssembly.assemble(sat),
         }
     }
+
+    /// [`assemble`](Self::assemble), the component assembly reusing the recorded expansions of
+    /// unchanged components from `cache` ([`crate::component::transverse_reusing`]; the same
+    /// model bit for bit). The hand-derived model has nothing to record and ignores it.
+    ///
+    /// # Errors
+    /// As the assembler's.
+    pub fn assemble_reusing(
+        self,
+        sat: &Satellite,
+        cache: &mut nutate_lagrange::ExpansionCache,
+    ) -> Result<Transverse, SpacecraftError> {
+        match self {
+            Self::Lagrange => crate::component::transverse_reusing(sat, cache),
+            Self::Reference => ReferenceAssembly.assemble(sat),
+        }
+    }
 }
 
 /// The hand-derived model ([`crate::reference::transverse`]).

@@ -29,8 +29,8 @@ use nutate_damping::{BodyMode, DamperSpring, ModalDamper, attach_dissipator};
 use nutate_kinematics::MassProperties;
 use nutate_lagrange::components::{ModalAppendage, Particle, RigidBody};
 use nutate_lagrange::{
-    Angle, Axis, CouplingReport, EulerSequence, FrameDef, FrameId, LinearSystem, Offset,
-    QuadraticForm, System,
+    Angle, Axis, CouplingReport, EulerSequence, ExpansionCache, FrameDef, FrameId, LinearSystem,
+    Offset, QuadraticForm, System,
 };
 use nutate_modes::{ModeClass, mode_name};
 use std::f64::consts::FRAC_1_SQRT_2;
@@ -233,9 +233,17 @@ pub fn build_system(sat: &Satellite) -> Result<System, SpacecraftError> {
     Ok(sys)
 }
 
-/// Linearizes, turning a residual nominal force into [`SpacecraftError::NotEquilibrium`].
-fn linearize(sys: &System) -> Result<LinearSystem, SpacecraftError> {
-    match sys.linearize() {
+/// Linearizes (reusing `cache`'s recorded expansions if given), turning a residual nominal
+/// force into [`SpacecraftError::NotEquilibrium`].
+fn linearize(
+    sys: &System,
+    cache: Option<&mut ExpansionCache>,
+) -> Result<LinearSystem, SpacecraftError> {
+    let linear = match cache {
+        Some(c) => sys.linearize_reusing(c),
+        None => sys.linearize(),
+    };
+    match linear {
         Ok(l) => Ok(l),
         Err(nutate_lagrange::LagrangeError::NominalNotSolution { .. }) => {
             let l = sys.linearize_with_residual()?;
@@ -455,8 +463,29 @@ fn modal_couplings(
 /// [`SpacecraftError::NotDecoupled`] if the `despin`/`spin` groups couple to the transverse
 /// ones, or a mode couples to both; builder failures.
 pub fn transverse(sat: &Satellite) -> Result<Transverse, SpacecraftError> {
+    transverse_of(sat, None)
+}
+
+/// [`transverse`] with the expansions of the components that did not change since an earlier
+/// call with the same `cache` taken from it (nutate-lagrange's
+/// [`System::linearize_reusing`]): the same model bit for bit, for the price of the changed
+/// components. Sweeps and boundary searches keep one cache per thread.
+///
+/// # Errors
+/// As [`transverse`].
+pub fn transverse_reusing(
+    sat: &Satellite,
+    cache: &mut ExpansionCache,
+) -> Result<Transverse, SpacecraftError> {
+    transverse_of(sat, Some(cache))
+}
+
+fn transverse_of(
+    sat: &Satellite,
+    cache: Option<&mut ExpansionCache>,
+) -> Result<Transverse, SpacecraftError> {
     let sys = build_system(sat)?;
-    let lin = linearize(&sys)?;
+    let lin = linearize(&sys, cache)?;
     let mut full = match &sat.flexible {
         Some(w) => combine(&lin, w)?,
         None => lin,

@@ -435,7 +435,19 @@ pub fn lowest_stabilizable_ratio(
     lo: f64,
     hi: f64,
 ) -> Result<f64, StabilityError> {
-    let family = Family::new(desc, AssemblyKind::Reference)?;
+    lowest_stabilizable_ratio_of(&Family::new(desc, AssemblyKind::Reference)?, opts, lo, hi)
+}
+
+/// [`lowest_stabilizable_ratio`] of a family (its assembly and wing modes).
+///
+/// # Errors
+/// As [`lowest_stabilizable_ratio`].
+pub fn lowest_stabilizable_ratio_of(
+    family: &Family,
+    opts: &BoundaryOptions,
+    lo: f64,
+    hi: f64,
+) -> Result<f64, StabilityError> {
     let f = |r: f64| {
         let member = family.with_parameter(Parameter::InertiaRatio, r);
         best_growth_of(&member, opts).map(|b| b.1 - opts.threshold)

@@ -6,10 +6,11 @@
 use crate::analysis::{EigenReport, analyze_model, state_space};
 use crate::eigen::{Solver, eigenvalues};
 use crate::error::StabilityError;
+use nutate_lagrange::ExpansionCache;
 use nutate_modes::Wing;
 use nutate_spacecraft::{AssemblyKind, Satellite, Spacecraft, Transverse};
 use serde::{Deserialize, Serialize};
-use std::sync::Arc;
+use std::sync::{Arc, Mutex};
 
 /// A scalar parameter of the satellite.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -37,11 +38,47 @@ pub fn with_parameter(desc: &Spacecraft, p: Parameter, x: f64) -> Spacecraft {
 }
 
 /// A spacecraft family with its wing modes computed once and the assembly its members use.
-#[derive(Debug, Clone, PartialEq)]
+///
+/// With the component assembly, the family also keeps the expansions of its members'
+/// components ([`ExpansionCache`], one per thread that uses the family at the same time), so
+/// that a member differing from the previous one in a damper coefficient or a rotor inertia
+/// expands only the changed components; the models are bit for bit those of fresh builds.
+#[derive(Debug, Clone)]
 pub struct Family {
     base: Spacecraft,
     wing: Option<Arc<Wing>>,
     assembly: AssemblyKind,
+    records: Arc<Records>,
+}
+
+impl PartialEq for Family {
+    /// Equal descriptions, wing modes and assembly (the expansion records are a cache).
+    fn eq(&self, other: &Self) -> bool {
+        self.base == other.base && self.wing == other.wing && self.assembly == other.assembly
+    }
+}
+
+/// Expansion records for the members' component assemblies: a cache is taken out for one
+/// assembly and put back, so threads never share one.
+#[derive(Debug, Default)]
+struct Records(Mutex<Vec<ExpansionCache>>);
+
+impl Records {
+    /// Runs `f` with a cache of the pool (a fresh one if all are in use).
+    fn with<R>(&self, f: impl FnOnce(&mut ExpansionCache) -> R) -> R {
+        // A poisoned lock (a panic elsewhere while holding it) only costs the records.
+        let mut cache = self
+            .0
+            .lock()
+            .ok()
+            .and_then(|mut pool| pool.pop())
+            .unwrap_or_default();
+        let result = f(&mut cache);
+        if let Ok(mut pool) = self.0.lock() {
+            pool.push(cache);
+        }
+        result
+    }
 }
 
 impl Family {
@@ -63,6 +100,7 @@ impl Family {
             wing: base.wing_modes()?,
             base: base.clone(),
             assembly,
+            records: Arc::default(),
         })
     }
 
@@ -93,6 +131,7 @@ impl Family {
             base,
             wing: None,
             assembly: self.assembly,
+            records: Arc::clone(&self.records),
         }
     }
 
@@ -103,6 +142,7 @@ impl Family {
             base: with_parameter(&self.base, p, x),
             wing: self.wing.clone(),
             assembly: self.assembly,
+            records: Arc::clone(&self.records),
         }
     }
 
@@ -153,7 +193,12 @@ impl Family {
     /// # Errors
     /// Assembly failures.
     pub fn model(&self, sat: &Satellite) -> Result<Transverse, StabilityError> {
-        Ok(self.assembly.assemble(sat)?)
+        match self.assembly {
+            AssemblyKind::Lagrange => Ok(self
+                .records
+                .with(|cache| self.assembly.assemble_reusing(sat, cache))?),
+            AssemblyKind::Reference => Ok(self.assembly.assemble(sat)?),
+        }
     }
 
     /// The eigen-analysis of a member.

@@ -7,7 +7,7 @@
 
 use nutate_spacecraft::{AssemblyKind, Spacecraft};
 use nutate_stability::boundary::{
-    BoundaryOptions, CdBand, cd_band_of, lowest_stabilizable_ratio, ratio_boundary,
+    BoundaryOptions, CdBand, cd_band_of, lowest_stabilizable_ratio_of, ratio_boundary,
 };
 use nutate_stability::path::NutationPath;
 use nutate_stability::sweep::{Progress, counter};
@@ -48,13 +48,37 @@ pub fn fig5(
     opts: &BoundaryOptions,
     progress: Progress<'_>,
 ) -> Result<Vec<Fig5Series>, StabilityError> {
+    fig5_by(
+        cfg,
+        ratios,
+        spin_rates,
+        opts,
+        progress,
+        AssemblyKind::Reference,
+    )
+}
+
+/// [`fig5`] with the members assembled by `assembly` (the hand model, where it covers the
+/// description, or the component builder with its recorded expansions; the same bands to the
+/// boundary tolerance).
+///
+/// # Errors
+/// The first failing point.
+pub fn fig5_by(
+    cfg: &Spacecraft,
+    ratios: &[f64],
+    spin_rates: &[f64],
+    opts: &BoundaryOptions,
+    progress: Progress<'_>,
+    assembly: AssemblyKind,
+) -> Result<Vec<Fig5Series>, StabilityError> {
     let jobs: Vec<(usize, f64)> = (0..spin_rates.len())
         .flat_map(|s| ratios.iter().map(move |&r| (s, r)))
         .collect();
     let tick = counter(jobs.len() + spin_rates.len(), progress);
     let lb = nutate_units::n_s_per_m_to_lbf_s_per_ft;
     // One family: the description is validated once, each point only resolves its (R, ω_s).
-    let family = Family::new(cfg, AssemblyKind::Reference)?;
+    let family = Family::new(cfg, assembly)?;
     let points: Vec<Fig5Point> = jobs
         .par_iter()
         .map(|&(s, r)| {
@@ -79,9 +103,9 @@ pub fn fig5(
         .par_iter()
         .enumerate()
         .map(|(s, &w)| {
-            let c = with_parameter(cfg, Parameter::SpinRate, w);
-            let lowest =
-                lowest_stabilizable_ratio(&c, opts, opts.ratio_range.0.min(rmin), rmax).ok();
+            let spin_family = family.with_parameter(Parameter::SpinRate, w);
+            let lo = opts.ratio_range.0.min(rmin);
+            let lowest = lowest_stabilizable_ratio_of(&spin_family, opts, lo, rmax).ok();
             tick();
             Ok(Fig5Series {
                 spin_rate: w,

@@ -368,8 +368,33 @@ impl Vehicle {
     /// unbalanced spinning part, a centrifugal load on a spinning appendage's modes);
     /// as [`Self::build_system`].
     pub fn linearize(&self) -> Result<LinearSystem, SpacecraftError> {
+        self.linearize_by(None)
+    }
+
+    /// [`linearize`](Self::linearize) with the expansions of the parts that did not change
+    /// since an earlier call with the same `cache` taken from it (nutate-lagrange's
+    /// `System::linearize_reusing`): the same equations bit for bit, for the price of the
+    /// changed parts. For sweeps that vary a few fields of one vehicle.
+    ///
+    /// # Errors
+    /// As [`linearize`](Self::linearize).
+    pub fn linearize_reusing(
+        &self,
+        cache: &mut nutate_lagrange::ExpansionCache,
+    ) -> Result<LinearSystem, SpacecraftError> {
+        self.linearize_by(Some(cache))
+    }
+
+    fn linearize_by(
+        &self,
+        cache: Option<&mut nutate_lagrange::ExpansionCache>,
+    ) -> Result<LinearSystem, SpacecraftError> {
         let sys = self.build_system()?;
-        match sys.linearize() {
+        let linear = match cache {
+            Some(c) => sys.linearize_reusing(c),
+            None => sys.linearize(),
+        };
+        match linear {
             Ok(l) => Ok(l),
             Err(nutate_lagrange::LagrangeError::NominalNotSolution { residuals }) => {
                 let (term, value) = residuals
