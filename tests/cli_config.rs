@@ -6,7 +6,7 @@ use nutate::config::NutateConfig;
 use serde_json::Value;
 use std::path::Path;
 
-mod common;
+use crate::common;
 
 fn write(dir: &Path, name: &str, text: &str) -> String {
     let p = dir.join(name);

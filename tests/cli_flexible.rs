@@ -3,7 +3,7 @@
 
 use common::{json, nutate};
 
-mod common;
+use crate::common;
 
 /// (re, im) of every eigenvalue in an `eigen --json` answer.
 fn eigenvalues(v: &serde_json::Value) -> Vec<(f64, f64)> {

@@ -1,7 +1,7 @@
 //! Issue 15, case by case: each input the issue found accepted silently, refused late, or
 //! answered with a panic, a hang or a vague message, run through the `nutate` binary.
 
-mod common;
+use crate::common;
 
 use common::{json, nutate, stderr, stdout};
 use std::path::Path;

@@ -3,7 +3,7 @@
 
 use common::nutate;
 
-mod common;
+use crate::common;
 
 #[test]
 fn lateral_frequency_as_direct_input_is_honoured() {

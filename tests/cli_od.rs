@@ -5,7 +5,7 @@
 use common::{json, nutate, stderr};
 use std::path::Path;
 
-mod common;
+use crate::common;
 
 /// Three hours of ranges: enough for every path through the commands, quick to fit.
 const SHORT: &str = "od.measurements.duration=10800";

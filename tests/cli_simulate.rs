@@ -3,7 +3,7 @@
 
 use common::nutate;
 
-mod common;
+use crate::common;
 
 #[test]
 fn simulate_json_and_csv_agree_with_the_flexible_eigenvalue() {

@@ -6,7 +6,7 @@
 //! Extra fields in the output are allowed (adding a field does not change the version;
 //! removing or retyping one does, and fails here until the schema is updated).
 
-mod common;
+use crate::common;
 
 use common::{json, nutate, stderr};
 use serde_json::Value;
