@@ -150,6 +150,18 @@ pub enum ModalFileError {
         /// `kg` or `kg m^2`.
         unit: &'static str,
     },
+    /// The residual-flexibility correction cannot be formed ([`crate::residual`]).
+    #[error("appendage {appendage}: residual flexibility: {mode} = {value:e}: {problem}")]
+    Residual {
+        /// Name of the appendage.
+        appendage: String,
+        /// The mode or entry concerned (`kept[2]`, a mode's name).
+        mode: String,
+        /// The offending value (an index, or a frequency in rad/s).
+        value: f64,
+        /// What is wrong.
+        problem: String,
+    },
     /// The modal data could not be serialised (never for validated data; kept typed).
     #[error("serialising the modal document")]
     Serialize(#[source] serde_json::Error),

@@ -9,6 +9,8 @@
 //! * [`modal_csv`] — the same data as one CSV file with `[rigid]` and `[modes]` sections;
 //! * [`NodeTable`] — a generic node/shape table (lumped masses and rotary inertias, mode
 //!   shapes at the nodes) from which [`NodeTable::modal_data`] computes every integral;
+//! * [`residual`] — the residual flexibility (static correction) of truncated modes as at
+//!   most six extra modes appended to the kept ones;
 //! * [`sum_rules`] — the effective-mass sum rules Σ P Pᵀ/m_i ≼ m𝟙, Σ H Hᵀ/m_i ≼ J_mount and
 //!   the effective-mass fractions of the retained modes ([`SumRuleReport`]);
 //! * [`load`] / [`load_with`] — read any of the three forms from a path and check it: the
@@ -54,6 +56,7 @@ mod integrals;
 pub mod json;
 pub mod modal_csv;
 mod node_table;
+pub mod residual;
 pub mod sum_rules;
 
 pub use error::{ModalFileError, SumRule};
@@ -62,4 +65,5 @@ pub use files::{
 };
 pub use integrals::Reduction;
 pub use node_table::{Node, NodeMode, NodeTable};
+pub use residual::{RANK_TOL, ResidualFlexibility, residual_flexibility};
 pub use sum_rules::{ModeEffectiveMass, SUM_RULE_TOL, SumRuleReport};

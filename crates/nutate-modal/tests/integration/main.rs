@@ -7,6 +7,7 @@ mod discrete;
 mod forms;
 mod malformed;
 mod properties;
+mod residual;
 mod rotary;
 mod sum_rules;
 
