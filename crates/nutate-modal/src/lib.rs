@@ -65,5 +65,5 @@ pub use files::{
 };
 pub use integrals::Reduction;
 pub use node_table::{Node, NodeMode, NodeTable};
-pub use residual::{RANK_TOL, ResidualFlexibility, residual_flexibility};
+pub use residual::{RANK_TOL, ResidualFlexibility, residual_flexibility, retained_modes};
 pub use sum_rules::{ModeEffectiveMass, SUM_RULE_TOL, SumRuleReport};

@@ -91,16 +91,7 @@ pub fn residual_flexibility(
             source,
         })?;
     let n = full.modes.len();
-    for (j, &i) in kept.iter().enumerate() {
-        if i >= n || kept[..j].contains(&i) {
-            return Err(residual_error(
-                appendage,
-                format!("kept[{j}]"),
-                i as f64,
-                &format!("a kept mode must be an index below {n}, listed once"),
-            ));
-        }
-    }
+    let plain = retained_modes(full, kept, appendage)?;
     let truncated: Vec<usize> = (0..n).filter(|i| !kept.contains(i)).collect();
     let loads: Vec<Vector6<f64>> = full.modes.iter().map(participation).collect();
     for &i in &truncated {
@@ -116,7 +107,7 @@ pub fn residual_flexibility(
         }
     }
     let combinations = residual_combinations(full, &truncated, &loads);
-    let mut modes: Vec<AppendageMode> = kept.iter().map(|&i| full.modes[i].clone()).collect();
+    let mut modes = plain.modes;
     for (j, c) in combinations.iter().enumerate() {
         let mut name = format!("residual{}", j + 1);
         while modes.iter().any(|m| m.name == name) {
@@ -144,6 +135,37 @@ pub fn residual_flexibility(
         data,
         residual: combinations.len(),
         combinations,
+    })
+}
+
+/// The modes of `full` listed in `kept` (indices, in that order) with their spin integrals:
+/// the plain truncation that [`residual_flexibility`] corrects.
+///
+/// # Errors
+/// As [`residual_flexibility`] for a bad index.
+pub fn retained_modes(
+    full: &ModalData,
+    kept: &[usize],
+    appendage: &str,
+) -> Result<ModalData, ModalFileError> {
+    let n = full.modes.len();
+    for (j, &i) in kept.iter().enumerate() {
+        if i >= n || kept[..j].contains(&i) {
+            return Err(residual_error(
+                appendage,
+                format!("kept[{j}]"),
+                i as f64,
+                &format!("a kept mode must be an index below {n}, listed once"),
+            ));
+        }
+    }
+    Ok(ModalData {
+        modes: kept.iter().map(|&i| full.modes[i].clone()).collect(),
+        spin_integrals: full
+            .spin_integrals
+            .as_ref()
+            .map(|si| combined_spin_integrals(si, n, kept, &[])),
+        ..full.clone()
     })
 }
 

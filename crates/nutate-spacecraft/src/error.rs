@@ -90,6 +90,21 @@ pub enum SpacecraftError {
     /// A linear-model operation failed.
     #[error(transparent)]
     Core(#[from] nutate_core::CoreError),
+    /// The residual flexibility is asked for but no mode is truncated: the appendage keeps
+    /// every mode its data hold (or, for a FRUSA wing, every mode computed per class).
+    #[error(
+        "{field}: the residual flexibility corrects truncated modes, but all {available} \
+         modes of the appendage are kept ({kept}): keep fewer (retained_modes, \
+         model.frusa.modes) or give more modes"
+    )]
+    NoTruncatedModes {
+        /// The field (`vehicle.appendages[0].residual_flexibility`).
+        field: String,
+        /// Modes kept.
+        kept: usize,
+        /// Modes available (in the data, or computed).
+        available: usize,
+    },
     /// A modal file of an appendage could not be read or fails its checks.
     #[error("{field}")]
     ModalFile {

@@ -125,6 +125,23 @@ pub fn analyze_vehicle(
     })
 }
 
+/// The nutation eigenvalue of one truncated model and its distance from the previous step
+/// and from the reference.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct TruncatedNutation {
+    /// Appendage modes in the model (residual modes included).
+    pub total_modes: usize,
+    /// Re N (1/s).
+    pub re: f64,
+    /// Im N (rad/s).
+    pub im: f64,
+    /// |N_k − N_{k−1}| / |N_k| (none at the first step).
+    pub change: Option<f64>,
+    /// |Re N − Re N_ref| / |Re N_ref| against [`ModeConvergence::reference`] (none without
+    /// a reference, or when Re N_ref = 0).
+    pub re_error: Option<f64>,
+}
+
 /// One step of a mode-convergence study.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ConvergenceStep {
@@ -139,16 +156,47 @@ pub struct ConvergenceStep {
     pub im: f64,
     /// |N_k − N_{k−1}| / |N_k| (none at the first step).
     pub change: Option<f64>,
+    /// |Re N − Re N_ref| / |Re N_ref| against the reference (none without one).
+    pub re_error: Option<f64>,
+    /// The same truncation with the residual flexibility of the modes left out
+    /// ([`truncated_with_residual`]); equal to the plain step where nothing is left out.
+    pub residual: TruncatedNutation,
+}
+
+/// The nutation eigenvalue with every mode available: FRUSA appendages at
+/// `FRUSA_REFERENCE_MODES` (20) per retained class, modal appendages with all their modes.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ConvergenceReference {
+    /// Modes per class of the FRUSA appendages (20), or the most modes of any modal one.
+    pub modes_per_appendage: usize,
+    /// Appendage modes in the model.
+    pub total_modes: usize,
+    /// Re N (1/s).
+    pub re: f64,
+    /// Im N (rad/s).
+    pub im: f64,
+}
+
+/// A mode-convergence study: the steps and the reference they converge to.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ModeConvergence {
+    /// One step per number of modes retained.
+    pub steps: Vec<ConvergenceStep>,
+    /// The all-modes answer.
+    pub reference: ConvergenceReference,
 }
 
 /// The vehicle with its flexible appendages truncated to `k` modes: a FRUSA appendage keeps
 /// `min(k, 20)` modes per class (a class it leaves out stays out), a modal appendage its `k`
-/// lowest-frequency modes (with their spin integrals and damping ratios).
+/// lowest-frequency modes (with their spin integrals and damping ratios). Any residual
+/// flexibility of the description is switched off: this is the plain truncation.
 #[must_use]
 pub fn truncated(v: &Vehicle, k: usize) -> Vehicle {
     use nutate_spacecraft::vehicle::AppendageModel;
     let mut w = v.clone();
     for a in &mut w.appendages {
+        a.residual_flexibility = false;
+        a.retained_modes = None;
         match &mut a.model {
             AppendageModel::Frusa { modes, .. } => {
                 for m in modes.iter_mut().filter(|m| **m > 0) {
@@ -159,10 +207,7 @@ pub fn truncated(v: &Vehicle, k: usize) -> Vehicle {
                 }
             }
             AppendageModel::Modal { data } => {
-                let mut order: Vec<usize> = (0..data.modes.len()).collect();
-                order.sort_by(|&i, &j| data.modes[i].frequency.total_cmp(&data.modes[j].frequency));
-                order.truncate(k);
-                order.sort_unstable();
+                let order = lowest_modes(&data.modes, k);
                 let n = data.modes.len();
                 if let Some(si) = &mut data.spin_integrals {
                     si.shape_products = order
@@ -183,9 +228,88 @@ pub fn truncated(v: &Vehicle, k: usize) -> Vehicle {
     w
 }
 
+/// Indices of the `k` lowest-frequency modes, in the modes' order.
+fn lowest_modes(modes: &[nutate_core::AppendageMode], k: usize) -> Vec<usize> {
+    let mut order: Vec<usize> = (0..modes.len()).collect();
+    order.sort_by(|&i, &j| modes[i].frequency.total_cmp(&modes[j].frequency));
+    order.truncate(k);
+    order.sort_unstable();
+    order
+}
+
+/// The truncation of [`truncated`] with the residual flexibility (static correction) of the
+/// modes it leaves out: a FRUSA appendage keeps `min(k, 20)` modes per class and corrects
+/// for the rest of its 20 per class, a modal appendage keeps its `k` lowest modes
+/// (`retained_modes`) and corrects for the others; an appendage with nothing left out is as
+/// in [`truncated`]. Per-mode damping ratios of a modal appendage follow its kept modes (the
+/// residual modes are undamped, see `nutate-spacecraft`).
+#[must_use]
+pub fn truncated_with_residual(v: &Vehicle, k: usize) -> Vehicle {
+    use nutate_spacecraft::vehicle::{AppendageModel, FRUSA_REFERENCE_MODES};
+    let mut w = v.clone();
+    for a in &mut w.appendages {
+        a.residual_flexibility = false;
+        a.retained_modes = None;
+        match &mut a.model {
+            AppendageModel::Frusa { modes, .. } => {
+                let keep = k.min(FRUSA_REFERENCE_MODES);
+                for m in modes.iter_mut().filter(|m| **m > 0) {
+                    *m = keep;
+                }
+                a.residual_flexibility =
+                    modes.iter().any(|m| *m > 0) && keep < FRUSA_REFERENCE_MODES;
+                if a.damping_ratios.len() > 1 {
+                    a.damping_ratios.truncate(1);
+                }
+            }
+            AppendageModel::Modal { data } => {
+                let n = data.modes.len();
+                if k < n {
+                    a.retained_modes = Some(k);
+                    a.residual_flexibility = true;
+                    if a.damping_ratios.len() == n {
+                        let order = lowest_modes(&data.modes, k);
+                        a.damping_ratios = order.iter().map(|&i| a.damping_ratios[i]).collect();
+                    }
+                }
+            }
+            _ => {}
+        }
+    }
+    w
+}
+
+/// The vehicle with every mode available ([`ConvergenceReference`]) and its modes per
+/// appendage.
+fn reference_vehicle(v: &Vehicle) -> (Vehicle, usize) {
+    use nutate_spacecraft::vehicle::{AppendageModel, FRUSA_REFERENCE_MODES};
+    let mut most = 0;
+    for a in &v.appendages {
+        match &a.model {
+            AppendageModel::Frusa { .. } => most = most.max(FRUSA_REFERENCE_MODES),
+            AppendageModel::Modal { data } => most = most.max(data.modes.len()),
+            _ => {}
+        }
+    }
+    (truncated(v, most), most)
+}
+
+/// The nutation eigenvalue of a vehicle and its appendage mode count.
+fn nutation_of(v: &Vehicle, opts: &VehicleOptions) -> Result<(f64, f64, usize), StabilityError> {
+    let rep = analyze_vehicle(v, opts)?;
+    let n = rep.nutation();
+    Ok((
+        n.re,
+        n.im,
+        nutate_spacecraft::vehicle::appendage_mode_count(v)?,
+    ))
+}
+
 /// The nutation eigenvalue for 1, 2, …, `max_modes` modes per appendage ([`truncated`]), with
-/// the relative change per step: how many appendage modes the answer needs (the
-/// hybrid-coordinate model converges slowly with truncation).
+/// the relative change per step, and beside it the same truncation with the residual
+/// flexibility of the modes left out ([`truncated_with_residual`]): how many appendage
+/// modes the answer needs (the hybrid-coordinate model converges slowly with truncation).
+/// Without a reference (see [`mode_convergence_study`]) the errors are `None`.
 ///
 /// # Errors
 /// As [`analyze_vehicle`] at any step.
@@ -194,22 +318,66 @@ pub fn mode_convergence(
     max_modes: usize,
     opts: &VehicleOptions,
 ) -> Result<Vec<ConvergenceStep>, StabilityError> {
+    convergence_steps(v, max_modes, opts, None)
+}
+
+/// [`mode_convergence`] with the reference ([`ConvergenceReference`]: every mode available)
+/// and each step's relative error in Re N against it.
+///
+/// # Errors
+/// As [`analyze_vehicle`] at any step or for the reference.
+pub fn mode_convergence_study(
+    v: &Vehicle,
+    max_modes: usize,
+    opts: &VehicleOptions,
+) -> Result<ModeConvergence, StabilityError> {
+    let (rv, per) = reference_vehicle(v);
+    let (re, im, total_modes) = nutation_of(&rv, opts)?;
+    let steps = convergence_steps(v, max_modes, opts, Some(re))?;
+    Ok(ModeConvergence {
+        steps,
+        reference: ConvergenceReference {
+            modes_per_appendage: per,
+            total_modes,
+            re,
+            im,
+        },
+    })
+}
+
+fn convergence_steps(
+    v: &Vehicle,
+    max_modes: usize,
+    opts: &VehicleOptions,
+    reference_re: Option<f64>,
+) -> Result<Vec<ConvergenceStep>, StabilityError> {
+    let change = |prev: Option<(f64, f64)>, re: f64, im: f64| {
+        prev.map(|(pr, pi)| (re - pr).hypot(im - pi) / re.hypot(im))
+    };
+    let re_error = |re: f64| {
+        reference_re
+            .filter(|r| *r != 0.0)
+            .map(|r| ((re - r) / r).abs())
+    };
     let mut out: Vec<ConvergenceStep> = Vec::with_capacity(max_modes);
     for k in 1..=max_modes {
-        let w = truncated(v, k);
-        let rep = analyze_vehicle(&w, opts)?;
-        let n = rep.nutation();
-        let total_modes = nutate_spacecraft::vehicle::appendage_mode_count(&w)?;
-        let change = out.last().map(|p: &ConvergenceStep| {
-            let (dr, di) = (n.re - p.re, n.im - p.im);
-            dr.hypot(di) / n.re.hypot(n.im)
-        });
+        let (re, im, total_modes) = nutation_of(&truncated(v, k), opts)?;
+        let (rre, rim, rtotal) = nutation_of(&truncated_with_residual(v, k), opts)?;
+        let prev = out.last();
         out.push(ConvergenceStep {
             modes_per_appendage: k,
             total_modes,
-            re: n.re,
-            im: n.im,
-            change,
+            re,
+            im,
+            change: change(prev.map(|p| (p.re, p.im)), re, im),
+            re_error: re_error(re),
+            residual: TruncatedNutation {
+                total_modes: rtotal,
+                re: rre,
+                im: rim,
+                change: change(prev.map(|p| (p.residual.re, p.residual.im)), rre, rim),
+                re_error: re_error(rre),
+            },
         });
     }
     Ok(out)

@@ -1,6 +1,8 @@
 //! A [`Vehicle`] as `nutate-lagrange` components, linearized about its nominal motion.
 
-use super::parts::{Appendage, AppendageModel, FuelSlug, PendulumDamper, Rotor};
+use super::parts::{
+    Appendage, AppendageModel, FRUSA_REFERENCE_MODES, FuelSlug, PendulumDamper, Rotor,
+};
 use super::{BUS, Vehicle};
 use crate::error::SpacecraftError;
 use crate::groups;
@@ -73,7 +75,8 @@ fn placed_body(
     )
 }
 
-/// The modal data of an appendage in its own axes (FRUSA modes computed here).
+/// The modal data of an appendage in its own axes (FRUSA modes computed here), as the
+/// model uses them: the retained modes, then any residual modes.
 ///
 /// # Errors
 /// A mode-shape failure; [`SpacecraftError::InvalidSetting`] for a file not yet loaded.
@@ -81,10 +84,64 @@ pub(crate) fn appendage_data(
     a: &Appendage,
     field: &str,
 ) -> Result<Option<ModalData>, SpacecraftError> {
+    Ok(appendage_modes(a, field)?.map(|(d, _)| d))
+}
+
+/// As [`appendage_data`], with the number of retained modes (the rest are residual modes).
+///
+/// # Errors
+/// As [`appendage_data`]; [`SpacecraftError::ModalFile`] when the residual flexibility
+/// cannot be formed.
+pub(crate) fn appendage_modes(
+    a: &Appendage,
+    field: &str,
+) -> Result<Option<(ModalData, usize)>, SpacecraftError> {
+    let residual_error = |source| SpacecraftError::ModalFile {
+        field: format!("{field}.residual_flexibility"),
+        source: crate::error::ModalFileSource(std::sync::Arc::new(source)),
+    };
     Ok(match &a.model {
         AppendageModel::Rigid { .. } => None,
-        AppendageModel::Frusa { array, modes } => Some(Wing::new(array, *modes)?.modal_data()),
-        AppendageModel::Modal { data } => Some(data.clone()),
+        AppendageModel::Frusa { array, modes } if a.residual_flexibility => {
+            // Every retained class computed to the reference count; the first `modes[c]` of
+            // each kept, the rest corrected statically.
+            let full = modes.map(|n| if n > 0 { FRUSA_REFERENCE_MODES } else { 0 });
+            let data = Wing::new(array, full)?.modal_data();
+            let mut kept = Vec::new();
+            let mut offset = 0;
+            for n in modes.iter().filter(|n| **n > 0) {
+                kept.extend(offset..offset + n);
+                offset += FRUSA_REFERENCE_MODES;
+            }
+            let r = nutate_modal::residual_flexibility(&data, &kept, &a.name)
+                .map_err(residual_error)?;
+            Some((r.data, kept.len()))
+        }
+        AppendageModel::Frusa { array, modes } => {
+            let d = Wing::new(array, *modes)?.modal_data();
+            let n = d.modes.len();
+            Some((d, n))
+        }
+        AppendageModel::Modal { data } => {
+            let n = data.modes.len();
+            let r = a.retained_modes.unwrap_or(n).min(n);
+            if r == n && !a.residual_flexibility {
+                return Ok(Some((data.clone(), n)));
+            }
+            // The r lowest-frequency modes, in the data's order.
+            let mut kept: Vec<usize> = (0..n).collect();
+            kept.sort_by(|&i, &j| data.modes[i].frequency.total_cmp(&data.modes[j].frequency));
+            kept.truncate(r);
+            kept.sort_unstable();
+            let d = if a.residual_flexibility {
+                nutate_modal::residual_flexibility(data, &kept, &a.name)
+                    .map_err(residual_error)?
+                    .data
+            } else {
+                nutate_modal::retained_modes(data, &kept, &a.name).map_err(residual_error)?
+            };
+            Some((d, r))
+        }
         AppendageModel::ModalFile { file } => {
             return Err(SpacecraftError::InvalidSetting {
                 field: format!("{field}.model.modal_file"),
@@ -97,7 +154,8 @@ pub(crate) fn appendage_data(
     })
 }
 
-/// The number of appendage modes of a vehicle (FRUSA modes as retained, modal data as given).
+/// The number of appendage modes of a vehicle (FRUSA modes as retained, modal data as given
+/// or retained, residual modes included).
 ///
 /// # Errors
 /// Mode-shape failures of FRUSA appendages; a modal file not loaded.
@@ -105,7 +163,7 @@ pub fn appendage_mode_count(v: &Vehicle) -> Result<usize, SpacecraftError> {
     let mut n = 0;
     for (i, a) in v.appendages.iter().enumerate() {
         n += match &a.model {
-            AppendageModel::Frusa { modes, .. } => modes.iter().sum(),
+            AppendageModel::Frusa { modes, .. } if !a.residual_flexibility => modes.iter().sum(),
             _ => {
                 appendage_data(a, &format!("vehicle.appendages[{i}]"))?.map_or(0, |d| d.modes.len())
             }
@@ -459,7 +517,7 @@ fn add_appendage(
         let (p, j) = placed_body(centre, inertia, &at, &c);
         return add_rigid(sys, &a.name, frame, *mass, p, j);
     }
-    let Some(data) = appendage_data(a, field)? else {
+    let Some((data, kept)) = appendage_modes(a, field)? else {
         return Ok(());
     };
     let data = data.placed(&at, &c.transpose());
@@ -468,6 +526,24 @@ fn add_appendage(
         0 => vec![0.0; n],
         1 => vec![a.damping_ratios[0]; n],
         k if k == n => a.damping_ratios.clone(),
+        // Ratios of the retained modes only: the residual modes stand for the quasi-static
+        // response of the truncated modes, whose damping force 2ζ ω_i m_i η̇_i is small by
+        // ω/ω_i against their stiffness force at the frequencies ω ≪ ω_i they serve.
+        k if k == kept => {
+            let mut z = a.damping_ratios.clone();
+            z.resize(n, 0.0);
+            z
+        }
+        k if kept < n => {
+            return Err(SpacecraftError::InvalidParameter {
+                field: format!("{field}.damping_ratios"),
+                value: k as f64,
+                constraint: format!(
+                    "one ratio for all modes, one per retained mode ({kept}) or one per mode \
+                     with the residual ones ({n})"
+                ),
+            });
+        }
         k => {
             return Err(SpacecraftError::InvalidParameter {
                 field: format!("{field}.damping_ratios"),

@@ -30,7 +30,8 @@ mod preset;
 
 pub use build::{CYCLIC_TOL, appendage_mode_count, cyclic_coordinates};
 pub use parts::{
-    Appendage, AppendageModel, Body, Bus, FuelSlug, Orientation, PendulumDamper, Rotor,
+    Appendage, AppendageModel, Body, Bus, FRUSA_REFERENCE_MODES, FuelSlug, Orientation,
+    PendulumDamper, Rotor,
 };
 
 use crate::error::SpacecraftError;

@@ -376,7 +376,22 @@ pub struct Appendage {
     /// The model: one of `{ rigid = {…} }`, `{ frusa = {…} }`, `{ modal = {…} }`,
     /// `{ modal_file = {…} }`.
     pub model: AppendageModel,
+    /// Of `modal` or `modal_file` data, keep only this many lowest-frequency modes (all when
+    /// absent; a FRUSA appendage keeps `model.frusa.modes`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub retained_modes: Option<usize>,
+    /// Add the residual flexibility of the modes not kept (`nutate_modal::residual`): up to
+    /// six residual modes, the static response of the truncated modes to the mount's rigid
+    /// accelerations, appended to the kept ones (coordinates `<name>.residual1`, …). The
+    /// truncated modes are those of the data beyond `retained_modes`, or, for a FRUSA
+    /// appendage, modes up to 20 per retained class (a class left out stays rigid).
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub residual_flexibility: bool,
 }
+
+/// Mode count per class of a FRUSA wing from which its residual flexibility is formed: the
+/// most `nutate-modes` computes.
+pub const FRUSA_REFERENCE_MODES: usize = 20;
 
 fn bus() -> String {
     super::BUS.into()
@@ -398,6 +413,7 @@ impl Appendage {
                 ));
             }
         }
+        out.extend(self.truncation_problems(field));
         match &self.model {
             AppendageModel::Rigid {
                 mass,
@@ -431,6 +447,67 @@ impl Appendage {
                 }
             }
             AppendageModel::ModalFile { .. } => {}
+        }
+        out
+    }
+}
+
+impl Appendage {
+    /// The problems of `retained_modes` and `residual_flexibility`: the first applies to
+    /// modal data only and may not exceed the modes given; the second needs modes beyond the
+    /// kept ones ([`SpacecraftError::NoTruncatedModes`]). A `modal_file` is checked once
+    /// loaded (then it is `modal`).
+    fn truncation_problems(&self, field: &str) -> Vec<SpacecraftError> {
+        let f = |s: &str| format!("{field}.{s}");
+        let mut out = Vec::new();
+        let modal = matches!(
+            self.model,
+            AppendageModel::Modal { .. } | AppendageModel::ModalFile { .. }
+        );
+        if let (Some(r), false) = (self.retained_modes, modal) {
+            out.push(invalid(
+                &f("retained_modes"),
+                r as f64,
+                "applies to modal or modal_file data only (a FRUSA appendage keeps \
+                 model.frusa.modes)",
+            ));
+        }
+        match &self.model {
+            AppendageModel::Rigid { .. } if self.residual_flexibility => {
+                out.push(SpacecraftError::InvalidSetting {
+                    field: f("residual_flexibility"),
+                    constraint: "a rigid appendage has no modes to correct".into(),
+                });
+            }
+            AppendageModel::Frusa { modes, .. } if self.residual_flexibility => {
+                let computed = modes.iter().filter(|n| **n > 0).count() * FRUSA_REFERENCE_MODES;
+                let kept: usize = modes.iter().sum();
+                if kept >= computed {
+                    out.push(SpacecraftError::NoTruncatedModes {
+                        field: f("residual_flexibility"),
+                        kept,
+                        available: computed,
+                    });
+                }
+            }
+            AppendageModel::Modal { data } => {
+                let n = data.modes.len();
+                let kept = self.retained_modes.unwrap_or(n);
+                if kept > n {
+                    out.push(invalid(
+                        &f("retained_modes"),
+                        kept as f64,
+                        &format!("the modal data hold {n} modes"),
+                    ));
+                } else if self.residual_flexibility && kept == n {
+                    out.push(SpacecraftError::NoTruncatedModes {
+                        field: f("residual_flexibility"),
+                        kept,
+                        available: n,
+                    });
+                }
+            }
+            _ => {}
         }
         out
     }

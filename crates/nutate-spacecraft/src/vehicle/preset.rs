@@ -76,6 +76,8 @@ impl Vehicle {
                     },
                     damping_ratios,
                     model,
+                    retained_modes: None,
+                    residual_flexibility: false,
                 });
             }
         }

@@ -3,6 +3,7 @@
 
 mod analysis;
 mod flexible_invariants;
+mod residual;
 mod rigid_claims;
 mod vehicle;
 mod vehicle_invariants;

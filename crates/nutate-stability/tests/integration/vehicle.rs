@@ -189,6 +189,8 @@ fn a_rigid_appendage_equals_the_same_mass_as_a_body() {
             angles,
         },
         damping_ratios: Vec::new(),
+        retained_modes: None,
+        residual_flexibility: false,
         model: AppendageModel::Rigid {
             mass,
             centre: centre.into(),
@@ -256,6 +258,8 @@ fn bad_descriptions_name_their_field() {
         position: [0.0; 3],
         orientation: Orientation::default(),
         damping_ratios: Vec::new(),
+        retained_modes: None,
+        residual_flexibility: false,
         model: rigid.clone(),
     });
     assert!(
@@ -379,6 +383,8 @@ fn a_stiff_modal_appendage_equals_its_rigid_version() {
             position: [0.0, 0.0, 0.5],
             orientation: Orientation::default(),
             damping_ratios: vec![0.01],
+            retained_modes: None,
+            residual_flexibility: false,
             model,
         }],
         dampers: vec![sink(nutate_damping::BodyMode::Active)],

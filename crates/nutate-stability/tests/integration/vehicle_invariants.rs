@@ -64,6 +64,8 @@ prop_compose! {
             position: at,
             orientation: Orientation::Euler { sequence: nutate_kinematics::EulerSequence::S321, angles: a },
             damping_ratios: Vec::new(),
+            retained_modes: None,
+            residual_flexibility: false,
             model: AppendageModel::Rigid { mass, centre: c, inertia: rows(&inertia(m.map(f64::abs), ja)) },
         }
     }
