@@ -293,8 +293,14 @@ pub struct ModeConvergenceOutput {
     /// The vehicle's name.
     pub name: String,
     /// One step per number of modes retained: `modes_per_appendage`, `total_modes`, `re`
-    /// (1/s), `im` (rad/s) of the nutation eigenvalue, `change` (relative, `null` first).
+    /// (1/s), `im` (rad/s) of the nutation eigenvalue, `change` (relative, `null` first),
+    /// `re_error` (|Re N − Re N_ref|/|Re N_ref|, dimensionless), and `residual`: the same
+    /// truncation with the residual flexibility of the modes left out (`total_modes`
+    /// including the residual modes, `re`, `im`, `change`, `re_error`).
     pub steps: Vec<nutate_stability::vehicle::ConvergenceStep>,
+    /// The answer with every mode (FRUSA: 20 per class; modal data: all modes):
+    /// `modes_per_appendage`, `total_modes`, `re` (1/s), `im` (rad/s).
+    pub reference: nutate_stability::vehicle::ConvergenceReference,
 }
 
 /// `nutate boundary cd --json` (schema `nutate/boundary-cd/1`).

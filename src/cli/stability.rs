@@ -47,7 +47,9 @@ pub struct EigenArgs {
     #[arg(long, value_enum, default_value_t = AssemblyArg::Lagrange)]
     pub assembly: AssemblyArg,
     /// Report the nutation eigenvalue for 1, 2, …, N modes per flexible appendage (FRUSA:
-    /// per class; modal data: the N lowest) with the change per step, instead of one
+    /// per class; modal data: the N lowest) with the change per step, beside it the same
+    /// with the residual flexibility (static correction) of the modes left out, and both
+    /// against the reference with every mode (FRUSA: 20 per class), instead of one
     /// analysis. The paper's satellite (no `[vehicle]`) is taken as its vehicle preset.
     #[arg(long, value_name = "N")]
     pub mode_convergence: Option<usize>,
@@ -161,33 +163,55 @@ fn run_mode_convergence(
         }
     };
     let opts = vehicle_options(&cfg.satellite.analysis, args);
-    let steps =
-        nutate_stability::vehicle::mode_convergence(&v, n, &opts).context("mode convergence")?;
+    let study = nutate_stability::vehicle::mode_convergence_study(&v, n, &opts)
+        .context("mode convergence")?;
     if g.json {
         return print_json(&nutate::output::ModeConvergenceOutput {
             schema: nutate::output::schema("eigen-mode-convergence"),
             name: v.name.clone(),
-            steps,
+            steps: study.steps,
+            reference: study.reference,
         });
     }
     println!(
-        "nutation eigenvalue N against the appendage modes retained ({:?})",
+        "nutation eigenvalue N against the appendage modes retained ({:?}); \
+         + residual: with the static correction of the modes left out",
         v.name
     );
     println!(
-        "{:>6} {:>7} {:>16} {:>14} {:>12}",
-        "k", "modes", "Re N [1/s]", "Im N [rad/s]", "|ΔN|/|N|"
+        "{:>3} {:>6} {:>16} {:>13} {:>9} {:>9} | {:>6} {:>16} {:>13} {:>9}",
+        "k",
+        "modes",
+        "Re N [1/s]",
+        "Im N [rad/s]",
+        "|ΔN|/|N|",
+        "Re error",
+        "modes",
+        "+ residual Re N",
+        "Im N",
+        "Re error"
     );
-    for s in &steps {
+    let opt = |x: Option<f64>| x.map_or("—".to_string(), |c| format!("{c:.2e}"));
+    for s in &study.steps {
         println!(
-            "{:>6} {:>7} {:>16.9e} {:>14.9} {:>12}",
+            "{:>3} {:>6} {:>16.9e} {:>13.9} {:>9} {:>9} | {:>6} {:>16.9e} {:>13.9} {:>9}",
             s.modes_per_appendage,
             s.total_modes,
             s.re,
             s.im,
-            s.change.map_or("—".to_string(), |c| format!("{c:.2e}"))
+            opt(s.change),
+            opt(s.re_error),
+            s.residual.total_modes,
+            s.residual.re,
+            s.residual.im,
+            opt(s.residual.re_error),
         );
     }
+    let r = &study.reference;
+    println!(
+        "reference ({} modes per appendage, {} modes): Re N = {:.9e} 1/s, Im N = {:.9} rad/s",
+        r.modes_per_appendage, r.total_modes, r.re, r.im
+    );
     Ok(())
 }
 
