@@ -1,31 +1,39 @@
 //! Criterion benches of the work behind the Python package's calls and of the Monte Carlo:
 //! the Rust side of `nutate.eigen()` (embedded configuration loaded and checked, then one
-//! eigen-analysis, exactly what the binding does before converting the result), and one rigid
-//! Monte Carlo sample and a run of 1000 on the machine's threads. python/bench/overhead.py
-//! times the same calls from Python; the difference is the binding's overhead.
+//! eigen-analysis: the binding's calls with the binding's inputs, before it converts the
+//! result), its two parts, and one rigid Monte Carlo sample and a run of 1000 on the
+//! machine's threads. python/bench/eigen_overhead.py times `nutate.eigen()` against
+//! `python_baseline/eigen_default_config`; the difference is the binding's overhead.
 #![allow(missing_docs)]
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use nutate::config::NutateConfig;
 use nutate::montecarlo::{MonteCarloConfig, Plan, Uncertain, no_progress};
 use nutate::spacecraft::AssemblyKind;
-use nutate::stability::{AnalysisOptions, Family, Solver, analyze};
+use nutate::stability::Family;
 use std::hint::black_box;
+
+#[path = "common/python_baseline.rs"]
+mod python_baseline;
+use python_baseline::{eigen_like_python, python_default_options};
 
 fn python_baseline(c: &mut Criterion) {
     let mut g = c.benchmark_group("python_baseline");
     g.bench_function("eigen_default_config", |b| {
-        b.iter(|| {
-            let cfg = nutate::api::load_checked(None, &[]).unwrap();
-            let opts = AnalysisOptions {
-                assembly: AssemblyKind::Lagrange,
-                solver: Solver::Auto,
-            };
-            black_box(analyze(&cfg.spacecraft(), &opts).unwrap())
-        })
+        b.iter(|| black_box(eigen_like_python()))
     });
+    // Its two parts: loading and checking the embedded configuration, and the analysis of
+    // the checked description.
     g.bench_function("load_checked_default_config", |b| {
         b.iter(|| black_box(nutate::api::load_checked(None, &[]).unwrap()))
+    });
+    let desc = nutate::api::load_checked(None, &[])
+        .unwrap()
+        .paper_spacecraft("nutate.eigen")
+        .unwrap();
+    let options = python_default_options();
+    g.bench_function("eigen_checked_description", |b| {
+        b.iter(|| black_box(nutate::api::stability::eigen(black_box(&desc), &options).unwrap()))
     });
     g.finish();
 }
