@@ -11,6 +11,7 @@ mod montecarlo;
 mod od;
 mod pyser;
 mod stability;
+mod strings;
 
 use pyo3::prelude::*;
 
@@ -59,6 +60,7 @@ fn _nutate(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(model::_linear_model_from_json, m)?)?;
     m.add_class::<model::LinearModel>()?;
     m.add_function(wrap_pyfunction!(stability::eigen, m)?)?;
+    m.add_function(wrap_pyfunction!(stability::_eigen_boundary, m)?)?;
     m.add_function(wrap_pyfunction!(stability::boundary_cd, m)?)?;
     m.add_function(wrap_pyfunction!(stability::boundary_ratio, m)?)?;
     m.add_function(wrap_pyfunction!(stability::sweep, m)?)?;

@@ -9,6 +9,7 @@
 //! Dict keys come in the order of the struct's fields (the JSON tree sorted them; dict
 //! equality does not depend on order).
 
+use crate::strings::Strings;
 use pyo3::IntoPyObjectExt;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList, PyString};
@@ -64,96 +65,118 @@ type Res<'py> = Result<Bound<'py, PyAny>, SerError>;
 /// # Errors
 /// A Python error, or a map key that is neither a string nor an integer.
 pub(crate) fn to_python<'py, T: Serialize + ?Sized>(py: Python<'py>, value: &T) -> Res<'py> {
-    value.serialize(PySerializer { py })
+    to_python_with(&Strings::new(py), value)
 }
 
-/// The serializer: one per value, holding the interpreter token.
+/// `value` as Python objects, its strings taken from (and added to) `strings`: a caller
+/// converting several values shares one [`Strings`] between them.
+///
+/// # Errors
+/// As [`to_python`].
+pub(crate) fn to_python_with<'py, T: Serialize + ?Sized>(
+    strings: &Strings<'py>,
+    value: &T,
+) -> Res<'py> {
+    value.serialize(PySerializer {
+        py: strings.py(),
+        strings,
+    })
+}
+
+/// The serializer: one per value, holding the interpreter token and the conversion's
+/// strings.
 #[derive(Clone, Copy)]
-pub(crate) struct PySerializer<'py> {
+pub(crate) struct PySerializer<'a, 'py> {
     py: Python<'py>,
+    strings: &'a Strings<'py>,
 }
 
-impl<'py> PySerializer<'py> {
+impl<'py> PySerializer<'_, 'py> {
     fn int<I: IntoPyObject<'py>>(self, v: I) -> Res<'py> {
         Ok(v.into_bound_py_any(self.py)?)
     }
 }
 
 /// A sequence under construction (lists, tuples, tuple structs and variants).
-pub(crate) struct SeqBuilder<'py> {
-    py: Python<'py>,
+pub(crate) struct SeqBuilder<'a, 'py> {
+    strings: &'a Strings<'py>,
     items: Vec<Bound<'py, PyAny>>,
     /// The variant name for a tuple variant (`{name: [..]}`).
     variant: Option<&'static str>,
 }
 
-impl<'py> SeqBuilder<'py> {
+impl<'py> SeqBuilder<'_, 'py> {
     fn element<T: Serialize + ?Sized>(&mut self, value: &T) -> Result<(), SerError> {
-        self.items.push(to_python(self.py, value)?);
+        self.items.push(to_python_with(self.strings, value)?);
         Ok(())
     }
 
     fn finish(self) -> Res<'py> {
-        let list = PyList::new(self.py, self.items)?.into_any();
-        wrap(self.py, self.variant, list)
+        let list = PyList::new(self.strings.py(), self.items)?.into_any();
+        wrap(self.strings, self.variant, list)
     }
 }
 
 /// A dict under construction (maps, structs, struct variants).
-pub(crate) struct MapBuilder<'py> {
-    py: Python<'py>,
+pub(crate) struct MapBuilder<'a, 'py> {
+    strings: &'a Strings<'py>,
     dict: Bound<'py, PyDict>,
     key: Option<Bound<'py, PyAny>>,
     /// The variant name for a struct variant (`{name: {..}}`).
     variant: Option<&'static str>,
 }
 
-impl<'py> MapBuilder<'py> {
-    fn new(py: Python<'py>, variant: Option<&'static str>) -> Self {
+impl<'a, 'py> MapBuilder<'a, 'py> {
+    fn new(strings: &'a Strings<'py>, variant: Option<&'static str>) -> Self {
         Self {
-            py,
-            dict: PyDict::new(py),
+            strings,
+            dict: PyDict::new(strings.py()),
             key: None,
             variant,
         }
     }
 
-    fn field<T: Serialize + ?Sized>(&mut self, key: &str, value: &T) -> Result<(), SerError> {
-        self.dict.set_item(key, to_python(self.py, value)?)?;
+    fn field<T: Serialize + ?Sized>(
+        &mut self,
+        key: &'static str,
+        value: &T,
+    ) -> Result<(), SerError> {
+        self.dict
+            .set_item(self.strings.key(key), to_python_with(self.strings, value)?)?;
         Ok(())
     }
 
     fn finish(self) -> Res<'py> {
-        wrap(self.py, self.variant, self.dict.into_any())
+        wrap(self.strings, self.variant, self.dict.into_any())
     }
 }
 
 /// `{variant: content}` for a variant, `content` otherwise.
 fn wrap<'py>(
-    py: Python<'py>,
+    strings: &Strings<'py>,
     variant: Option<&'static str>,
     content: Bound<'py, PyAny>,
 ) -> Res<'py> {
     match variant {
         None => Ok(content),
         Some(name) => {
-            let d = PyDict::new(py);
-            d.set_item(name, content)?;
+            let d = PyDict::new(strings.py());
+            d.set_item(strings.key(name), content)?;
             Ok(d.into_any())
         }
     }
 }
 
-impl<'py> ser::Serializer for PySerializer<'py> {
+impl<'a, 'py> ser::Serializer for PySerializer<'a, 'py> {
     type Ok = Bound<'py, PyAny>;
     type Error = SerError;
-    type SerializeSeq = SeqBuilder<'py>;
-    type SerializeTuple = SeqBuilder<'py>;
-    type SerializeTupleStruct = SeqBuilder<'py>;
-    type SerializeTupleVariant = SeqBuilder<'py>;
-    type SerializeMap = MapBuilder<'py>;
-    type SerializeStruct = MapBuilder<'py>;
-    type SerializeStructVariant = MapBuilder<'py>;
+    type SerializeSeq = SeqBuilder<'a, 'py>;
+    type SerializeTuple = SeqBuilder<'a, 'py>;
+    type SerializeTupleStruct = SeqBuilder<'a, 'py>;
+    type SerializeTupleVariant = SeqBuilder<'a, 'py>;
+    type SerializeMap = MapBuilder<'a, 'py>;
+    type SerializeStruct = MapBuilder<'a, 'py>;
+    type SerializeStructVariant = MapBuilder<'a, 'py>;
 
     fn serialize_bool(self, v: bool) -> Res<'py> {
         Ok(pyo3::types::PyBool::new(self.py, v).to_owned().into_any())
@@ -204,7 +227,7 @@ impl<'py> ser::Serializer for PySerializer<'py> {
         self.serialize_str(v.encode_utf8(&mut [0; 4]))
     }
     fn serialize_str(self, v: &str) -> Res<'py> {
-        Ok(PyString::new(self.py, v).into_any())
+        Ok(self.strings.get(v).into_any())
     }
     fn serialize_bytes(self, v: &[u8]) -> Res<'py> {
         // serde_json: a list of numbers.
@@ -228,7 +251,7 @@ impl<'py> ser::Serializer for PySerializer<'py> {
         _index: u32,
         variant: &'static str,
     ) -> Res<'py> {
-        self.serialize_str(variant)
+        Ok(self.strings.key(variant).into_any())
     }
     fn serialize_newtype_struct<T: Serialize + ?Sized>(
         self,
@@ -245,23 +268,23 @@ impl<'py> ser::Serializer for PySerializer<'py> {
         value: &T,
     ) -> Res<'py> {
         let content = value.serialize(self)?;
-        wrap(self.py, Some(variant), content)
+        wrap(self.strings, Some(variant), content)
     }
-    fn serialize_seq(self, len: Option<usize>) -> Result<SeqBuilder<'py>, SerError> {
+    fn serialize_seq(self, len: Option<usize>) -> Result<SeqBuilder<'a, 'py>, SerError> {
         Ok(SeqBuilder {
-            py: self.py,
+            strings: self.strings,
             items: Vec::with_capacity(len.unwrap_or(0)),
             variant: None,
         })
     }
-    fn serialize_tuple(self, len: usize) -> Result<SeqBuilder<'py>, SerError> {
+    fn serialize_tuple(self, len: usize) -> Result<SeqBuilder<'a, 'py>, SerError> {
         self.serialize_seq(Some(len))
     }
     fn serialize_tuple_struct(
         self,
         _name: &'static str,
         len: usize,
-    ) -> Result<SeqBuilder<'py>, SerError> {
+    ) -> Result<SeqBuilder<'a, 'py>, SerError> {
         self.serialize_seq(Some(len))
     }
     fn serialize_tuple_variant(
@@ -270,20 +293,20 @@ impl<'py> ser::Serializer for PySerializer<'py> {
         _index: u32,
         variant: &'static str,
         len: usize,
-    ) -> Result<SeqBuilder<'py>, SerError> {
+    ) -> Result<SeqBuilder<'a, 'py>, SerError> {
         let mut s = self.serialize_seq(Some(len))?;
         s.variant = Some(variant);
         Ok(s)
     }
-    fn serialize_map(self, _len: Option<usize>) -> Result<MapBuilder<'py>, SerError> {
-        Ok(MapBuilder::new(self.py, None))
+    fn serialize_map(self, _len: Option<usize>) -> Result<MapBuilder<'a, 'py>, SerError> {
+        Ok(MapBuilder::new(self.strings, None))
     }
     fn serialize_struct(
         self,
         _name: &'static str,
         _len: usize,
-    ) -> Result<MapBuilder<'py>, SerError> {
-        Ok(MapBuilder::new(self.py, None))
+    ) -> Result<MapBuilder<'a, 'py>, SerError> {
+        Ok(MapBuilder::new(self.strings, None))
     }
     fn serialize_struct_variant(
         self,
@@ -291,12 +314,12 @@ impl<'py> ser::Serializer for PySerializer<'py> {
         _index: u32,
         variant: &'static str,
         _len: usize,
-    ) -> Result<MapBuilder<'py>, SerError> {
-        Ok(MapBuilder::new(self.py, Some(variant)))
+    ) -> Result<MapBuilder<'a, 'py>, SerError> {
+        Ok(MapBuilder::new(self.strings, Some(variant)))
     }
 }
 
-impl<'py> ser::SerializeSeq for SeqBuilder<'py> {
+impl<'py> ser::SerializeSeq for SeqBuilder<'_, 'py> {
     type Ok = Bound<'py, PyAny>;
     type Error = SerError;
     fn serialize_element<T: Serialize + ?Sized>(&mut self, value: &T) -> Result<(), SerError> {
@@ -307,7 +330,7 @@ impl<'py> ser::SerializeSeq for SeqBuilder<'py> {
     }
 }
 
-impl<'py> ser::SerializeTuple for SeqBuilder<'py> {
+impl<'py> ser::SerializeTuple for SeqBuilder<'_, 'py> {
     type Ok = Bound<'py, PyAny>;
     type Error = SerError;
     fn serialize_element<T: Serialize + ?Sized>(&mut self, value: &T) -> Result<(), SerError> {
@@ -318,7 +341,7 @@ impl<'py> ser::SerializeTuple for SeqBuilder<'py> {
     }
 }
 
-impl<'py> ser::SerializeTupleStruct for SeqBuilder<'py> {
+impl<'py> ser::SerializeTupleStruct for SeqBuilder<'_, 'py> {
     type Ok = Bound<'py, PyAny>;
     type Error = SerError;
     fn serialize_field<T: Serialize + ?Sized>(&mut self, value: &T) -> Result<(), SerError> {
@@ -329,7 +352,7 @@ impl<'py> ser::SerializeTupleStruct for SeqBuilder<'py> {
     }
 }
 
-impl<'py> ser::SerializeTupleVariant for SeqBuilder<'py> {
+impl<'py> ser::SerializeTupleVariant for SeqBuilder<'_, 'py> {
     type Ok = Bound<'py, PyAny>;
     type Error = SerError;
     fn serialize_field<T: Serialize + ?Sized>(&mut self, value: &T) -> Result<(), SerError> {
@@ -340,11 +363,11 @@ impl<'py> ser::SerializeTupleVariant for SeqBuilder<'py> {
     }
 }
 
-impl<'py> ser::SerializeMap for MapBuilder<'py> {
+impl<'py> ser::SerializeMap for MapBuilder<'_, 'py> {
     type Ok = Bound<'py, PyAny>;
     type Error = SerError;
     fn serialize_key<T: Serialize + ?Sized>(&mut self, key: &T) -> Result<(), SerError> {
-        let k = to_python(self.py, key)?;
+        let k = to_python_with(self.strings, key)?;
         // serde_json: string keys as they are, integer (and bool) keys as their text.
         let k = if k.is_instance_of::<PyString>() {
             k
@@ -354,7 +377,7 @@ impl<'py> ser::SerializeMap for MapBuilder<'py> {
             } else {
                 k.str()?.to_string()
             };
-            PyString::new(self.py, &text).into_any()
+            self.strings.get(&text).into_any()
         } else {
             return Err(SerError::Message("key must be a string".into()));
         };
@@ -366,7 +389,8 @@ impl<'py> ser::SerializeMap for MapBuilder<'py> {
             .key
             .take()
             .ok_or_else(|| SerError::Message("map value without a key".into()))?;
-        self.dict.set_item(key, to_python(self.py, value)?)?;
+        self.dict
+            .set_item(key, to_python_with(self.strings, value)?)?;
         Ok(())
     }
     fn end(self) -> Res<'py> {
@@ -374,7 +398,7 @@ impl<'py> ser::SerializeMap for MapBuilder<'py> {
     }
 }
 
-impl<'py> ser::SerializeStruct for MapBuilder<'py> {
+impl<'py> ser::SerializeStruct for MapBuilder<'_, 'py> {
     type Ok = Bound<'py, PyAny>;
     type Error = SerError;
     fn serialize_field<T: Serialize + ?Sized>(
@@ -389,7 +413,7 @@ impl<'py> ser::SerializeStruct for MapBuilder<'py> {
     }
 }
 
-impl<'py> ser::SerializeStructVariant for MapBuilder<'py> {
+impl<'py> ser::SerializeStructVariant for MapBuilder<'_, 'py> {
     type Ok = Bound<'py, PyAny>;
     type Error = SerError;
     fn serialize_field<T: Serialize + ?Sized>(

@@ -2,15 +2,18 @@
 
 use crate::convert::{load_config, numbers, ser_to_py, vector};
 use crate::errors::{self, to_py_err};
+use crate::pyser::to_python_with;
+use crate::strings::Strings;
 use numpy::{Complex64, PyArray1};
 use nutate::api::stability::{
     RatioQuery, SweepAxes, boundary_cd as band, boundary_ratio as ratio, eigen as analyze,
     sweep as grid,
 };
 use nutate::spacecraft::AssemblyKind;
-use nutate::stability::{AnalysisOptions, Solver};
+use nutate::stability::{AnalysisOptions, EigenReport, Solver};
+use pyo3::intern;
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::{PyDict, PyList};
 
 fn solver(name: &str) -> PyResult<Solver> {
     match name {
@@ -66,6 +69,18 @@ pub(crate) fn eigen<'py>(
     let rep = py
         .detach(|| analyze(&desc, &options))
         .map_err(|e| to_py_err(&e))?;
+    report_dict(py, &rep)
+}
+
+/// The dict `eigen` returns for `rep` (its docstring lists the keys).
+///
+/// Its cost is that of the Python objects, so none is made twice: the keys are PyO3's
+/// interned strings (`intern!`: made on first use, then immutable and shared by every
+/// call, the Python equivalent of a string constant), the group and coordinate names that
+/// every mode repeats come from one [`Strings`] table per call, and a sequence of numbers
+/// becomes its list directly. python/bench/eigen_overhead.py measures it.
+fn report_dict<'py>(py: Python<'py>, rep: &EigenReport) -> PyResult<Bound<'py, PyDict>> {
+    let s = Strings::new(py);
     let n = rep.nutation();
     let d = PyDict::new(py);
     let eig: Vec<Complex64> = rep
@@ -73,46 +88,83 @@ pub(crate) fn eigen<'py>(
         .iter()
         .map(|m| Complex64::new(m.re, m.im))
         .collect();
-    d.set_item("eigenvalues", PyArray1::from_vec(py, eig))?;
-    let labels: Vec<&str> = rep.modes.iter().map(|m| m.label.as_str()).collect();
-    d.set_item("labels", labels)?;
-    let modes = pyo3::types::PyList::empty(py);
+    d.set_item(intern!(py, "eigenvalues"), PyArray1::from_vec(py, eig))?;
+    let labels = rep.modes.iter().map(|m| s.get(&m.label));
+    d.set_item(intern!(py, "labels"), PyList::new(py, labels)?)?;
+    let modes = PyList::empty(py);
     for m in &rep.modes {
         let md = PyDict::new(py);
-        md.set_item("re", m.re)?;
-        md.set_item("im", m.im)?;
-        md.set_item("frequency", m.frequency)?;
-        md.set_item("decay_time", m.decay_time)?;
-        md.set_item("label", &m.label)?;
-        md.set_item("participation", m.participation.clone())?;
+        md.set_item(intern!(py, "re"), m.re)?;
+        md.set_item(intern!(py, "im"), m.im)?;
+        md.set_item(intern!(py, "frequency"), m.frequency)?;
+        md.set_item(intern!(py, "decay_time"), m.decay_time)?;
+        md.set_item(intern!(py, "label"), s.get(&m.label))?;
+        let part = PyDict::new(py);
+        for (group, x) in &m.participation {
+            part.set_item(s.get(group), x)?;
+        }
+        md.set_item(intern!(py, "participation"), part)?;
         modes.append(md)?;
     }
-    d.set_item("modes", modes)?;
-    d.set_item("nutation_mode", rep.nutation_mode)?;
+    d.set_item(intern!(py, "modes"), modes)?;
+    d.set_item(intern!(py, "nutation_mode"), rep.nutation_mode)?;
     let nd = PyDict::new(py);
-    nd.set_item("re", n.re)?;
-    nd.set_item("im", n.im)?;
-    nd.set_item("frequency", n.frequency)?;
-    nd.set_item("decay_time", n.decay_time)?;
-    d.set_item("nutation", nd)?;
-    d.set_item("decay_time", n.decay_time)?;
-    d.set_item("stable", rep.verdict.is_stable())?;
+    nd.set_item(intern!(py, "re"), n.re)?;
+    nd.set_item(intern!(py, "im"), n.im)?;
+    nd.set_item(intern!(py, "frequency"), n.frequency)?;
+    nd.set_item(intern!(py, "decay_time"), n.decay_time)?;
+    d.set_item(intern!(py, "nutation"), nd)?;
+    d.set_item(intern!(py, "decay_time"), n.decay_time)?;
+    d.set_item(intern!(py, "stable"), rep.verdict.is_stable())?;
     let v = PyDict::new(py);
-    v.set_item("stable", rep.verdict.is_stable())?;
-    v.set_item("epsilon", rep.verdict.epsilon)?;
-    v.set_item("max_growth_rate", rep.verdict.max_growth_rate)?;
-    v.set_item("unstable_modes", rep.verdict.unstable_modes.clone())?;
-    v.set_item("neutral_modes", rep.verdict.neutral_modes.clone())?;
-    d.set_item("verdict", v)?;
-    d.set_item("inertia_ratio", rep.inertia_ratio)?;
-    d.set_item("spin_rate", rep.spin_rate)?;
-    d.set_item("eq3_nutation_frequency", rep.eq3_nutation_frequency)?;
-    d.set_item("solver", &rep.solver)?;
-    d.set_item("max_residual", rep.max_residual)?;
-    d.set_item("state_names", rep.state_names.clone())?;
-    d.set_item("decoupling", ser_to_py(py, &rep.decoupling)?)?;
-    d.set_item("builder_coupling", ser_to_py(py, &rep.builder_coupling)?)?;
-    d.set_item("assembly", rep.assembly.name())?;
+    v.set_item(intern!(py, "stable"), rep.verdict.is_stable())?;
+    v.set_item(intern!(py, "epsilon"), rep.verdict.epsilon)?;
+    v.set_item(intern!(py, "max_growth_rate"), rep.verdict.max_growth_rate)?;
+    v.set_item(intern!(py, "unstable_modes"), &rep.verdict.unstable_modes)?;
+    v.set_item(intern!(py, "neutral_modes"), &rep.verdict.neutral_modes)?;
+    d.set_item(intern!(py, "verdict"), v)?;
+    d.set_item(intern!(py, "inertia_ratio"), rep.inertia_ratio)?;
+    d.set_item(intern!(py, "spin_rate"), rep.spin_rate)?;
+    d.set_item(
+        intern!(py, "eq3_nutation_frequency"),
+        rep.eq3_nutation_frequency,
+    )?;
+    d.set_item(intern!(py, "solver"), &rep.solver)?;
+    d.set_item(intern!(py, "max_residual"), rep.max_residual)?;
+    // Each name once: made directly, not through the table.
+    d.set_item(intern!(py, "state_names"), &rep.state_names)?;
+    d.set_item(
+        intern!(py, "decoupling"),
+        to_python_with(&s, &rep.decoupling)?,
+    )?;
+    d.set_item(
+        intern!(py, "builder_coupling"),
+        to_python_with(&s, &rep.builder_coupling)?,
+    )?;
+    d.set_item(intern!(py, "assembly"), rep.assembly.name())?;
+    Ok(d)
+}
+
+/// Not API: the benchmark hook of python/bench/eigen_overhead.py. One analysis of the
+/// default configuration as ``eigen()`` makes it, then ``repeat`` (≥ 1) times the per-call
+/// boundary work of ``eigen()`` after its Rust work: a GIL release and re-acquisition
+/// around nothing, and the result's dict. Returns the last dict (equal to ``eigen()``'s).
+/// Timing ``repeat = k + 1`` against ``repeat = 1`` gives k times that work alone.
+#[pyfunction]
+pub(crate) fn _eigen_boundary(py: Python<'_>, repeat: usize) -> PyResult<Bound<'_, PyDict>> {
+    let options = AnalysisOptions {
+        assembly: AssemblyKind::Lagrange,
+        solver: Solver::Auto,
+    };
+    let desc = load_config(None, None)?
+        .paper_spacecraft("nutate.eigen")
+        .map_err(|e| to_py_err(&e))?;
+    let rep = analyze(&desc, &options).map_err(|e| to_py_err(&e))?;
+    let mut d = report_dict(py, &rep)?;
+    for _ in 1..repeat {
+        py.detach(|| std::hint::black_box(&rep));
+        d = report_dict(py, &rep)?;
+    }
     Ok(d)
 }
 

@@ -84,3 +84,16 @@ def test_modes_units():
     # The paper's first bending frequency of the default wing is 0.513 Hz (Fig. 3 input).
     assert abs(m["bending"][0] - 0.513) < 1e-3
     assert np.all(np.diff(m["bending"]) > 0)
+
+
+def test_the_benchmark_hook_returns_what_eigen_returns():
+    # python/bench/eigen_overhead.py times the boundary with this hook; what it converts must
+    # be eigen()'s result (the same dict, eigenvalues to the bit), however often it converts.
+    want = nutate.eigen()
+    for repeat in (1, 3):
+        got = nutate._nutate._eigen_boundary(repeat)
+        assert got.keys() == want.keys()
+        assert got["eigenvalues"].tobytes() == want["eigenvalues"].tobytes()
+        assert {k: v for k, v in got.items() if k != "eigenvalues"} == {
+            k: v for k, v in want.items() if k != "eigenvalues"
+        }
