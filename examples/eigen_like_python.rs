@@ -8,7 +8,7 @@
 //! ```
 //!
 //! Instruction counts do not depend on the machine's load, where times on a shared machine
-//! scatter by several percent; the difference between `N = 6` and `N = 1` is five calls.
+//! scatter by several percent; the difference between `N = 21` and `N = 1` is twenty calls.
 #![allow(missing_docs)]
 
 #[path = "../benches/common/python_baseline.rs"]

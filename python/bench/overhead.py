@@ -1,8 +1,8 @@
 """Timings of the Python package, to set beside the criterion benches (benches/api.rs):
 
 * the time of one ``nutate.eigen()`` call (embedded configuration, default solver), whose
-  Rust work is ``python_baseline/eigen_default_config``; the difference is the binding's
-  overhead (argument handling, GIL release, numpy arrays and dicts of the result);
+  Rust work is ``python_baseline/eigen_default_config`` (``eigen_overhead.py`` measures the
+  difference, the binding's overhead, robustly);
 * one Monte Carlo run of N rigid samples (default 10⁵) on all cores.
 
 Run after ``pip install ./python`` from the repository root:
