@@ -14,8 +14,11 @@
 //! ```
 
 use crate::config::{ConfigError, NutateConfig};
+use nutate_lagrange::ExpansionCache;
 use nutate_roots::{Options, RootError, try_brent};
-use nutate_stability::{AnalysisOptions, StabilityError, VehicleOptions, analyze, analyze_vehicle};
+use nutate_stability::{
+    AnalysisOptions, StabilityError, VehicleOptions, analyze, analyze_vehicle_reusing,
+};
 use serde::Serialize;
 
 /// What can go wrong varying a key.
@@ -100,6 +103,17 @@ pub fn with_value(cfg: &NutateConfig, key: &str, value: f64) -> Result<NutateCon
 /// # Errors
 /// [`VaryError::Config`], [`VaryError::Analysis`].
 pub fn nutation_at(cfg: &NutateConfig, key: &str, value: f64) -> Result<KeyPoint, VaryError> {
+    nutation_reusing(cfg, key, value, &mut ExpansionCache::new())
+}
+
+/// [`nutation_at`], a vehicle's unchanged parts taken from `cache` (the same numbers bit for
+/// bit: see `System::linearize_reusing`).
+fn nutation_reusing(
+    cfg: &NutateConfig,
+    key: &str,
+    value: f64,
+    cache: &mut ExpansionCache,
+) -> Result<KeyPoint, VaryError> {
     let c = with_value(cfg, key, value)?;
     let wrap = |source: StabilityError| VaryError::Analysis {
         key: key.into(),
@@ -114,7 +128,7 @@ pub fn nutation_at(cfg: &NutateConfig, key: &str, value: f64) -> Result<KeyPoint
                 residual_tolerance: a.residual_tolerance,
                 ..VehicleOptions::default()
             };
-            let rep = analyze_vehicle(v, &opts).map_err(wrap)?;
+            let rep = analyze_vehicle_reusing(v, &opts, cache).map_err(wrap)?;
             let stable = rep.verdict.is_stable();
             (rep.modes, rep.bus_nutation_frequency, stable)
         }
@@ -146,7 +160,11 @@ pub fn sweep_key(
     key: &str,
     values: &[f64],
 ) -> Result<Vec<KeyPoint>, VaryError> {
-    values.iter().map(|&x| nutation_at(cfg, key, x)).collect()
+    let mut cache = ExpansionCache::new();
+    values
+        .iter()
+        .map(|&x| nutation_reusing(cfg, key, x, &mut cache))
+        .collect()
 }
 
 /// The value of `key` in `[lo, hi]` where the nutation family's growth rate equals ε (Brent's
@@ -178,11 +196,16 @@ pub fn boundary_key(
     hi: f64,
     epsilon: f64,
 ) -> Result<KeyBoundary, VaryError> {
-    let ends = [nutation_at(cfg, key, lo)?, nutation_at(cfg, key, hi)?];
+    let mut cache = ExpansionCache::new();
+    let ends = [
+        nutation_reusing(cfg, key, lo, &mut cache)?,
+        nutation_reusing(cfg, key, hi, &mut cache)?,
+    ];
     let mut evaluations = 2;
     let f = |x: f64| -> Result<f64, Box<VaryError>> {
         evaluations += 1;
-        Ok(nutation_at(cfg, key, x).map_err(Box::new)?.re - epsilon)
+        let point = nutation_reusing(cfg, key, x, &mut cache).map_err(Box::new)?;
+        Ok(point.re - epsilon)
     };
     let opts = Options::default().with_rtol(1e-10);
     let root = try_brent(f, lo, hi, opts).map_err(|source| VaryError::Root {

@@ -42,4 +42,4 @@ pub use eigen::Solver;
 pub use error::StabilityError;
 pub use family::{Family, Parameter, with_parameter};
 pub use nutate_eigen::EigenError;
-pub use vehicle::{VehicleOptions, VehicleReport, analyze_vehicle};
+pub use vehicle::{VehicleOptions, VehicleReport, analyze_vehicle, analyze_vehicle_reusing};

@@ -6,6 +6,7 @@ use crate::analysis::{Mode, Verdict, make_mode, nutation_index, verdict};
 use crate::eigen::{Solver, eigenpairs};
 use crate::error::StabilityError;
 use nutate_core::StateSpace;
+use nutate_lagrange::ExpansionCache;
 use nutate_spacecraft::Vehicle;
 use nutate_spacecraft::vehicle::cyclic_coordinates;
 use serde::Serialize;
@@ -72,7 +73,17 @@ impl VehicleReport {
 /// # Errors
 /// Assembly failures; a singular mass matrix.
 pub fn vehicle_state_space(v: &Vehicle) -> Result<(StateSpace, Vec<String>), StabilityError> {
-    let lin = v.linearize()?;
+    state_space_of(v, None)
+}
+
+fn state_space_of(
+    v: &Vehicle,
+    cache: Option<&mut ExpansionCache>,
+) -> Result<(StateSpace, Vec<String>), StabilityError> {
+    let lin = match cache {
+        Some(c) => v.linearize_reusing(c)?,
+        None => v.linearize()?,
+    };
     let cyclic = cyclic_coordinates(&lin.model);
     let names: Vec<String> = lin
         .model
@@ -94,7 +105,29 @@ pub fn analyze_vehicle(
     v: &Vehicle,
     opts: &VehicleOptions,
 ) -> Result<VehicleReport, StabilityError> {
-    let (sys, cyclic) = vehicle_state_space(v)?;
+    report_of(v, opts, None)
+}
+
+/// [`analyze_vehicle`] with the expansions of the parts that did not change since an earlier
+/// call with the same `cache` taken from it ([`Vehicle::linearize_reusing`]): the same report
+/// bit for bit, for sweeps over a few fields of one vehicle.
+///
+/// # Errors
+/// As [`analyze_vehicle`].
+pub fn analyze_vehicle_reusing(
+    v: &Vehicle,
+    opts: &VehicleOptions,
+    cache: &mut ExpansionCache,
+) -> Result<VehicleReport, StabilityError> {
+    report_of(v, opts, Some(cache))
+}
+
+fn report_of(
+    v: &Vehicle,
+    opts: &VehicleOptions,
+    cache: Option<&mut ExpansionCache>,
+) -> Result<VehicleReport, StabilityError> {
+    let (sys, cyclic) = state_space_of(v, cache)?;
     let pairs = eigenpairs(&sys.a, opts.solver, opts.residual_tolerance)?;
     let mut modes: Vec<Mode> = pairs
         .values
