@@ -26,7 +26,7 @@ use nalgebra::{DMatrix, DVector};
 use num_traits::{One, Zero};
 use nutate_kinematics::Real;
 use storage::{
-    buffers, outer, outer_same, packed, scatter, storage_len, union_into, with_positions,
+    buffers, outer, outer_same, packed, recycle, scatter, storage_len, union_into, with_positions,
 };
 
 /// A second-order truncated Taylor polynomial in a fixed number of variables (see the module
@@ -35,7 +35,7 @@ use storage::{
 /// Coefficients are stored only on the series' support, the sorted indices of the variables it
 /// may depend on (a product's support is the union of its factors'); every other coefficient is
 /// zero.
-#[derive(Debug, Default, Clone)]
+#[derive(Debug, Default)]
 pub struct Series {
     c: f64,
     /// Number of variables of the system the series belongs to (0 for a constant).
@@ -45,6 +45,26 @@ pub struct Series {
     /// Gradient over the support followed by the packed upper triangle of the Hessian over the
     /// support (see `storage`).
     d: Vec<f64>,
+}
+
+impl Drop for Series {
+    fn drop(&mut self) {
+        recycle(core::mem::take(&mut self.d), core::mem::take(&mut self.idx));
+    }
+}
+
+impl Clone for Series {
+    fn clone(&self) -> Self {
+        let (mut d, mut idx) = buffers(0);
+        d.extend_from_slice(&self.d);
+        idx.extend_from_slice(&self.idx);
+        Self {
+            c: self.c,
+            n: self.n,
+            idx,
+            d,
+        }
+    }
 }
 
 impl Series {
@@ -276,13 +296,14 @@ impl Series {
 
     /// Makes the support contain `a`'s and `b`'s (re-storing the coefficients if it grows).
     fn cover(&mut self, a: &[u32], b: &[u32]) {
-        let inside = |s: &[u32]| with_positions(s, &self.idx, |_| ()).is_some();
+        let inside = |s: &[u32]| s == self.idx || with_positions(s, &self.idx, |_| ()).is_some();
         if inside(a) && inside(b) {
             return;
         }
         let (_, mut ab) = buffers(0);
         union_into(a, b, &mut ab);
         let grown = Self::on_union(self.n, &self.idx, &ab);
+        recycle(Vec::new(), ab);
         *self = self.spread_onto(grown);
     }
 
@@ -342,13 +363,13 @@ impl Series {
             self.n = self.n.max(other.n);
             return;
         }
+        self.cover(&other.idx, &[]);
         if self.idx == other.idx {
             for (a, b) in self.d.iter_mut().zip(&other.d) {
                 *a += k * b;
             }
             return;
         }
-        self.cover(&other.idx, &[]);
         let big = self.m();
         let (d, idx) = (&mut self.d, &self.idx);
         let _ = with_positions(&other.idx, idx, |p| scatter(d, big, &other.d, p, k));
@@ -367,6 +388,7 @@ impl Series {
         self.n = self.n.max(a.n).max(b.n);
         let (ka0, kb0) = (k * a.c, k * b.c);
         self.c += ka0 * b.c;
+        self.cover(&a.idx, &b.idx);
         if a.idx == b.idx && self.idx == a.idx {
             let m = a.m();
             for ((s, x), y) in self.d.iter_mut().zip(&a.d).zip(&b.d) {
@@ -376,7 +398,6 @@ impl Series {
             outer_same(h, m, a.g(), b.g(), k);
             return;
         }
-        self.cover(&a.idx, &b.idx);
         self.add_product_parts(a, b, k);
     }
 

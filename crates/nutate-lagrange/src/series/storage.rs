@@ -1,5 +1,5 @@
-//! Coefficient storage of [`Series`](super::Series): supports (sorted variable indices) and
-//! the scatter kernels that add a series stored on one support into a
+//! Coefficient storage of [`Series`](super::Series): recycled buffers, supports (sorted
+//! variable indices) and the scatter kernels that add a series stored on one support into a
 //! series stored on a larger one.
 //!
 //! A series stores coefficients only for the variables it depends on (its support), as a
@@ -7,6 +7,18 @@
 //! support. A component's energy depends on the attitude of its frame chain and on its own
 //! coordinates only, so its series are a few variables wide even when the system has many: the
 //! products that dominate an expansion cost O(m²) in the support size m, not in 2·dof.
+
+use core::cell::RefCell;
+
+thread_local! {
+    /// Recycled (coefficients, support) buffer pairs: a 36-variable series needs 5.6 kB, above
+    /// glibc's thread-cache size, so recycling them here instead of in malloc halves an
+    /// expansion. Pairs, so that a series costs one pool access to create and one to drop.
+    static POOL: RefCell<Vec<(Vec<f64>, Vec<u32>)>> = const { RefCell::new(Vec::new()) };
+}
+
+/// Most buffer pairs kept per thread.
+const POOL_LIMIT: usize = 512;
 
 /// Supports up to this size map their positions on the stack.
 const STACK_POSITIONS: usize = 64;
@@ -24,12 +36,30 @@ pub(super) fn packed(m: usize, i: usize, j: usize) -> usize {
     i * (2 * m - i + 1) / 2 + (j - i)
 }
 
-/// A zeroed coefficient buffer of `len` entries and an empty support buffer. Plain
-/// allocations: supports keep most series below the allocator's per-thread cache size, so a
-/// pool of our own no longer pays (and would cost a thread-local look-up per series, which is
-/// slow in a shared library such as the Python extension).
+/// A zeroed coefficient buffer of `len` entries and an empty support buffer, recycled if
+/// possible.
 pub(super) fn buffers(len: usize) -> (Vec<f64>, Vec<u32>) {
-    (vec![0.0; len], Vec::new())
+    match POOL.with(|p| p.borrow_mut().pop()) {
+        Some((mut d, mut idx)) => {
+            d.clear();
+            d.resize(len, 0.0);
+            idx.clear();
+            (d, idx)
+        }
+        None => (vec![0.0; len], Vec::new()),
+    }
+}
+
+/// Returns buffers to the pool (`try_with`: during thread teardown the pool may be gone).
+pub(super) fn recycle(d: Vec<f64>, idx: Vec<u32>) {
+    if d.capacity() > 0 || idx.capacity() > 0 {
+        let _ = POOL.try_with(|p| {
+            let mut p = p.borrow_mut();
+            if p.len() < POOL_LIMIT {
+                p.push((d, idx));
+            }
+        });
+    }
 }
 
 /// The sorted union of two sorted supports, written into `out`.

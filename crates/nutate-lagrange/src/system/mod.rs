@@ -349,7 +349,20 @@ impl System {
     /// # Errors
     /// As [`linearize`](Self::linearize) except [`LagrangeError::NominalNotSolution`].
     pub fn linearize_with_residual(&self) -> Result<LinearSystem, LagrangeError> {
-        self.linearize_by(&mut |t| self.expand(t))
+        // An instant that both the time-independence attempt and the general path visit is
+        // expanded once.
+        let mut seen: Vec<(u64, Expansion)> = Vec::new();
+        self.linearize_by(&mut |t| {
+            let bits = t.to_bits();
+            if let Some((_, e)) = seen.iter().find(|(b, _)| *b == bits) {
+                return Ok(e.clone());
+            }
+            let e = self.expand(t)?;
+            if seen.len() <= self.time_samples {
+                seen.push((bits, e.clone()));
+            }
+            Ok(e)
+        })
     }
 
     /// The linearization with expansions from `expand` (fresh or recorded).

@@ -33,13 +33,24 @@ impl System {
         &self,
         cache: &mut ExpansionCache,
     ) -> Result<LinearSystem, LagrangeError> {
-        let Some(model) = self.model_key() else {
-            return self.linearize();
-        };
+        match self.recorded(cache) {
+            Some(mut expand) => {
+                let lin = self.linearize_by(&mut expand)?;
+                self.checked(lin)
+            }
+            None => self.linearize(),
+        }
+    }
+
+    /// Expansions through `cache`, or `None` for a model that cannot be recorded.
+    pub(super) fn recorded<'a>(
+        &'a self,
+        cache: &'a mut ExpansionCache,
+    ) -> Option<impl FnMut(f64) -> Result<Expansion, LagrangeError> + 'a> {
+        let model = self.model_key()?;
         cache.select(&model);
         let keys: Vec<Option<String>> = self.components.iter().map(|c| c.cache_key()).collect();
-        let lin = self.linearize_by(&mut |t| self.expand_reusing(t, cache, &keys))?;
-        self.checked(lin)
+        Some(move |t| self.expand_reusing(t, cache, &keys))
     }
 
     /// A description of the coordinates, frames and instants (everything a component's
