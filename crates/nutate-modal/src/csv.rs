@@ -114,6 +114,8 @@ fn split(line: &str, origin: &str, number: usize) -> Result<Vec<String>, ModalFi
 pub(crate) fn sections(text: &str, origin: &str) -> Result<Vec<Section>, ModalFileError> {
     let mut out: Vec<Section> = Vec::new();
     let mut open: Option<(String, usize)> = None;
+    let no_header =
+        |name: &str, at: usize| csv_error(origin, at, "section", name, "has no header line");
     for (i, raw) in text.lines().enumerate() {
         let number = i + 1;
         let line = raw.trim().trim_start_matches('\u{feff}');
@@ -129,13 +131,7 @@ pub(crate) fn sections(text: &str, origin: &str) -> Result<Vec<Section>, ModalFi
         }
         if fields.len() == 1 && fields[0].starts_with('[') && fields[0].ends_with(']') {
             if let Some((name, at)) = open.take() {
-                return Err(csv_error(
-                    origin,
-                    at,
-                    "section",
-                    &name,
-                    "has no header line",
-                ));
+                return Err(no_header(&name, at));
             }
             let name = fields[0][1..fields[0].len() - 1].trim().to_string();
             if out.iter().any(|s| s.name == name) {
@@ -168,13 +164,7 @@ pub(crate) fn sections(text: &str, origin: &str) -> Result<Vec<Section>, ModalFi
         }
     }
     if let Some((name, at)) = open {
-        return Err(csv_error(
-            origin,
-            at,
-            "section",
-            &name,
-            "has no header line",
-        ));
+        return Err(no_header(&name, at));
     }
     Ok(out)
 }
