@@ -9,7 +9,7 @@ use crate::groups;
 use nalgebra::{Matrix3, Vector3};
 use nutate_core::{LinearModel, ModalData};
 use nutate_damping::components::{RotorSpin, attach_fuel, attach_pendulum_damper};
-use nutate_damping::fuel::{FuelBody, FuelDamper};
+use nutate_damping::fuel::FuelDamper;
 use nutate_damping::{BodyMode, ModalDamper, attach_dissipator};
 use nutate_kinematics::{InertiaTensor, MassProperties};
 use nutate_lagrange::components::{ModalAppendage, Particle, RigidBody};
@@ -302,13 +302,14 @@ impl Vehicle {
         }
         for f in &self.fuel {
             let (c, o) = (frames_dcm(&f.rotor), origin(&f.rotor));
+            let body = f.body()?;
             let j = Matrix3::from_diagonal(&Vector3::new(
-                f.transverse_inertia,
-                f.transverse_inertia,
-                f.axial_inertia,
+                body.transverse_inertia,
+                body.transverse_inertia,
+                body.axial_inertia,
             ));
             parts.push(MassProperties::new(
-                f.mass,
+                body.mass,
                 o + c.transpose() * Vector3::from(f.position),
                 tensor(c.transpose() * j * c)?,
             )?);
@@ -332,13 +333,10 @@ impl Vehicle {
         let omega = self.bus.spin_rate;
         let mut h = j[(2, 2)] * omega;
         for r in &self.rotors {
-            let axial = r.axial_inertia
-                + self
-                    .fuel
-                    .iter()
-                    .filter(|f| f.rotor == r.name && f.active)
-                    .map(|f| f.axial_inertia)
-                    .sum::<f64>();
+            let mut axial = r.axial_inertia;
+            for f in self.fuel.iter().filter(|f| f.rotor == r.name && f.active) {
+                axial += f.body()?.axial_inertia;
+            }
             h += axial * r.spin_rate * r.unit_axis().map_or(0.0, |u| u.z);
         }
         Ok(h.abs() / (t[0] * t[1]).sqrt())
@@ -412,7 +410,7 @@ impl Vehicle {
             add_damper(&mut sys, &frames, d, self.bus.spin_rate, omega_inertial)?;
         }
         for f in &self.fuel {
-            add_fuel(&mut sys, &frames, f)?;
+            add_fuel(&mut sys, &frames, f, self.bus.spin_rate, omega_inertial)?;
         }
         sys.about_mass_centre(true);
         Ok(sys)
@@ -632,33 +630,38 @@ fn add_damper(
     Ok(())
 }
 
-fn add_fuel(sys: &mut System, frames: &Frames, f: &FuelSlug) -> Result<(), SpacecraftError> {
-    let Some((_, frame, spin, _)) = frames.rotors.iter().find(|r| r.0 == f.rotor) else {
+fn add_fuel(
+    sys: &mut System,
+    frames: &Frames,
+    f: &FuelSlug,
+    bus_rate: f64,
+    omega_inertial: f64,
+) -> Result<(), SpacecraftError> {
+    let Some((_, frame, spin, rate)) = frames.rotors.iter().find(|r| r.0 == f.rotor) else {
         return Err(SpacecraftError::InvalidSetting {
             field: format!("vehicle.fuel.{}.rotor", f.name),
             constraint: format!("{:?} is not a rotor", f.rotor),
         });
     };
-    let body = FuelBody {
-        mass: f.mass,
-        transverse_inertia: f.transverse_inertia,
-        axial_inertia: f.axial_inertia,
-        position: f.position,
-    };
+    let body = f.body()?;
     if f.active {
+        // The slug moves relative to its cavity at the nutation frequency the rotor sees
+        // (the paper's Ω_n = |ω_N − ω_s| for a despun bus), as a damper's carrier sees it.
+        let relative = (omega_inertial - bus_rate - rate).abs();
+        let (transverse, axial) = f.damping(relative)?;
         let names = vec![format!("{}.xi1", f.name), format!("{}.xi2", f.name)];
-        let damper = FuelDamper::new(f.transverse_damping, f.axial_damping, spin.rate, names)?;
+        let damper = FuelDamper::new(transverse, axial, spin.rate, names)?;
         attach_fuel(sys, &body, &damper, *frame, *spin)?;
     } else {
         let j = Matrix3::from_diagonal(&Vector3::new(
-            f.transverse_inertia,
-            f.transverse_inertia,
-            f.axial_inertia,
+            body.transverse_inertia,
+            body.transverse_inertia,
+            body.axial_inertia,
         ));
         sys.add(RigidBody::new(
             &format!("{} (locked)", f.name),
             *frame,
-            f.mass,
+            body.mass,
             Vector3::from(f.position),
             j,
         )?);

@@ -27,12 +27,14 @@
 mod build;
 mod parts;
 mod preset;
+pub mod tank;
 
 pub use build::{CYCLIC_TOL, appendage_mode_count, cyclic_coordinates};
 pub use parts::{
     Appendage, AppendageModel, Body, Bus, FRUSA_REFERENCE_MODES, FuelSlug, Orientation,
     PendulumDamper, Rotor,
 };
+pub use tank::FuelTank;
 
 use crate::error::SpacecraftError;
 use serde::{Deserialize, Serialize};
@@ -56,7 +58,8 @@ pub struct Vehicle {
     pub appendages: Vec<Appendage>,
     /// Pendulum dampers on the bus or on a rotor.
     pub dampers: Vec<PendulumDamper>,
-    /// Fuel slugs inside rotors (the paper's boundary-layer model, Eqs. 10–12).
+    /// Fuel slugs inside rotors (the paper's boundary-layer model, Eqs. 10–12), each given
+    /// by its parameters or by its tank.
     pub fuel: Vec<FuelSlug>,
 }
 

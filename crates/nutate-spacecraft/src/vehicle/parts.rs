@@ -1,9 +1,10 @@
 //! The parts of a [`Vehicle`](super::Vehicle), each with its own checks.
 
+use super::tank::FuelTank;
 use crate::error::{SpacecraftError, invalid};
 use nalgebra::{Matrix3, Vector3};
 use nutate_core::ModalData;
-use nutate_damping::DamperConfig;
+use nutate_damping::{DamperConfig, FuelBody};
 use nutate_kinematics::{EulerSequence, InertiaTensor};
 use nutate_modes::ArrayConfig;
 use serde::{Deserialize, Serialize};
@@ -542,7 +543,10 @@ impl PendulumDamper {
 }
 
 /// A fuel slug in a rotor's cavity: the paper's model (Eqs. 10–12), the slug tilting relative
-/// to the rotor against its boundary-layer torque.
+/// to the rotor against its boundary-layer torque. Given either by the slug's parameters
+/// (`mass`, `axial_inertia`, `transverse_inertia`, `transverse_damping`, `axial_damping`, all
+/// five) or by its `tank` (radius, fill fraction, density, kinematic viscosity), from which
+/// they are derived ([`super::tank`]).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct FuelSlug {
@@ -553,39 +557,169 @@ pub struct FuelSlug {
     /// Whether the slug moves (`true`) or is locked to the rotor.
     #[serde(default = "yes")]
     pub active: bool,
-    /// Mass (kg, > 0).
-    pub mass: f64,
-    /// Cavity centre in rotor axes from the rotor's mass centre (m).
+    /// Cavity centre in rotor axes from the rotor's mass centre (m); with a `tank`, on the
+    /// rotor's spin axis (x = y = 0).
     pub position: [f64; 3],
+    /// Mass (kg, > 0).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mass: Option<f64>,
     /// Moment of inertia about the spin axis (kg·m²).
-    pub axial_inertia: f64,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub axial_inertia: Option<f64>,
     /// Moment of inertia about a transverse axis through the cavity centre (kg·m²).
-    pub transverse_inertia: f64,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub transverse_inertia: Option<f64>,
     /// Transverse boundary-layer damping D_f = I_s1 c_f (N·m·s; Eq. 12).
-    pub transverse_damping: f64,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub transverse_damping: Option<f64>,
     /// Axial boundary-layer damping I_s3 c_f (N·m·s).
-    pub axial_damping: f64,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub axial_damping: Option<f64>,
+    /// The tank the slug parameters are derived from, instead of giving them.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tank: Option<FuelTank>,
 }
 
 fn yes() -> bool {
     true
 }
 
+/// The names of the slug parameters a [`FuelSlug`] gives without a tank.
+const SLUG_FIELDS: [&str; 5] = [
+    "mass",
+    "axial_inertia",
+    "transverse_inertia",
+    "transverse_damping",
+    "axial_damping",
+];
+
 impl FuelSlug {
+    /// A slug given by its parameters (mass kg, position m in rotor axes, axial and
+    /// transverse inertia kg·m², transverse and axial damping N·m·s).
+    #[must_use]
+    pub fn from_parameters(
+        name: &str,
+        rotor: &str,
+        body: &FuelBody,
+        transverse_damping: f64,
+        axial_damping: f64,
+    ) -> Self {
+        Self {
+            name: name.into(),
+            rotor: rotor.into(),
+            active: true,
+            position: body.position,
+            mass: Some(body.mass),
+            axial_inertia: Some(body.axial_inertia),
+            transverse_inertia: Some(body.transverse_inertia),
+            transverse_damping: Some(transverse_damping),
+            axial_damping: Some(axial_damping),
+            tank: None,
+        }
+    }
+
+    fn slug_values(&self) -> [Option<f64>; 5] {
+        [
+            self.mass,
+            self.axial_inertia,
+            self.transverse_inertia,
+            self.transverse_damping,
+            self.axial_damping,
+        ]
+    }
+
     pub(crate) fn validate(&self, field: &str) -> Vec<SpacecraftError> {
         let f = |s: &str| format!("{field}.{s}");
-        let mut out: Vec<_> = positive(&f("mass"), self.mass).into_iter().collect();
-        out.extend(finite3(&f("position"), &self.position));
-        out.extend(non_negative(&f("axial_inertia"), self.axial_inertia));
-        out.extend(non_negative(
-            &f("transverse_inertia"),
-            self.transverse_inertia,
-        ));
-        out.extend(non_negative(
-            &f("transverse_damping"),
-            self.transverse_damping,
-        ));
-        out.extend(non_negative(&f("axial_damping"), self.axial_damping));
+        let mut out = finite3(&f("position"), &self.position);
+        let given: Vec<&str> = SLUG_FIELDS
+            .iter()
+            .zip(self.slug_values())
+            .filter_map(|(n, v)| v.map(|_| *n))
+            .collect();
+        if let Some(tank) = &self.tank {
+            if !given.is_empty() {
+                out.push(SpacecraftError::InvalidSetting {
+                    field: f("tank"),
+                    constraint: format!(
+                        "give either the tank or the slug parameters, not both (also given: {})",
+                        given.join(", ")
+                    ),
+                });
+            }
+            out.extend(tank.validate(&f("tank")));
+            let off_axis = self.position[0].hypot(self.position[1]);
+            if off_axis > 1e-9 * tank.radius.abs().max(1.0) {
+                out.push(invalid(
+                    &f("position"),
+                    off_axis,
+                    "distance from the rotor's spin axis must be 0 for a tank (the vapour core                      of a spinning tank is coaxial with the spin)",
+                ));
+            }
+            return out;
+        }
+        let missing: Vec<&str> = SLUG_FIELDS
+            .iter()
+            .zip(self.slug_values())
+            .filter_map(|(n, v)| v.is_none().then_some(*n))
+            .collect();
+        if !missing.is_empty() {
+            out.push(SpacecraftError::InvalidSetting {
+                field: f(missing[0]),
+                constraint: format!(
+                    "missing: give all of {} or a tank = {{ radius, fill_fraction, density, \
+                     kinematic_viscosity }} (missing: {})",
+                    SLUG_FIELDS.join(", "),
+                    missing.join(", ")
+                ),
+            });
+        }
+        out.extend(self.mass.and_then(|m| positive(&f("mass"), m)));
+        for (name, v) in SLUG_FIELDS.iter().zip(self.slug_values()).skip(1) {
+            out.extend(v.and_then(|x| non_negative(&f(name), x)));
+        }
         out
+    }
+
+    /// The rigid slug: given, or the tank's (mass kg, inertias kg·m², position m).
+    ///
+    /// # Errors
+    /// [`SpacecraftError::InvalidSetting`] when a slug parameter is missing.
+    pub fn body(&self) -> Result<FuelBody, SpacecraftError> {
+        if let Some(t) = &self.tank {
+            return Ok(t.body(self.position));
+        }
+        let need = |v: Option<f64>, n: &str| {
+            v.ok_or_else(|| SpacecraftError::InvalidSetting {
+                field: format!("vehicle.fuel.{}.{n}", self.name),
+                constraint: "missing (give it, or a tank)".into(),
+            })
+        };
+        Ok(FuelBody {
+            mass: need(self.mass, "mass")?,
+            transverse_inertia: need(self.transverse_inertia, "transverse_inertia")?,
+            axial_inertia: need(self.axial_inertia, "axial_inertia")?,
+            position: self.position,
+        })
+    }
+
+    /// The boundary-layer damping (D_f, D_f3) (N·m·s): given, or the tank's at the
+    /// frequency Ω_n (rad/s) of the slug's motion relative to its rotor.
+    ///
+    /// # Errors
+    /// A missing slug parameter; the tank's [`FuelTank::damping`] errors.
+    pub fn damping(&self, relative_frequency: f64) -> Result<(f64, f64), SpacecraftError> {
+        if let Some(t) = &self.tank {
+            return t.damping(
+                relative_frequency,
+                &format!("vehicle.fuel.{}.tank", self.name),
+            );
+        }
+        match (self.transverse_damping, self.axial_damping) {
+            (Some(t), Some(a)) => Ok((t, a)),
+            _ => Err(SpacecraftError::InvalidSetting {
+                field: format!("vehicle.fuel.{}.transverse_damping", self.name),
+                constraint: "missing (give transverse_damping and axial_damping, or a tank)".into(),
+            }),
+        }
     }
 }

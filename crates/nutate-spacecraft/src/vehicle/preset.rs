@@ -96,17 +96,20 @@ impl Vehicle {
         let mut fuel = Vec::new();
         if let Some(f) = &sat.fuel {
             let body = cfg.fuel.body()?;
-            fuel.push(FuelSlug {
-                name: "fuel".into(),
-                rotor: "rotor".into(),
-                active: f.mode == BodyMode::Active,
-                mass: f.mass,
-                position: body.position,
-                axial_inertia: f.axial_inertia,
-                transverse_inertia: f.transverse_inertia,
-                transverse_damping: f.transverse_damping,
-                axial_damping: f.wetted_moments.1 * f.skin_friction,
-            });
+            let mut slug = FuelSlug::from_parameters(
+                "fuel",
+                "rotor",
+                &nutate_damping::FuelBody {
+                    mass: f.mass,
+                    transverse_inertia: f.transverse_inertia,
+                    axial_inertia: f.axial_inertia,
+                    position: body.position,
+                },
+                f.transverse_damping,
+                f.wetted_moments.1 * f.skin_friction,
+            );
+            slug.active = f.mode == BodyMode::Active;
+            fuel.push(slug);
         }
         Ok(Self {
             name: "Cherchas & Hughes (1973) dual-spin satellite".into(),

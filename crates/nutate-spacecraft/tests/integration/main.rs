@@ -4,3 +4,4 @@
 mod assembly;
 mod flexible_assembly;
 mod hybrid;
+mod tank;
