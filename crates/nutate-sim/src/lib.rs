@@ -8,6 +8,9 @@
 //!   particles moving on their continuum mode shapes, Kane's equations with every kinematic
 //!   nonlinearity kept); started on the linear nutation eigenvector and fitted for the growth
 //!   rate and frequency.
+//! * [`linear`] — a vehicle of any topology (`nutate_spacecraft::Vehicle`): its full linear
+//!   equations integrated from the nutation eigenvector, the fit against the eigenvalue (a
+//!   check of the eigen-analysis, not of the linearization).
 //!
 //! ```
 //! use nutate_sim::rigid::fit_nutation_rate;
@@ -20,6 +23,7 @@
 //! ```
 
 mod error;
+pub mod linear;
 pub mod lumped;
 pub mod pendulum;
 pub mod rigid;

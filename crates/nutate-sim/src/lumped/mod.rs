@@ -95,7 +95,10 @@ use serde::Serialize;
 
 mod build;
 mod run;
-pub use run::{LinearStart, NutationFit, Sample, Simulation, SimulationOptions, fit_nutation};
+pub use run::{
+    LinearStart, MAX_STEPS, NutationFit, Sample, Simulation, SimulationOptions, fit_nutation,
+    fit_oscillation,
+};
 
 /// Half-spacing of the two Gauss–Legendre points of a unit interval, 1/(2√3).
 const GAUSS: f64 = 0.288_675_134_594_812_9;

@@ -295,7 +295,20 @@ impl LumpedModel {
 /// [`SimError::InvalidParameter`] for fewer than 8 samples, non-uniform spacing, or a
 /// signal that is not an oscillation at the sampling (−a2 ≤ 0 or |cos ωΔ| ≥ 1).
 pub fn fit_nutation(samples: &[Sample], settle: f64) -> Result<NutationFit, SimError> {
-    let used: Vec<&Sample> = samples.iter().filter(|s| s.time >= settle).collect();
+    let rates: Vec<(f64, [f64; 2])> = samples
+        .iter()
+        .map(|s| (s.time, [s.omega[0], s.omega[1]]))
+        .collect();
+    fit_oscillation(&rates, settle)
+}
+
+/// [`fit_nutation`] on any two signals: `(time [s], [x1, x2])` samples, uniformly spaced,
+/// those with time ≥ `settle` fitted (the signals' units cancel).
+///
+/// # Errors
+/// As [`fit_nutation`].
+pub fn fit_oscillation(samples: &[(f64, [f64; 2])], settle: f64) -> Result<NutationFit, SimError> {
+    let used: Vec<&(f64, [f64; 2])> = samples.iter().filter(|s| s.0 >= settle).collect();
     if used.len() < 8 {
         return Err(invalid(
             "fitted samples",
@@ -303,17 +316,17 @@ pub fn fit_nutation(samples: &[Sample], settle: f64) -> Result<NutationFit, SimE
             "need at least 8",
         ));
     }
-    let dt = used[1].time - used[0].time;
+    let dt = used[1].0 - used[0].0;
     let uniform = used
         .windows(2)
-        .all(|p| ((p[1].time - p[0].time) - dt).abs() <= 1e-9 * dt);
+        .all(|p| ((p[1].0 - p[0].0) - dt).abs() <= 1e-9 * dt);
     if !(dt > 0.0 && uniform) {
         return Err(invalid("sample spacing", dt, "must be uniform and > 0"));
     }
     let (mut g11, mut g12, mut g22, mut r1, mut r2) = (0.0, 0.0, 0.0, 0.0, 0.0);
     for c in 0..2 {
         for t in used.windows(3) {
-            let (x0, x1, x2) = (t[0].omega[c], t[1].omega[c], t[2].omega[c]);
+            let (x0, x1, x2) = (t[0].1[c], t[1].1[c], t[2].1[c]);
             g11 += x1 * x1;
             g12 += x1 * x0;
             g22 += x0 * x0;
@@ -336,9 +349,9 @@ pub fn fit_nutation(samples: &[Sample], settle: f64) -> Result<NutationFit, SimE
     let (mut res, mut sig) = (0.0, 0.0);
     for c in 0..2 {
         for t in used.windows(3) {
-            let e = t[2].omega[c] - a1 * t[1].omega[c] - a2 * t[0].omega[c];
+            let e = t[2].1[c] - a1 * t[1].1[c] - a2 * t[0].1[c];
             res += e * e;
-            sig += t[2].omega[c] * t[2].omega[c];
+            sig += t[2].1[c] * t[2].1[c];
         }
     }
     Ok(NutationFit {
