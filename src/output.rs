@@ -331,6 +331,57 @@ impl BoundaryCdOutput {
     }
 }
 
+/// `nutate boundary cd --json` for a `[vehicle]` (schema `nutate/boundary-cd-vehicle/1`):
+/// the band of one pendulum damper's c_d, found by `nutate::api::vary::band_key`.
+#[derive(Debug, Clone, Serialize)]
+pub struct BoundaryCdVehicleOutput {
+    /// `nutate/boundary-cd-vehicle/1`.
+    pub schema: String,
+    /// The vehicle's name.
+    pub name: String,
+    /// The damper whose c_d was varied (`vehicle.dampers[].name`).
+    pub damper: String,
+    /// The band, SI (`key` varied, `lower`, `upper` and `best` c_d in N·s/m, `best`'s growth
+    /// rate and `threshold` in 1/s, `evaluations`).
+    #[serde(flatten)]
+    pub band: crate::api::vary::KeyBand,
+    /// `lower` in lbf·s/ft (the paper's unit).
+    pub lower_lb_s_per_ft: Option<f64>,
+    /// `upper` in lbf·s/ft.
+    pub upper_lb_s_per_ft: Option<f64>,
+}
+
+impl BoundaryCdVehicleOutput {
+    /// The output of one band search on the damper `damper` of vehicle `name`.
+    #[must_use]
+    pub fn new(name: &str, damper: &str, band: crate::api::vary::KeyBand) -> Self {
+        let lb = |x: Option<f64>| x.map(nutate_units::n_s_per_m_to_lbf_s_per_ft);
+        Self {
+            schema: schema("boundary-cd-vehicle"),
+            name: name.into(),
+            damper: damper.into(),
+            lower_lb_s_per_ft: lb(band.lower),
+            upper_lb_s_per_ft: lb(band.upper),
+            band,
+        }
+    }
+}
+
+/// `nutate sweep --json` for a `[vehicle]` (schema `nutate/sweep-vehicle/1`).
+#[derive(Debug, Clone, Serialize)]
+pub struct SweepVehicleOutput {
+    /// `nutate/sweep-vehicle/1`.
+    pub schema: String,
+    /// The vehicle's name.
+    pub name: String,
+    /// The dotted keys varied, outermost first (the spin rate in rad/s, a damper's c_d in
+    /// N·s/m); empty for the configured point alone.
+    pub keys: Vec<String>,
+    /// Every grid point: `values` (one per key, SI), `re` (1/s) and `im` (rad/s) of the
+    /// nutation family's least stable mode, `max_growth_rate` (1/s), `stable`.
+    pub points: Vec<crate::api::vary::GridPoint>,
+}
+
 /// `nutate boundary ratio --json` (schema `nutate/boundary-ratio/1`).
 #[derive(Debug, Clone, Serialize)]
 pub struct BoundaryRatioOutput {
@@ -438,6 +489,43 @@ pub struct SimulateOutput {
     pub fit: nutate_sim::lumped::NutationFit,
     /// Relative differences fit/linear − 1 of the growth rate (`re`) and frequency (`im`).
     pub relative_difference: Complex,
+}
+
+/// `nutate simulate --json` for a `[vehicle]` (schema `nutate/simulate-vehicle/1`): the
+/// time response of its linear equations (`nutate_sim::linear`).
+#[derive(Debug, Clone, Serialize)]
+pub struct SimulateVehicleOutput {
+    /// `nutate/simulate-vehicle/1`.
+    pub schema: String,
+    /// The vehicle's name.
+    pub name: String,
+    /// Which equations were integrated: `linear` (M, G, D, K, H of the vehicle).
+    pub model: String,
+    /// Coordinates of the integrated equations (the cyclic ones included).
+    pub coordinates: usize,
+    /// Initial transverse rate |(α̇1, α̇2)|, rad/s.
+    pub amplitude: f64,
+    /// RK4 step, s.
+    pub step: f64,
+    /// Integrated time, s.
+    pub duration: f64,
+    /// Time before which samples are not fitted, s.
+    pub settle: f64,
+    /// RK4 steps taken.
+    pub steps: usize,
+    /// Largest |λ| of the state matrix, 1/s (RK4 needs step·|λ| ≤ 2.5).
+    pub fastest_rate: f64,
+    /// The nutation eigenvalue N of the eigen-analysis (re 1/s, im rad/s).
+    pub linear: Complex,
+    /// N as RK4 with `step` propagates it, ln R(N h)/h (re 1/s, im rad/s): what a fit of the
+    /// pure mode must find.
+    pub rk4: Complex,
+    /// The fit of the simulated (α̇1, α̇2) (growth rate 1/s, frequency rad/s).
+    pub fit: nutate_sim::lumped::NutationFit,
+    /// Relative differences fit/linear − 1 of the growth rate (`re`) and frequency (`im`).
+    pub relative_difference: Complex,
+    /// Relative differences fit/rk4 − 1 (the integrator's own error removed).
+    pub rk4_relative_difference: Complex,
 }
 
 /// `nutate config check --json` (schema `nutate/config-check/1`).

@@ -280,6 +280,36 @@ fn vary_finds_the_damper_band_and_matches_its_schemas() {
     );
 }
 
+/// `boundary cd`, `sweep` and `simulate` on a `[vehicle]` print their vehicle schemas.
+#[test]
+fn vehicle_command_outputs_match_their_schemas() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/spacecraft");
+    let spinner = dir.join("single_spin_sink.toml");
+    let s = spinner.to_str().unwrap();
+    check(
+        "boundary-cd-vehicle",
+        &["boundary", "cd", "--config", s, "--json"],
+    );
+    check(
+        "sweep-vehicle",
+        &[
+            "sweep", "--config", s, "--cds", "5,20", "--spins", "3", "--json",
+        ],
+    );
+    check(
+        "simulate-vehicle",
+        &[
+            "simulate",
+            "--config",
+            s,
+            "--duration",
+            "40",
+            "-q",
+            "--json",
+        ],
+    );
+}
+
 #[test]
 fn other_outputs_match_their_schemas() {
     check("modes", &["modes", "--json"]);

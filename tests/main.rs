@@ -9,6 +9,7 @@ mod cli_interrupt;
 mod cli_modes;
 mod cli_od;
 mod cli_simulate;
+mod cli_vehicle;
 mod common;
 mod config_fuzz;
 mod json_schema;

@@ -19,6 +19,7 @@ pub mod montecarlo;
 pub mod od;
 pub mod stability;
 pub mod vary;
+pub mod vehicle;
 
 use crate::config::{ConfigError, NutateConfig};
 use std::path::Path;

@@ -15,7 +15,7 @@
 
 use crate::config::{ConfigError, NutateConfig};
 use nutate_lagrange::ExpansionCache;
-use nutate_roots::{Options, RootError, try_brent};
+use nutate_roots::{Options, RootError, golden_section, try_brent};
 use nutate_stability::{
     AnalysisOptions, StabilityError, VehicleOptions, analyze, analyze_vehicle_reusing,
 };
@@ -56,6 +56,29 @@ pub enum VaryError {
         #[source]
         source: RootError<Box<VaryError>>,
     },
+    /// A `[vehicle]` command names a damper that the vehicle does not have, or none when it
+    /// has several.
+    #[error("--damper {given}: {reason}; the vehicle's pendulum dampers (vehicle.dampers[].name): {}",
+        if available.is_empty() { "none".to_string() } else { available.join(", ") })]
+    Damper {
+        /// The name given (`(none)` when the option was not given).
+        given: String,
+        /// What is wrong with it.
+        reason: String,
+        /// The names of `vehicle.dampers`.
+        available: Vec<String>,
+    },
+    /// A command-line option of the paper's satellite that has no meaning for a general
+    /// `[vehicle]`, with what to use instead.
+    #[error("{option} = {value} does not apply to a [vehicle] description: {instead}")]
+    NotForVehicle {
+        /// The option (`--ratio`, `--spin`, …).
+        option: String,
+        /// Its value as given.
+        value: String,
+        /// What to do instead (the dotted key to vary, the command to use).
+        instead: String,
+    },
 }
 
 /// The nutation family's least stable mode at one value of the key
@@ -86,16 +109,33 @@ fn least_stable(modes: &[nutate_stability::Mode], omega_n: f64) -> Option<&nutat
 /// # Errors
 /// [`VaryError::Config`].
 pub fn with_value(cfg: &NutateConfig, key: &str, value: f64) -> Result<NutateConfig, VaryError> {
-    let wrap = |source: ConfigError| VaryError::Config {
-        key: key.into(),
-        value,
-        source: Box::new(source),
-    };
-    cfg.clone()
-        .with_overrides(&[format!("{key}={value:?}")])
-        .map_err(wrap)?
-        .checked()
-        .map_err(wrap)
+    with_values(cfg, &[(key, value)])
+}
+
+/// The configuration with every `(key, value)` of `sets` applied in order (SI), validated
+/// once all are applied.
+///
+/// # Errors
+/// [`VaryError::Config`] naming the key whose override is refused, or, when the changed
+/// configuration is invalid, the last key of `sets` (the problems name their own keys).
+pub fn with_values(cfg: &NutateConfig, sets: &[(&str, f64)]) -> Result<NutateConfig, VaryError> {
+    fn wrap(key: &str, value: f64) -> impl Fn(ConfigError) -> VaryError + '_ {
+        move |source| VaryError::Config {
+            key: key.into(),
+            value,
+            source: Box::new(source),
+        }
+    }
+    let mut c = cfg.clone();
+    for &(key, value) in sets {
+        c = c
+            .with_overrides(&[format!("{key}={value:?}")])
+            .map_err(wrap(key, value))?;
+    }
+    match sets.last() {
+        Some(&(key, value)) => c.checked().map_err(wrap(key, value)),
+        None => Ok(c),
+    }
 }
 
 /// The nutation eigenvalue of `cfg` with `key = value`.
@@ -114,13 +154,38 @@ fn nutation_reusing(
     value: f64,
     cache: &mut ExpansionCache,
 ) -> Result<KeyPoint, VaryError> {
-    let c = with_value(cfg, key, value)?;
+    let e = evaluate(cfg, &[(key, value)], cache)?;
+    Ok(KeyPoint {
+        value,
+        re: e.re,
+        im: e.im,
+        stable: e.stable,
+    })
+}
+
+/// What one analysis gives a sweep or a boundary.
+struct Evaluated {
+    re: f64,
+    im: f64,
+    stable: bool,
+    max_growth_rate: f64,
+}
+
+/// The analysis of `cfg` with `sets` applied: the nutation family's least stable mode and
+/// the verdict (the vehicle's parts that did not change taken from `cache`).
+fn evaluate(
+    cfg: &NutateConfig,
+    sets: &[(&str, f64)],
+    cache: &mut ExpansionCache,
+) -> Result<Evaluated, VaryError> {
+    let c = with_values(cfg, sets)?;
+    let (key, value) = sets.last().map_or(("(none)", f64::NAN), |&(k, v)| (k, v));
     let wrap = |source: StabilityError| VaryError::Analysis {
         key: key.into(),
         value,
         source: Box::new(source),
     };
-    let (modes, omega_n, stable) = match &c.vehicle {
+    let (modes, omega_n, verdict) = match &c.vehicle {
         Some(v) => {
             let a = &c.satellite.analysis;
             let opts = VehicleOptions {
@@ -129,13 +194,11 @@ fn nutation_reusing(
                 ..VehicleOptions::default()
             };
             let rep = analyze_vehicle_reusing(v, &opts, cache).map_err(wrap)?;
-            let stable = rep.verdict.is_stable();
-            (rep.modes, rep.bus_nutation_frequency, stable)
+            (rep.modes, rep.bus_nutation_frequency, rep.verdict)
         }
         None => {
             let rep = analyze(&c.spacecraft(), &AnalysisOptions::default()).map_err(wrap)?;
-            let stable = rep.verdict.is_stable();
-            (rep.modes, rep.eq3_nutation_frequency, stable)
+            (rep.modes, rep.eq3_nutation_frequency, rep.verdict)
         }
     };
     let n = least_stable(&modes, omega_n).ok_or_else(|| VaryError::Analysis {
@@ -143,11 +206,11 @@ fn nutation_reusing(
         value,
         source: Box::new(StabilityError::NoNutationMode),
     })?;
-    Ok(KeyPoint {
-        value,
+    Ok(Evaluated {
         re: n.re,
         im: n.im,
-        stable,
+        stable: verdict.is_stable(),
+        max_growth_rate: verdict.max_growth_rate,
     })
 }
 
@@ -219,4 +282,157 @@ pub fn boundary_key(
         ends,
         evaluations,
     })
+}
+
+/// The interval of `key` (SI, > 0) over which the nutation family's growth rate stays below
+/// a threshold: the generic form of `nutate boundary cd`'s band, searched as that band is
+/// (nutate_stability::boundary::cd_band_of) but on the re-identified nutation family of
+/// [`sweep_key`] and in ln x: from the start (or, if that is not stable, the minimum of the
+/// growth by golden section within a factor e⁸ of it) outwards in half-decades to the first
+/// crossing each way, refined by Brent's method.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct KeyBand {
+    /// The key varied.
+    pub key: String,
+    /// Whether some value in the searched range has Re N below the threshold.
+    pub stable_somewhere: bool,
+    /// Lower end of the band (SI); `None` when stable down to the search minimum, or never
+    /// stable.
+    pub lower: Option<f64>,
+    /// Upper end of the band (SI); `None` when stable up to the search maximum, or never
+    /// stable.
+    pub upper: Option<f64>,
+    /// The most stabilizing value found (SI) and its Re N (1/s).
+    pub best: (f64, f64),
+    /// The threshold ε (1/s).
+    pub threshold: f64,
+    /// Analyses used.
+    pub evaluations: usize,
+}
+
+/// Where and how finely [`band_key`] searches.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BandSearch {
+    /// Smallest value searched (SI, > 0).
+    pub min: f64,
+    /// Largest value searched (SI, > min).
+    pub max: f64,
+    /// The starting value (SI; clamped into [min, max]; the geometric middle when ≤ 0).
+    pub start: f64,
+    /// The threshold ε (1/s).
+    pub threshold: f64,
+    /// Tolerance of a band end, absolute in ln x (relative in x).
+    pub ln_tolerance: f64,
+}
+
+/// The band of `key` over `search` (see [`KeyBand`]), one [`ExpansionCache`] for the run.
+///
+/// # Errors
+/// [`VaryError::Root`] for a failed search (a non-finite growth rate, …); a point's
+/// failure.
+pub fn band_key(cfg: &NutateConfig, key: &str, search: &BandSearch) -> Result<KeyBand, VaryError> {
+    let (lo, hi) = (search.min.ln(), search.max.ln());
+    let eps = search.threshold;
+    let x0 = if search.start > 0.0 {
+        search.start.ln().clamp(lo, hi)
+    } else {
+        0.5 * (lo + hi)
+    };
+    let mut cache = ExpansionCache::new();
+    let mut evaluations = 0;
+    // Re N − ε at ln x.
+    let mut g = |y: f64| -> Result<f64, Box<VaryError>> {
+        evaluations += 1;
+        let p = nutation_reusing(cfg, key, y.exp(), &mut cache).map_err(Box::new)?;
+        Ok(p.re - eps)
+    };
+    let root = |source| VaryError::Root {
+        key: key.into(),
+        source,
+    };
+    let unbox = |e: Box<VaryError>| *e;
+    let mut best = (x0, g(x0).map_err(unbox)?);
+    if best.1 >= 0.0 {
+        let opts = Options::default().with_xtol(1e-3);
+        let m =
+            golden_section(&mut g, (x0 - 8.0).max(lo), (x0 + 8.0).min(hi), opts).map_err(root)?;
+        best = (m.x, m.fx);
+    }
+    let make = |stable, lower: Option<f64>, upper: Option<f64>, n| KeyBand {
+        key: key.into(),
+        stable_somewhere: stable,
+        lower: lower.map(f64::exp),
+        upper: upper.map(f64::exp),
+        best: (best.0.exp(), best.1 + eps),
+        threshold: eps,
+        evaluations: n,
+    };
+    if best.1 >= 0.0 {
+        return Ok(make(false, None, None, evaluations));
+    }
+    let opts = Options::default()
+        .with_xtol(search.ln_tolerance)
+        .with_rtol(nutate_roots::MIN_RTOL);
+    let step = std::f64::consts::LN_10 / 2.0;
+    let mut ends = [None, None];
+    for (end, (dir, limit)) in ends.iter_mut().zip([(1.0, hi), (-1.0, lo)]) {
+        let mut x = best.0;
+        *end = loop {
+            let next = x + dir * step;
+            let past = dir * (next - limit) > 0.0;
+            let probe = if past { limit } else { next };
+            if g(probe).map_err(unbox)? >= 0.0 {
+                break Some(try_brent(&mut g, x, probe, opts).map_err(root)?.x);
+            }
+            if past {
+                break None;
+            }
+            x = next;
+        };
+    }
+    Ok(make(true, ends[1], ends[0], evaluations))
+}
+
+/// One point of [`grid_keys`].
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct GridPoint {
+    /// The value of each key, in the order of the keys (SI).
+    pub values: Vec<f64>,
+    /// Re λ of the nutation family's least stable mode (1/s).
+    pub re: f64,
+    /// Im λ of that mode (rad/s).
+    pub im: f64,
+    /// Largest Re λ over all modes (1/s).
+    pub max_growth_rate: f64,
+    /// No mode at all with Re λ > ε.
+    pub stable: bool,
+}
+
+/// The nutation eigenvalue on the grid `axes` (a key and its values each; the first axis
+/// outermost), one [`ExpansionCache`] for the run.
+///
+/// # Errors
+/// The first point's failure.
+pub fn grid_keys(cfg: &NutateConfig, axes: &[(&str, &[f64])]) -> Result<Vec<GridPoint>, VaryError> {
+    let mut cache = ExpansionCache::new();
+    let total: usize = axes.iter().map(|(_, v)| v.len()).product();
+    let mut out = Vec::with_capacity(total);
+    for n in 0..total {
+        // Mixed-radix digits of n, the last axis fastest.
+        let mut rest = n;
+        let mut sets = vec![("", 0.0); axes.len()];
+        for (slot, (key, values)) in sets.iter_mut().zip(axes).rev() {
+            *slot = (*key, values[rest % values.len()]);
+            rest /= values.len();
+        }
+        let e = evaluate(cfg, &sets, &mut cache)?;
+        out.push(GridPoint {
+            values: sets.iter().map(|(_, v)| *v).collect(),
+            re: e.re,
+            im: e.im,
+            max_growth_rate: e.max_growth_rate,
+            stable: e.stable,
+        });
+    }
+    Ok(out)
 }

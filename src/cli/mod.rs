@@ -10,6 +10,7 @@ pub mod reproduce;
 pub mod simulate;
 pub mod stability;
 pub mod vary;
+pub mod vehicle;
 
 use anyhow::Context;
 use nutate::config::NutateConfig;

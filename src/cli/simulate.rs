@@ -10,6 +10,13 @@
 //! `--csv FILE`: the time history, columns `time_s, omega1_rad_s, omega2_rad_s, omega3_rad_s,
 //! delta1_rad, delta2_rad, <mode>_m... (per-wing modal coordinates, e.g. eps1_a),
 //! angular_momentum_n_m_s, energy_j`.
+//!
+//! With a `[vehicle]` (any topology) the lumped model does not apply (it is built from the
+//! paper's description): the vehicle's full linear equations are integrated instead
+//! (`nutate_sim::linear`, a check of the eigen-analysis, not of the linearization; see
+//! docs/spacecraft.md); JSON `nutate/simulate-vehicle/1`, CSV columns `time_s`, then each
+//! coordinate `<name>` (rad or m) and its rate `<name>_dot` (rad/s or m/s); `--segments` is
+//! not used.
 
 use super::{Global, print_json};
 use anyhow::Context;
@@ -48,20 +55,13 @@ pub struct SimulateArgs {
 /// # Errors
 /// Configuration, model, integration or fit failures; CSV write failures.
 pub fn run_simulate(args: &SimulateArgs, g: &Global) -> anyhow::Result<()> {
-    let desc = g.config()?.paper_spacecraft("simulate")?;
-    let cfg = &desc.satellite;
-    for (name, v) in [("--step", args.step), ("--duration", args.duration)] {
-        anyhow::ensure!(
-            v.is_finite() && v > 0.0,
-            "{name} = {v:e} s: must be finite and > 0"
-        );
+    let config = g.config()?;
+    check_times(args, g)?;
+    if let Some(v) = &config.vehicle {
+        return run_vehicle(v, &config.satellite.analysis, args, g);
     }
-    Global::within_cap(
-        "simulate: --duration/--step RK4 steps",
-        (args.duration / args.step).round(),
-        g.max_steps,
-        "--max-steps",
-    )?;
+    let desc = config.spacecraft();
+    let cfg = &desc.satellite;
     anyhow::ensure!(
         (1..=1000).contains(&args.segments),
         "--segments = {}: must be between 1 and 1000",
@@ -148,6 +148,157 @@ pub fn run_simulate(args: &SimulateArgs, g: &Global) -> anyhow::Result<()> {
         sim.fit.residual,
     );
     super::print_stdout(&text)
+}
+
+/// The checks of `--step`, `--duration` and the step cap, for either model.
+fn check_times(args: &SimulateArgs, g: &Global) -> anyhow::Result<()> {
+    for (name, v) in [("--step", args.step), ("--duration", args.duration)] {
+        anyhow::ensure!(
+            v.is_finite() && v > 0.0,
+            "{name} = {v:e} s: must be finite and > 0"
+        );
+    }
+    Global::within_cap(
+        "simulate: --duration/--step RK4 steps",
+        (args.duration / args.step).round(),
+        g.max_steps,
+        "--max-steps",
+    )
+}
+
+/// `nutate simulate` on a `[vehicle]`: its linear equations in the time domain.
+fn run_vehicle(
+    v: &nutate_spacecraft::Vehicle,
+    analysis: &nutate_spacecraft::AnalysisConfig,
+    args: &SimulateArgs,
+    g: &Global,
+) -> anyhow::Result<()> {
+    // The sampling default from the rigid estimate of the nutation seen in bus axes (the
+    // one the eigen-analysis identifies the nutation mode by).
+    let seen = (v.inertial_nutation_frequency()? - v.bus.spin_rate).abs();
+    let sample_interval = match args.sample_interval {
+        Some(s) => s,
+        None => {
+            anyhow::ensure!(
+                seen > 0.0 && seen.is_finite(),
+                "the vehicle's rigid nutation frequency is {seen:e} rad/s: give --sample-interval"
+            );
+            std::f64::consts::TAU / seen / 8.0
+        }
+    };
+    let opts = SimulationOptions {
+        step: args.step,
+        duration: args.duration,
+        settle: args.settle,
+        sample_interval,
+    };
+    let vopts = nutate_stability::VehicleOptions {
+        epsilon: analysis.epsilon,
+        residual_tolerance: analysis.residual_tolerance,
+        ..nutate_stability::VehicleOptions::default()
+    };
+    let quiet = g.quiet;
+    let sim = nutate_sim::linear::simulate_vehicle(v, args.amplitude, &opts, &vopts, |f| {
+        if !quiet {
+            eprint!("\rsimulate {:3.0} %", 100.0 * f);
+        }
+    })
+    .context("linear time response of the vehicle")?;
+    if !quiet {
+        eprintln!();
+    }
+    if let Some(path) = &args.csv {
+        write_linear_csv(path, &sim)?;
+    }
+    let rel = Complex {
+        re: sim.fit.growth_rate / sim.growth_rate - 1.0,
+        im: sim.fit.frequency / sim.frequency - 1.0,
+    };
+    let linear = Complex {
+        re: sim.growth_rate,
+        im: sim.frequency,
+    };
+    let rk4 = Complex {
+        re: sim.rk4_eigenvalue.0,
+        im: sim.rk4_eigenvalue.1,
+    };
+    let rk4_rel = Complex {
+        re: sim.fit.growth_rate / rk4.re - 1.0,
+        im: sim.fit.frequency / rk4.im - 1.0,
+    };
+    if g.json {
+        return print_json(&nutate::output::SimulateVehicleOutput {
+            schema: nutate::output::schema("simulate-vehicle"),
+            name: v.name.clone(),
+            model: "linear".into(),
+            coordinates: sim.coordinates.len(),
+            amplitude: args.amplitude,
+            step: args.step,
+            duration: args.duration,
+            settle: args.settle,
+            steps: sim.steps,
+            fastest_rate: sim.fastest_rate,
+            linear,
+            rk4,
+            fit: sim.fit,
+            relative_difference: rel,
+            rk4_relative_difference: rk4_rel,
+        });
+    }
+    let text = format!(
+        "linear time response of vehicle {:?} (M, G, D, K, H of `nutate linearize`, {} \
+         coordinates, RK4), |α̇| = {:e} rad/s, h = {} s, {} s ({} steps)\n\
+         {:<14} {:>18} {:>18} {:>12}\n\
+         {:<14} {:>18.10e} {:>18.10e} {:>12.3e}\n\
+         {:<14} {:>18.10} {:>18.10} {:>12.3e}\n\
+         fit: {} samples, one-step residual {:.1e}; against N as RK4 propagates it \
+         (ln R(N h)/h = {:.10e} ± {:.10}i): {:.2e} (Re), {:.2e} (Im)",
+        v.name,
+        sim.coordinates.len(),
+        args.amplitude,
+        args.step,
+        args.duration,
+        sim.steps,
+        "",
+        "eigenvalue",
+        "simulation",
+        "rel. diff.",
+        "Re N [1/s]",
+        sim.growth_rate,
+        sim.fit.growth_rate,
+        rel.re,
+        "Im N [rad/s]",
+        sim.frequency,
+        sim.fit.frequency,
+        rel.im,
+        sim.fit.samples,
+        sim.fit.residual,
+        rk4.re,
+        rk4.im,
+        rk4_rel.re,
+        rk4_rel.im,
+    );
+    super::print_stdout(&text)
+}
+
+fn write_linear_csv(
+    path: &PathBuf,
+    sim: &nutate_sim::linear::LinearSimulation,
+) -> anyhow::Result<()> {
+    let mut w =
+        csv::Writer::from_path(path).with_context(|| format!("creating {}", path.display()))?;
+    let mut header = vec!["time_s".to_string()];
+    header.extend(sim.coordinates.iter().cloned());
+    header.extend(sim.coordinates.iter().map(|c| format!("{c}_dot")));
+    w.write_record(&header)?;
+    for s in &sim.samples {
+        let mut row = vec![format!("{}", s.time)];
+        row.extend(s.q.iter().chain(&s.q_dot).map(|x| format!("{x:e}")));
+        w.write_record(&row)?;
+    }
+    w.flush()
+        .with_context(|| format!("writing {}", path.display()))?;
+    Ok(())
 }
 
 fn write_csv(path: &PathBuf, model: &LumpedModel, sim: &Simulation) -> anyhow::Result<()> {

@@ -67,15 +67,21 @@ pub enum AssemblyArg {
 /// Which boundary.
 #[derive(clap::Subcommand, Debug)]
 pub enum BoundaryKind {
-    /// The band [c_d1, c_d2] of stabilizing damper coefficients at one inertia ratio.
+    /// The band [c_d1, c_d2] of stabilizing damper coefficients at one inertia ratio (for a
+    /// `[vehicle]`: of its pendulum damper `--damper`).
     Cd {
-        /// Inertia ratio R (default: the configuration's).
+        /// Inertia ratio R (default: the configuration's; not for a `[vehicle]`, whose
+        /// inertias are varied by their dotted keys with `nutate vary`).
         #[arg(long, allow_hyphen_values = true)]
         ratio: Option<f64>,
         /// Spin rate: a bare number in rad/s, or with a unit (`"54 rpm"`) (default: the
-        /// configuration's).
+        /// configuration's; for a `[vehicle]` its only rotor's, or without rotors the bus's).
         #[arg(long, allow_hyphen_values = true)]
         spin: Option<String>,
+        /// The `[vehicle]`'s pendulum damper whose c_d is varied (`vehicle.dampers[].name`;
+        /// needed when it has several).
+        #[arg(long, value_name = "NAME")]
+        damper: Option<String>,
     },
     /// The inertia-ratio boundary at one damper coefficient.
     Ratio {
@@ -107,9 +113,10 @@ pub struct BoundaryArgs {
 /// Arguments of `nutate sweep`.
 #[derive(clap::Args, Debug)]
 pub struct SweepArgs {
-    /// Inertia ratios `start:stop:count` (inclusive, evenly spaced) or a comma list.
-    #[arg(long, default_value = "0.3:1.1:9", allow_hyphen_values = true)]
-    pub ratios: String,
+    /// Inertia ratios `start:stop:count` (inclusive, evenly spaced) or a comma list
+    /// (default `0.3:1.1:9`; not for a `[vehicle]`).
+    #[arg(long, allow_hyphen_values = true)]
+    pub ratios: Option<String>,
     /// Spin rates, `start:stop:count` or a comma list; bare numbers in rad/s, or each with a
     /// unit (`"50 rpm:60 rpm:3"`) (default: the configuration's `spin_rates`).
     #[arg(long, allow_hyphen_values = true)]
@@ -119,7 +126,14 @@ pub struct SweepArgs {
     /// configuration's c_d).
     #[arg(long, allow_hyphen_values = true)]
     pub cds: Option<String>,
+    /// The `[vehicle]`'s pendulum damper whose c_d `--cds` varies (`vehicle.dampers[].name`;
+    /// needed when it has several).
+    #[arg(long, value_name = "NAME")]
+    pub damper: Option<String>,
 }
+
+/// The inertia ratios `nutate sweep` takes when `--ratios` is not given.
+const DEFAULT_RATIOS: &str = "0.3:1.1:9";
 
 fn solver(s: SolverArg) -> Solver {
     match s {
@@ -368,9 +382,18 @@ pub fn run_eigen(args: &EigenArgs, g: &Global) -> anyhow::Result<()> {
 
 /// Runs `nutate boundary`.
 pub fn run_boundary(args: &BoundaryArgs, g: &Global) -> anyhow::Result<()> {
-    let desc = g.config()?.paper_spacecraft("boundary")?;
+    let cfg = g.config()?;
+    if let Some(v) = &cfg.vehicle {
+        return super::vehicle::run_boundary(&cfg, v, &args.kind, g);
+    }
+    let desc = cfg.spacecraft();
     match &args.kind {
-        BoundaryKind::Cd { ratio, spin } => {
+        BoundaryKind::Cd {
+            ratio,
+            spin,
+            damper,
+        } => {
+            not_without_vehicle("--damper", damper.as_deref())?;
             let spin = spin
                 .as_deref()
                 .map(|w| quantity("--spin", w, "rad/s"))
@@ -460,6 +483,17 @@ pub fn run_boundary(args: &BoundaryArgs, g: &Global) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// `Err` when an option of `[vehicle]` descriptions was given for the paper's satellite.
+fn not_without_vehicle(option: &str, value: Option<&str>) -> anyhow::Result<()> {
+    match value {
+        Some(v) => anyhow::bail!(
+            "{option} {v}: selects a part of a [vehicle] description; this configuration is \
+             the paper's satellite ([satellite], one damper: satellite.damper)"
+        ),
+        None => Ok(()),
+    }
+}
+
 /// The command-line options given, with their SI values, for an error's context.
 fn options_given(options: &[(&str, Option<f64>)]) -> String {
     let given: Vec<String> = options
@@ -474,7 +508,7 @@ fn options_given(options: &[(&str, Option<f64>)]) -> String {
 }
 
 /// A command-line quantity: a bare number in `unit` (SI), or a number with its unit.
-fn quantity(option: &str, text: &str, unit: &str) -> anyhow::Result<f64> {
+pub(super) fn quantity(option: &str, text: &str, unit: &str) -> anyhow::Result<f64> {
     nutate_units::quantity::to_si(text, unit).with_context(|| format!("{option} {text}"))
 }
 
@@ -514,9 +548,19 @@ pub(super) fn parse_list(
 
 /// Runs `nutate sweep`.
 pub fn run_sweep(args: &SweepArgs, g: &Global) -> anyhow::Result<()> {
-    let desc = g.config()?.paper_spacecraft("sweep")?;
+    let cfg = g.config()?;
+    if let Some(v) = &cfg.vehicle {
+        return super::vehicle::run_sweep(&cfg, v, args, g);
+    }
+    not_without_vehicle("--damper", args.damper.as_deref())?;
+    let desc = cfg.spacecraft();
     let max = g.max_points;
-    let ratios = parse_list("--ratios", &args.ratios, "1", max)?;
+    let ratios = parse_list(
+        "--ratios",
+        args.ratios.as_deref().unwrap_or(DEFAULT_RATIOS),
+        "1",
+        max,
+    )?;
     let spins = args
         .spins
         .as_deref()

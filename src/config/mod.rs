@@ -41,8 +41,9 @@ pub struct NutateConfig {
     /// The uncertain parameters and settings of `nutate montecarlo` (see `nutate_montecarlo`).
     pub montecarlo: nutate_montecarlo::MonteCarloConfig,
     /// A spacecraft of any topology (see `nutate_spacecraft::vehicle` and
-    /// `docs/spacecraft.md`); when given, `nutate eigen` and `nutate linearize` analyse it
-    /// instead of the paper's satellite of `[satellite]` and `[array]`.
+    /// `docs/spacecraft.md`); when given, `nutate eigen`, `linearize`, `boundary cd`, `sweep`,
+    /// `simulate` and `vary` analyse it instead of the paper's satellite of `[satellite]` and
+    /// `[array]`.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub vehicle: Option<nutate_spacecraft::Vehicle>,
 }
@@ -170,7 +171,8 @@ pub enum ConfigError {
     #[error(
         "{command} analyses the paper's satellite ([satellite], [array]) only, and this \
          configuration has a [vehicle]: use `nutate eigen`, `linearize`, `eigen \
-         --mode-convergence` or `vary` for it, or remove the [vehicle] section"
+         --mode-convergence`, `boundary cd`, `sweep`, `simulate` or `vary` for it, or remove \
+         the [vehicle] section"
     )]
     VehicleNotSupported {
         /// The command.
@@ -290,8 +292,8 @@ impl NutateConfig {
     }
 
     /// The paper satellite's description for a command that does not take a `[vehicle]` yet
-    /// (`boundary`, `sweep`, `simulate`, `montecarlo`, the Python functions): refused when the
-    /// configuration has one, rather than silently analysing `[satellite]` instead.
+    /// (`montecarlo`, the Python functions): refused when the configuration has one, rather
+    /// than silently analysing `[satellite]` instead.
     ///
     /// # Errors
     /// [`ConfigError::VehicleNotSupported`] naming the command.
