@@ -55,7 +55,8 @@ pub struct FuelTank {
     pub fill_fraction: f64,
     /// Propellant density ρ_f (kg/m³, > 0).
     pub density: f64,
-    /// Propellant kinematic viscosity ν = μ/ρ_f (m²/s, ≥ 0; hydrazine ≈ 9e-7 at 20 °C).
+    /// Propellant kinematic viscosity ν = μ/ρ_f (m²/s, ≥ 0; the hydrazine of the paper's
+    /// satellite, μ = 9.7e-4 Pa·s and ρ_f = 1010 kg/m³, has ν = 9.6e-7).
     pub kinematic_viscosity: f64,
     /// Calibration factor κ_f ≥ 0 multiplying the boundary-layer damping (dimensionless;
     /// default 1, the pure Stokes-layer model).
@@ -166,7 +167,7 @@ impl FuelTank {
         let c = self.hollow_ratio();
         let depth = self.radius * (1.0 - c);
         let delta = self.stokes_layer(relative_frequency);
-        if !(delta <= MAX_LAYER_FRACTION * depth) {
+        if delta.is_nan() || delta > MAX_LAYER_FRACTION * depth {
             return Err(invalid(
                 &format!("{field}.kinematic_viscosity"),
                 self.kinematic_viscosity,
