@@ -31,6 +31,7 @@
 pub mod api;
 pub mod config;
 pub mod output;
+pub mod schema;
 
 pub use nutate_core as core;
 pub use nutate_damping as damping;

@@ -21,15 +21,7 @@ use nutate_stability::{EigenReport, Mode};
 use serde::Serialize;
 use std::collections::BTreeMap;
 
-/// Version of every command's JSON documented here.
-pub const VERSION: u32 = 1;
-
-/// The `schema` field of `command`'s JSON (`command` with `-` for spaces, e.g.
-/// `boundary-cd`, `od-estimate`).
-#[must_use]
-pub fn schema(command: &str) -> String {
-    format!("nutate/{command}/{VERSION}")
-}
+pub use crate::schema::{VERSION, schema};
 
 /// Any serialisable object with the `schema` field in front of its own fields (for the
 /// library types that commands print as they are, e.g. `nutate_orbit::solve::EstimateReport`

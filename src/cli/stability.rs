@@ -380,12 +380,13 @@ pub fn run_eigen(args: &EigenArgs, g: &Global) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// Runs `nutate boundary`.
-pub fn run_boundary(args: &BoundaryArgs, g: &Global) -> anyhow::Result<()> {
-    let cfg = g.config()?;
-    if let Some(v) = &cfg.vehicle {
-        return super::vehicle::run_boundary(&cfg, v, &args.kind, g);
-    }
+/// Runs `nutate boundary` on the paper satellite of `cfg` (a `[vehicle]` is dispatched by
+/// `super::vehicle::run_boundary`).
+pub fn run_boundary(
+    cfg: nutate::config::NutateConfig,
+    args: &BoundaryArgs,
+    g: &Global,
+) -> anyhow::Result<()> {
     let desc = cfg.spacecraft();
     match &args.kind {
         BoundaryKind::Cd {
@@ -546,12 +547,13 @@ pub(super) fn parse_list(
     Ok(list)
 }
 
-/// Runs `nutate sweep`.
-pub fn run_sweep(args: &SweepArgs, g: &Global) -> anyhow::Result<()> {
-    let cfg = g.config()?;
-    if let Some(v) = &cfg.vehicle {
-        return super::vehicle::run_sweep(&cfg, v, args, g);
-    }
+/// Runs `nutate sweep` on the paper satellite of `cfg` (a `[vehicle]` is dispatched by
+/// `super::vehicle::run_sweep`).
+pub fn run_sweep(
+    cfg: nutate::config::NutateConfig,
+    args: &SweepArgs,
+    g: &Global,
+) -> anyhow::Result<()> {
     not_without_vehicle("--damper", args.damper.as_deref())?;
     let desc = cfg.spacecraft();
     let max = g.max_points;

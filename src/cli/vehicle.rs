@@ -10,7 +10,7 @@
 //!   of the vehicle's spin rate × the damper's c_d (`nutate::api::vary::grid_keys`); JSON
 //!   `nutate/sweep-vehicle/1`, CSV otherwise (one column per key).
 
-use super::stability::{BoundaryKind, SweepArgs, parse_list, quantity};
+use super::stability::{BoundaryArgs, BoundaryKind, SweepArgs, parse_list, quantity};
 use super::{Global, print_json};
 use anyhow::Context;
 use nutate::api::vary::{BandSearch, band_key, grid_keys, with_value};
@@ -25,8 +25,28 @@ fn ln_tolerance() -> f64 {
     BoundaryOptions::default().cd_rel_tol
 }
 
+/// Runs `nutate boundary`: the damper band of a `[vehicle]`, else the paper satellite's
+/// boundaries (`super::stability::run_boundary`).
+pub fn run_boundary(args: &BoundaryArgs, g: &Global) -> anyhow::Result<()> {
+    let cfg = g.config()?;
+    match &cfg.vehicle {
+        Some(v) => vehicle_boundary(&cfg, v, &args.kind, g),
+        None => super::stability::run_boundary(cfg, args, g),
+    }
+}
+
+/// Runs `nutate sweep`: the spin × c_d grid of a `[vehicle]`, else the paper satellite's
+/// sweep (`super::stability::run_sweep`).
+pub fn run_sweep(args: &SweepArgs, g: &Global) -> anyhow::Result<()> {
+    let cfg = g.config()?;
+    match &cfg.vehicle {
+        Some(v) => vehicle_sweep(&cfg, v, args, g),
+        None => super::stability::run_sweep(cfg, args, g),
+    }
+}
+
 /// Runs `nutate boundary` on the configuration's vehicle `v`.
-pub fn run_boundary(
+fn vehicle_boundary(
     cfg: &NutateConfig,
     v: &Vehicle,
     kind: &BoundaryKind,
@@ -106,7 +126,7 @@ pub fn run_boundary(
 }
 
 /// Runs `nutate sweep` on the configuration's vehicle `v`.
-pub fn run_sweep(
+fn vehicle_sweep(
     cfg: &NutateConfig,
     v: &Vehicle,
     args: &SweepArgs,

@@ -346,12 +346,12 @@ impl NutateConfig {
         // `nutate config default --json` tags its output; the tag is not a section.
         if let Value::Object(map) = &mut tree
             && let Some(tag) = map.remove("schema")
-            && tag != Value::String(crate::output::schema("config"))
+            && tag != Value::String(crate::schema::schema("config"))
         {
             return Err(tree::value_error(
                 origin,
                 "schema",
-                format!("{tag} is not {}", crate::output::schema("config")),
+                format!("{tag} is not {}", crate::schema::schema("config")),
             ));
         }
         tree::convert_units(&mut tree, "", origin)?;
