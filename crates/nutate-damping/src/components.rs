@@ -1,9 +1,12 @@
 //! The damping models as components of the `nutate-lagrange` builder.
 //!
-//! * [`attach_pendulum_damper`] adds the damper angles (δ1, δ2) and a
-//!   [`PendulumDamperComponent`]: the particle's kinetic energy (it moves with the platform
-//!   frame and through F_A → F_D = (0, δ2, δ1)), U = ½k_d(δ1² + δ2²) and the Rayleigh function
-//!   ½c_d b_d²(δ̇1² + δ̇2²) of Eq. 9.
+//! * [`attach_pendulum_damper`] adds the damper angles (δ1, δ2), a
+//!   [`PendulumDamperComponent`] (the particle's kinetic energy: it moves with the platform
+//!   frame and through F_A → F_D = (0, δ2, δ1)) and a [`PendulumDamperSpring`]
+//!   (U = ½k_d(δ1² + δ2²) and the Rayleigh function ½c_d b_d²(δ̇1² + δ̇2²) of Eq. 9). Two
+//!   components, so that a sweep of k_d or c_d (a tuned spring follows the nutation frequency,
+//!   i.e. every inertia ratio) re-expands only the two-variable spring and dashpot and reuses
+//!   the particle's expansion (`nutate_lagrange::ExpansionCache`).
 //! * [`attach_fuel`] adds the fuel tilts (ξ1, ξ2), a frame "fuel" inside the rotor frame turned
 //!   by φ = C(ψ3) ξ (Eq. 11), the rigid fuel body (a `nutate_lagrange::components::RigidBody`)
 //!   and a [`FuelBoundaryLayer`] whose Rayleigh function ½D_f|φ̇|² yields exactly the Eq. 12
@@ -36,7 +39,9 @@ pub const FUEL_GROUP: &str = "fuel";
 /// against transverse variables sees it on the spin side.
 pub const FUEL_AXIAL_GROUP: &str = "fuel_axial";
 
-/// The platform pendulum damper as a builder component (see the module documentation).
+/// The particle of the platform pendulum damper as a builder component: its kinetic energy
+/// and mass (see the module documentation; the spring and dashpot are
+/// [`PendulumDamperSpring`]).
 #[derive(Debug, Clone, PartialEq)]
 pub struct PendulumDamperComponent {
     damper: PendulumDamper,
@@ -57,8 +62,21 @@ impl PendulumDamperComponent {
 }
 
 impl Component for PendulumDamperComponent {
+    /// Everything the particle's motion depends on, and nothing else: the spring stiffness and
+    /// the damping coefficient (which change with every point of an R or c_d sweep) belong to
+    /// [`PendulumDamperSpring`].
     fn cache_key(&self) -> Option<String> {
-        debug_key(self)
+        let d = &self.damper;
+        Some(format!(
+            "PendulumDamperParticle {{ mass: {:?}, arm_length: {:?}, hinge_position: {:?}, \
+             arm_direction: {:?}, platform: {:?}, delta: {:?} }}",
+            d.mass(),
+            d.arm_length(),
+            d.hinge_position(),
+            d.arm_direction(),
+            self.platform,
+            self.delta
+        ))
     }
 
     fn name(&self) -> &str {
@@ -76,16 +94,56 @@ impl Component for PendulumDamperComponent {
             .fold(Series::constant(0.0), |acc, c| acc + &c.rate * &c.rate);
         out.add_kinetic(v2.scale(0.5 * m));
         out.add_mass(m, &p);
-        let k = self.damper.stiffness();
+        Ok(())
+    }
+}
+
+/// The spring and dashpot of the platform pendulum damper as a builder component:
+/// U = ½k_d(δ1² + δ2²) (J) and R = ½c_d b_d²(δ̇1² + δ̇2²) (W), Eq. 9.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PendulumDamperSpring {
+    /// k_d (N·m/rad).
+    stiffness: f64,
+    /// c_d b_d² (N·m·s/rad).
+    angular_damping: f64,
+    delta: [CoordId; 2],
+}
+
+impl PendulumDamperSpring {
+    /// The spring and dashpot of `damper` on its angles `delta` = (δ1, δ2).
+    #[must_use]
+    pub fn new(damper: &PendulumDamper, delta: [CoordId; 2]) -> Self {
+        Self {
+            stiffness: damper.stiffness(),
+            angular_damping: damper.damping_coefficient() * damper.arm_length().powi(2),
+            delta,
+        }
+    }
+}
+
+impl Component for PendulumDamperSpring {
+    fn cache_key(&self) -> Option<String> {
+        debug_key(self)
+    }
+
+    fn name(&self) -> &str {
+        "pendulum damper spring and dashpot"
+    }
+
+    fn contribute(&self, ctx: &Context<'_>, out: &mut Contribution) -> Result<(), LagrangeError> {
+        let d1 = ctx.coordinate(self.delta[0])?;
+        let d2 = ctx.coordinate(self.delta[1])?;
+        let k = self.stiffness;
         out.add_potential((&d1.value * &d1.value + &d2.value * &d2.value).scale(0.5 * k));
-        let c = self.damper.damping_coefficient() * self.damper.arm_length().powi(2);
+        let c = self.angular_damping;
         out.add_dissipation((&d1.rate * &d1.rate + &d2.rate * &d2.rate).scale(0.5 * c));
         Ok(())
     }
 }
 
 /// Adds the damper's two angles (named by [`PendulumDamper::names`], group
-/// [`DAMPER_GROUP`]) and its component to `system`; returns the angles' ids.
+/// [`DAMPER_GROUP`]) and its components (the particle, then the spring and dashpot) to
+/// `system`; returns the angles' ids.
 ///
 /// # Errors
 /// [`DampingError::Lagrange`] if a name is taken.
@@ -104,6 +162,7 @@ pub fn attach_pendulum_damper(
         platform,
         delta,
     ));
+    system.add(PendulumDamperSpring::new(damper, delta));
     Ok(delta)
 }
 

@@ -36,8 +36,8 @@ pub mod pendulum;
 pub mod tuned;
 
 pub use components::{
-    DissipatorComponent, FuelBoundaryLayer, FuelHandles, PendulumDamperComponent, RotorSpin,
-    attach_dissipator, attach_fuel, attach_pendulum_damper,
+    DissipatorComponent, FuelBoundaryLayer, FuelHandles, PendulumDamperComponent,
+    PendulumDamperSpring, RotorSpin, attach_dissipator, attach_fuel, attach_pendulum_damper,
 };
 pub use dissipator::{Dissipator, rayleigh_power_factor};
 pub use energy_sink::{EnergySink, RotorDampingRule};
