@@ -37,6 +37,9 @@ pub(crate) struct Slot {
     pub(crate) states: Vec<FrameState>,
     /// Per component: its key and its contribution (`None`: not recorded).
     pub(crate) parts: Vec<Option<(String, Contribution)>>,
+    /// `(k, S)`: the running total S of the first k recorded parts, summed in order from the
+    /// empty total (what a rebuild in which they are unchanged starts from).
+    pub(crate) prefix: Option<(usize, Contribution)>,
 }
 
 impl ExpansionCache {
@@ -87,6 +90,7 @@ impl ExpansionCache {
                     time_bits: bits,
                     states: states()?,
                     parts: Vec::new(),
+                    prefix: None,
                 });
                 self.slots.len() - 1
             }

@@ -230,7 +230,7 @@ impl Contribution {
         }
         self.mass += other.mass;
         for k in 0..3 {
-            self.mass_moment[k] += other.mass_moment[k].clone();
+            self.mass_moment[k] += &other.mass_moment[k];
         }
     }
 

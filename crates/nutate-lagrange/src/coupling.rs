@@ -83,12 +83,14 @@ impl LinearSystem {
         let ng = groups.len();
         let mut links: Vec<Vec<Vec<CouplingEntry>>> = vec![vec![Vec::new(); ng]; ng];
         let n = self.dof();
+        // Group of each coordinate, looked up once (not per matrix entry).
+        let group_of: Vec<usize> = (0..n).map(gi).collect();
         for kind in MatrixKind::ALL {
             let m = self.matrix(kind);
             let floor = relative_tolerance * m.amax();
             for i in 0..n {
                 for j in 0..n {
-                    let (a, b) = (gi(i), gi(j));
+                    let (a, b) = (group_of[i], group_of[j]);
                     // Each unordered group pair once, row in the earlier group.
                     if a < b && (m[(i, j)].abs() > floor || m[(j, i)].abs() > floor) {
                         let (row, col) = if m[(i, j)].abs() > floor {

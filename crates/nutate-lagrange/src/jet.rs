@@ -119,6 +119,12 @@ impl AddAssign for Jet {
         self.rate += o.rate;
     }
 }
+impl AddAssign<&Jet> for Jet {
+    fn add_assign(&mut self, o: &Jet) {
+        self.value += &o.value;
+        self.rate += &o.rate;
+    }
+}
 impl SubAssign for Jet {
     fn sub_assign(&mut self, o: Self) {
         self.value -= o.value;

@@ -220,6 +220,48 @@ impl Series {
         (g, hess)
     }
 
+    /// Adds `sign` times the rate rows of the gradient and the Hessian (variables n..2n of a
+    /// system of n coordinates) to column-major n × n blocks: `m += sign·∂²f/∂q̇∂q̇`,
+    /// `b += sign·∂²f/∂q̇∂q` and `p0 += sign·∂f/∂q̇` (each entry once, the diagonal of `m` with
+    /// the factor 2 of [`hessian`](Self::hessian)).
+    pub(crate) fn add_rate_rows(
+        &self,
+        n: usize,
+        sign: f64,
+        m: &mut [f64],
+        b: &mut [f64],
+        p0: &mut [f64],
+    ) {
+        let len = self.m();
+        let (sg, sh) = (self.g(), self.h());
+        let (n32, nv32) = (n as u32, 2 * n as u32);
+        // Positions r0..r1 of the rates in the support.
+        let r0 = self.idx.partition_point(|&v| v < n32);
+        let r1 = self.idx.partition_point(|&v| v < nv32);
+        for q in r0..r1 {
+            p0[self.idx[q] as usize - n] += sign * sg[q];
+        }
+        for p in 0..r1 {
+            let i = self.idx[p] as usize;
+            let base = packed(len, p, p);
+            for q in p.max(r0)..r1 {
+                let j = self.idx[q] as usize - n;
+                let v = sh[base + (q - p)];
+                if i >= n {
+                    let i = i - n;
+                    if p == q {
+                        m[i + i * n] += sign * (2.0 * v);
+                    } else {
+                        m[i + j * n] += sign * v;
+                        m[j + i * n] += sign * v;
+                    }
+                } else {
+                    b[j + i * n] += sign * v;
+                }
+            }
+        }
+    }
+
     /// Whether every coefficient is finite.
     #[must_use]
     pub fn is_finite(&self) -> bool {
@@ -296,6 +338,9 @@ impl Series {
 
     /// Makes the support contain `a`'s and `b`'s (re-storing the coefficients if it grows).
     fn cover(&mut self, a: &[u32], b: &[u32]) {
+        if within_all(&self.idx, self.n, a) && within_all(&self.idx, self.n, b) {
+            return;
+        }
         let inside = |s: &[u32]| s == self.idx || with_positions(s, &self.idx, |_| ()).is_some();
         if inside(a) && inside(b) {
             return;
@@ -372,7 +417,7 @@ impl Series {
         }
         let big = self.m();
         let (d, idx) = (&mut self.d, &self.idx);
-        let _ = with_positions(&other.idx, idx, |p| scatter(d, big, &other.d, p, k));
+        let _ = positions_in(idx, self.n, &other.idx, |p| scatter(d, big, &other.d, p, k));
     }
 
     /// `self += k·a·b` without allocating a temporary (the fused form of `self += a * b * k`).
@@ -434,14 +479,33 @@ impl Series {
     /// Adds the non-constant part of `k·a·b` to a series whose support contains both.
     fn add_product_parts(&mut self, a: &Self, b: &Self, k: f64) {
         let big = self.m();
-        let (d, idx) = (&mut self.d, &self.idx);
-        let _ = with_positions(&a.idx, idx, |pa| {
-            with_positions(&b.idx, idx, |pb| {
+        let (d, idx, n) = (&mut self.d, &self.idx, self.n);
+        let _ = positions_in(idx, n, &a.idx, |pa| {
+            positions_in(idx, n, &b.idx, |pb| {
                 scatter(d, big, &b.d, pb, k * a.c);
                 scatter(d, big, &a.d, pa, k * b.c);
                 outer(&mut d[big..], big, a.g(), pa, b.g(), pb, k);
             })
         });
+    }
+}
+
+/// Whether the support `idx` of a series of `n` variables is all of them and contains `sub`:
+/// then every variable's position is its index. Accumulators (the system's totals) are stored
+/// that way, and this spares them the search for positions.
+#[inline]
+fn within_all(idx: &[u32], n: usize, sub: &[u32]) -> bool {
+    idx.len() == n && sub.last().is_none_or(|&l| (l as usize) < n)
+}
+
+/// Calls `f` with the positions in `idx` (the support of a series of `n` variables) of the
+/// entries of `sub`, or returns `None` if `sub` is not contained in `idx`.
+#[inline]
+fn positions_in<R>(idx: &[u32], n: usize, sub: &[u32], f: impl FnOnce(&[u32]) -> R) -> Option<R> {
+    if within_all(idx, n, sub) {
+        Some(f(sub))
+    } else {
+        with_positions(sub, idx, f)
     }
 }
 

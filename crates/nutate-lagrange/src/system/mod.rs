@@ -6,6 +6,7 @@ use crate::coords::{CoordId, CoordinateRegistry};
 use crate::error::LagrangeError;
 use crate::frame_state::{FrameId, FrameState};
 use crate::frames::{Angle, FrameDef, angle_jet};
+use crate::jet::Jet;
 use crate::linear::{LinearSystem, QuadraticForm};
 use crate::series::Series;
 use nalgebra::{DMatrix, DVector, Vector3};
@@ -274,16 +275,21 @@ impl System {
         }
     }
 
-    /// The zero total, stored on every variable so that no contribution re-stores it.
+    /// The zero total, its energies and mass moments stored on every variable so that no
+    /// contribution re-stores them.
     fn empty_total(&self) -> Contribution {
         let dof = self.registry.len();
         let mut total = Contribution::new(dof);
+        let all = Series::zero_on_all(2 * dof);
         for s in [
             &mut total.kinetic,
             &mut total.potential,
             &mut total.dissipation,
         ] {
-            *s = Series::zero_on_all(2 * dof);
+            *s = all.clone();
+        }
+        for j in total.mass_moment.iter_mut() {
+            *j = Jet::new(all.clone(), all.clone());
         }
         total
     }
@@ -349,20 +355,28 @@ impl System {
     /// # Errors
     /// As [`linearize`](Self::linearize) except [`LagrangeError::NominalNotSolution`].
     pub fn linearize_with_residual(&self) -> Result<LinearSystem, LagrangeError> {
-        // An instant that both the time-independence attempt and the general path visit is
-        // expanded once.
+        self.linearize_by(&mut self.once(|t| self.expand(t)))
+    }
+
+    /// `expand` memoized for the instants that both the time-independence attempt and the
+    /// general path visit (the reference time and the sample times), so that each is expanded
+    /// (or summed from a record) once.
+    fn once<'a>(
+        &'a self,
+        mut expand: impl FnMut(f64) -> Result<Expansion, LagrangeError> + 'a,
+    ) -> impl FnMut(f64) -> Result<Expansion, LagrangeError> + 'a {
         let mut seen: Vec<(u64, Expansion)> = Vec::new();
-        self.linearize_by(&mut |t| {
+        move |t| {
             let bits = t.to_bits();
             if let Some((_, e)) = seen.iter().find(|(b, _)| *b == bits) {
                 return Ok(e.clone());
             }
-            let e = self.expand(t)?;
+            let e = expand(t)?;
             if seen.len() <= self.time_samples {
                 seen.push((bits, e.clone()));
             }
             Ok(e)
-        })
+        }
     }
 
     /// The linearization with expansions from `expand` (fresh or recorded).
@@ -514,17 +528,22 @@ impl System {
 }
 
 /// The parts of ∂L/∂q̇ = p₀ + B q + M q̇ whose explicit time derivative enters the equations:
-/// (M, B, p₀ as an n × 1 matrix).
+/// (M, B, p₀ as an n × 1 matrix), read straight from the stored coefficients of T and U
+/// (each entry is T's minus U's, exactly the entry of the dense L = T − U).
 fn momentum_parts(t: &Contribution, n: usize) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
-    let lag = &t.kinetic - &t.potential;
-    let (g, h) = lag.dense(2 * n);
-    (
-        h.view((n, n), (n, n)).into_owned(),
-        h.view((n, 0), (n, n)).into_owned(),
-        g.rows(n, n)
-            .into_owned()
-            .reshape_generic(nalgebra::Dyn(n), nalgebra::Dyn(1)),
-    )
+    let mut m = DMatrix::zeros(n, n);
+    let mut b = DMatrix::zeros(n, n);
+    let mut p0 = DMatrix::zeros(n, 1);
+    for (s, sign) in [(&t.kinetic, 1.0), (&t.potential, -1.0)] {
+        s.add_rate_rows(
+            n,
+            sign,
+            m.as_mut_slice(),
+            b.as_mut_slice(),
+            p0.as_mut_slice(),
+        );
+    }
+    (m, b, p0)
 }
 
 /// Raw coefficients before splitting: M, C (velocity), Kt (displacement), f0, and the nominal
@@ -558,10 +577,13 @@ fn extract(registry: &CoordinateRegistry, e: &Expansion) -> Raw {
     let n = registry.len();
     let nv = 2 * n;
     let t = &e.total;
-    let lag = &t.kinetic - &t.potential;
-    let r = &t.dissipation;
-    let (lg, lh) = lag.dense(nv);
-    let (rg, rh) = r.dense(nv);
+    let kinetic = quadratic(&t.kinetic, nv);
+    let potential = quadratic(&t.potential, nv);
+    let dissipation = quadratic(&t.dissipation, nv);
+    // L = T − U entry by entry: the same numbers as the dense form of the series T − U.
+    let lg = &kinetic.gradient - &potential.gradient;
+    let lh = &kinetic.hessian - &potential.hessian;
+    let (rg, rh) = (&dissipation.gradient, &dissipation.hessian);
     let m = lh.view((n, n), (n, n)).into_owned();
     let b = lh.view((n, 0), (n, n)).into_owned();
     let mut c = &b - b.transpose() + rh.view((n, n), (n, n));
@@ -585,9 +607,9 @@ fn extract(registry: &CoordinateRegistry, e: &Expansion) -> Raw {
         k,
         f0,
         p0: lg.rows(n, n).into_owned(),
-        kinetic: quadratic(&t.kinetic, nv),
-        potential: quadratic(&t.potential, nv),
-        dissipation: quadratic(r, nv),
+        kinetic,
+        potential,
+        dissipation,
     }
 }
 

@@ -2,6 +2,7 @@
 
 use super::{Expansion, System};
 use crate::cache::ExpansionCache;
+use crate::component::Contribution;
 use crate::error::LagrangeError;
 use crate::linear::LinearSystem;
 
@@ -34,8 +35,8 @@ impl System {
         cache: &mut ExpansionCache,
     ) -> Result<LinearSystem, LagrangeError> {
         match self.recorded(cache) {
-            Some(mut expand) => {
-                let lin = self.linearize_by(&mut expand)?;
+            Some(expand) => {
+                let lin = self.linearize_by(&mut self.once(expand))?;
                 self.checked(lin)
             }
             None => self.linearize(),
@@ -78,24 +79,47 @@ impl System {
         keys: &[Option<String>],
     ) -> Result<Expansion, LagrangeError> {
         let names = self.frame_names();
-        let slot = cache.slot(t, self.components.len(), || self.frame_states(t))?;
+        let n = self.components.len();
+        let slot = cache.slot(t, n, || self.frame_states(t))?;
         let ctx = self.context(t, &slot.states, &names);
-        let mut total = self.empty_total();
-        let mut reused = 0;
-        for ((c, key), recorded) in self.components.iter().zip(keys).zip(&mut slot.parts) {
+        let unchanged = |(key, recorded): (&Option<String>, &Option<(String, Contribution)>)| matches!((recorded, key), (Some((k, _)), Some(key)) if k == key);
+        // Components before the first changed one contribute what they did when the prefix
+        // was recorded: their running total is taken as it was summed then.
+        let first_changed = keys
+            .iter()
+            .zip(&slot.parts)
+            .position(|p| !unchanged(p))
+            .unwrap_or(n);
+        let (mut total, start) = match slot.prefix.take() {
+            Some((k, p)) if k <= first_changed => (p, k),
+            _ => (self.empty_total(), 0),
+        };
+        let mut expanded = 0;
+        for (i, ((c, key), recorded)) in self
+            .components
+            .iter()
+            .zip(keys)
+            .zip(&mut slot.parts)
+            .enumerate()
+            .skip(start)
+        {
+            if i == first_changed && i > 0 {
+                slot.prefix = Some((i, total.clone()));
+            }
             match (recorded.as_ref(), key) {
-                (Some((k, part)), Some(key)) if k == key => {
-                    total.absorb(part);
-                    reused += 1;
-                }
+                (Some((k, part)), Some(key)) if k == key => total.absorb(part),
                 _ => {
                     let part = self.contribution(c.as_ref(), &ctx)?;
                     total.absorb(&part);
                     *recorded = key.clone().map(|k| (k, part));
+                    expanded += 1;
                 }
             }
         }
-        cache.tally(reused, self.components.len() - reused);
+        if first_changed == n && n > 0 {
+            slot.prefix = Some((n, total.clone()));
+        }
+        cache.tally(n - expanded, expanded);
         Ok(self.close(t, total))
     }
 }
