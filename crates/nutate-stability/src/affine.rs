@@ -7,6 +7,7 @@
 //! system at c_ref/2 agrees with it.
 
 use crate::analysis::state_space;
+use crate::blocks::{Blocks, max_real_eigenvalue};
 use crate::error::StabilityError;
 use crate::family::Family;
 use nalgebra::DMatrix;
@@ -22,6 +23,8 @@ pub(crate) struct AffineInCd {
     c_ref: f64,
     /// ∂A/∂c (1/s per N·s/m).
     slope: DMatrix<f64>,
+    /// The irreducible blocks of A(c), when there are several (`crate::blocks`).
+    blocks: Option<Blocks>,
 }
 
 impl AffineInCd {
@@ -48,11 +51,31 @@ impl AffineInCd {
         if (&half.a - predicted).amax() > 1e-12 * scale {
             return Ok(None);
         }
-        Ok(Some(Self { sys, c_ref, slope }))
+        let blocks = Blocks::new(&sys.a, &slope)?;
+        Ok(Some(Self {
+            sys,
+            c_ref,
+            slope,
+            blocks,
+        }))
     }
 
     /// A at c_d = `c` (N·s/m).
     pub fn at(&self, c: f64) -> DMatrix<f64> {
         &self.sys.a + &self.slope * (c - self.c_ref)
+    }
+
+    /// Largest Re λ over all modes at c_d = `c` (N·s/m) (1/s): the c-dependent irreducible
+    /// blocks solved, the others' eigenvalues taken from construction (exactly the
+    /// eigenvalues of A(c), `crate::blocks`).
+    ///
+    /// # Errors
+    /// Eigenvalue failures.
+    pub fn max_real_eigenvalue(&self, c: f64) -> Result<f64, StabilityError> {
+        let a = self.at(c);
+        match &self.blocks {
+            Some(b) => b.max_real_eigenvalue(&a),
+            None => max_real_eigenvalue(&a),
+        }
     }
 }

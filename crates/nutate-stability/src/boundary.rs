@@ -17,7 +17,6 @@
 
 use crate::affine::AffineInCd;
 use crate::error::StabilityError;
-use crate::family::max_real_eigenvalue;
 use crate::family::{Family, Parameter};
 use crate::path::NutationPath;
 use crate::roots::{brent, golden_min};
@@ -88,7 +87,7 @@ impl GrowthRate for AllModes<'_> {
     fn growth(&mut self, x: f64) -> Result<f64, StabilityError> {
         self.evaluations += 1;
         if let Some(affine) = &self.affine {
-            return max_real_eigenvalue(&affine.at(x));
+            return affine.max_real_eigenvalue(x);
         }
         let sat = match (&self.fixed, self.parameter) {
             (Some(s), Parameter::DamperCoefficient) => s.with_damper_coefficient(x)?,

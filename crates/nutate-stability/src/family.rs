@@ -4,7 +4,7 @@
 //! pays for them once.
 
 use crate::analysis::{EigenReport, analyze_model, state_space};
-use crate::eigen::{Solver, eigenvalues};
+use crate::eigen::Solver;
 use crate::error::StabilityError;
 use nutate_lagrange::ExpansionCache;
 use nutate_modes::Wing;
@@ -226,11 +226,11 @@ pub fn max_growth(model: &Transverse) -> Result<f64, StabilityError> {
     max_real_eigenvalue(&state_space(&model.model)?.a)
 }
 
-/// Largest real part of the eigenvalues of a state matrix (1/s).
+/// Largest real part of the eigenvalues of a state matrix (1/s), solved by irreducible
+/// blocks (`crate::blocks`: the same eigenvalues, fewer flops where appendage modes decouple).
 ///
 /// # Errors
 /// Eigenvalue failures.
 pub(crate) fn max_real_eigenvalue(a: &nalgebra::DMatrix<f64>) -> Result<f64, StabilityError> {
-    let ev = eigenvalues(a, Solver::Auto)?;
-    Ok(ev.iter().map(|z| z.re).fold(f64::NEG_INFINITY, f64::max))
+    crate::blocks::max_real_eigenvalue(a)
 }

@@ -24,6 +24,7 @@
 
 mod affine;
 pub mod analysis;
+mod blocks;
 pub mod boundary;
 pub mod eigen;
 mod error;
