@@ -59,9 +59,47 @@ impl PartialEq for Family {
 }
 
 /// Expansion records for the members' component assemblies: a cache is taken out for one
-/// assembly and put back, so threads never share one.
+/// assembly and put back, so threads never share one. Beside them, the rotor radii solved for
+/// target inertia ratios ([`Radii`]).
 #[derive(Debug, Default)]
-struct Records(Mutex<Vec<ExpansionCache>>);
+struct Records(Mutex<Vec<ExpansionCache>>, Radii);
+
+/// Rotor radii solved for target inertia ratios, keyed by the description with its spin rate
+/// and damper coefficient cleared: the radius solve (a root search over mass properties,
+/// about 100 µs, the costliest part of resolving a rigid member) depends on neither, so the
+/// members of a sweep at one R and several spin rates or damper coefficients solve it once.
+/// A hit resolves the member at the recorded radius and restores the target in its
+/// description, which gives the satellite of a fresh resolution bit for bit (the same radius
+/// enters the same mass properties).
+#[derive(Debug, Default)]
+struct Radii(Mutex<Vec<(Spacecraft, f64)>>);
+
+/// Recorded radii kept at most (a Fig. 5 set uses 100 ratios; beyond the cap the oldest go).
+const RADII_KEPT: usize = 512;
+
+impl Radii {
+    /// The description as the radius solve sees it: spin rate and damper coefficient cleared.
+    fn key(desc: &Spacecraft) -> Spacecraft {
+        let mut k = desc.clone();
+        k.satellite.spin_rate = 0.0;
+        k.satellite.damper.damping_coefficient = 0.0;
+        k
+    }
+
+    fn get(&self, key: &Spacecraft) -> Option<f64> {
+        let radii = self.0.lock().ok()?;
+        radii.iter().rev().find(|(k, _)| k == key).map(|&(_, r)| r)
+    }
+
+    fn put(&self, key: Spacecraft, radius: f64) {
+        if let Ok(mut radii) = self.0.lock() {
+            if radii.len() >= RADII_KEPT {
+                radii.remove(0);
+            }
+            radii.push((key, radius));
+        }
+    }
+}
 
 impl Records {
     /// Runs `f` with a cache of the pool (a fresh one if all are in use).
@@ -185,7 +223,26 @@ impl Family {
     /// # Errors
     /// Resolution failures.
     pub fn resolve(&self, desc: &Spacecraft) -> Result<Satellite, StabilityError> {
-        Ok(desc.resolve_with(self.wing.clone())?)
+        if desc.satellite.rotor.inertia_ratio.is_none() {
+            return Ok(desc.resolve_with(self.wing.clone())?);
+        }
+        let radii = &self.records.1;
+        let key = Radii::key(desc);
+        if let Some(radius) = radii.get(&key) {
+            let mut at_radius = desc.clone();
+            at_radius.satellite.rotor.inertia_ratio = None;
+            at_radius.satellite.rotor.radius = radius;
+            // A radius outside the configuration's own bounds (which the solve may reach)
+            // fails here: then the full resolution below reports as it always did.
+            if let Ok(mut sat) = at_radius.resolve_with(self.wing.clone()) {
+                // The description as given (the target, not the radius it led to).
+                sat.spacecraft.satellite.rotor = desc.satellite.rotor.clone();
+                return Ok(sat);
+            }
+        }
+        let sat = desc.resolve_with(self.wing.clone())?;
+        radii.put(key, sat.rotor_radius);
+        Ok(sat)
     }
 
     /// The transverse model of a member.
@@ -233,4 +290,28 @@ pub fn max_growth(model: &Transverse) -> Result<f64, StabilityError> {
 /// Eigenvalue failures.
 pub(crate) fn max_real_eigenvalue(a: &nalgebra::DMatrix<f64>) -> Result<f64, StabilityError> {
     crate::blocks::max_real_eigenvalue(a)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A member resolved at a recorded radius (same R, another spin rate and c_d) is the
+    /// satellite of a fresh resolution, bit for bit; so is one whose R is new.
+    #[test]
+    fn a_recorded_radius_gives_the_fresh_satellite() {
+        let family = Family::new(&Spacecraft::default(), AssemblyKind::Reference).unwrap();
+        let first = family.satellite(Some(0.6), Some(7.65)).unwrap();
+        assert_eq!(first, family.at(Some(0.6), Some(7.65)).resolve().unwrap());
+        let mut other = family.at(Some(0.6), Some(9.65));
+        other.satellite.damper.damping_coefficient = 0.37;
+        let cached = family.resolve(&other).unwrap();
+        assert_eq!(cached, other.resolve().unwrap());
+        assert_eq!(cached.rotor_radius.to_bits(), first.rotor_radius.to_bits());
+        let new_ratio = family.at(Some(0.61), Some(9.65));
+        assert_eq!(
+            family.resolve(&new_ratio).unwrap(),
+            new_ratio.resolve().unwrap()
+        );
+    }
 }
