@@ -15,6 +15,10 @@ use std::time::Instant;
 /// `nutate` command recognises a directory it may replace).
 pub const MANIFEST: &str = "manifest.json";
 
+/// Recipes started before the others, longest first (measured `compute_seconds` of the
+/// report's timing table; the rest keep report order).
+const LONGEST_FIRST: &[&str] = &["timedomain", "fig6", "fig10"];
+
 /// What to run.
 #[derive(Debug, Clone, Default, PartialEq, Eq)]
 pub struct RunOptions {
@@ -65,17 +69,28 @@ pub fn run(
         progress,
     };
     let total = progress.task(RECIPES.len() as u64, "reproduce");
-    // The parts are independent: run them side by side (the longest, the time-domain check,
-    // is a few long integrations that do not spread over the cores by themselves).
-    let parts = RECIPES
+    // The parts are independent: run them side by side, the longest first (the time-domain
+    // check is two long integrations that do not spread over the cores by themselves; started
+    // last, it would set the run's wall time alone), then put them back in report order.
+    let mut order: Vec<usize> = (0..RECIPES.len()).collect();
+    order.sort_by_key(|&i| {
+        LONGEST_FIRST
+            .iter()
+            .position(|&id| id == RECIPES[i].id)
+            .unwrap_or(LONGEST_FIRST.len())
+    });
+    let mut parts = order
         .par_iter()
-        .map(|r| {
+        .map(|&i| {
+            let r = &RECIPES[i];
             let selected = options.only.is_empty() || options.only.iter().any(|o| o == r.id);
             let part = run_part(r, &ctx, selected, dir);
             total.inc(1);
-            part
+            part.map(|p| (i, p))
         })
         .collect::<Result<Vec<_>>>()?;
+    parts.sort_by_key(|&(i, _)| i);
+    let parts: Vec<PartRecord> = parts.into_iter().map(|(_, p)| p).collect();
     total.finish();
     let claims = record::resolve_claims(&parts);
     let mut run = RunRecord {

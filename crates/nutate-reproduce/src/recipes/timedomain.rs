@@ -231,8 +231,10 @@ fn rigid_run(ctx: &Ctx) -> Result<RigidRun> {
 
 /// The `timedomain` recipe.
 pub fn timedomain(ctx: &Ctx) -> Result<Outcome> {
-    let f = flexible_run(ctx)?;
-    let r = rigid_run(ctx)?;
+    // The two integrations are independent: side by side they take the longer one's time
+    // (the flexible run) instead of the sum.
+    let (f, r) = rayon::join(|| flexible_run(ctx), || rigid_run(ctx));
+    let (f, r) = (f?, r?);
     let mut data = FigureData::default();
 
     let t: Vec<f64> = f.sim.samples.iter().map(|s| s.time).collect();
