@@ -6,9 +6,8 @@
 //! upper triangular, so the eigenvalues of A are exactly those of its diagonal blocks A[S, S]
 //! (Golub & Van Loan, *Matrix Computations*, 4th ed., §7.1; the same structural argument by
 //! which LAPACK's `dgebal` isolates 1×1 blocks). The flexible satellite has such blocks: an
-//! appendage mode whose class and symmetry do not couple with the transverse motion (e.g.
-//! the antisymmetric out-of-plane and symmetric torsion modes, docs/flexible.md) is a 2×2 block
-//! of its own, undamped and independent of c_d. With A(c) = A(c_ref) + (c − c_ref) ∂A/∂c, a
+//! appendage mode whose class and symmetry do not couple with the transverse motion (with
+//! one mode per class, the coordinates `mu1_anti` and `nu1_sym`) is a 2×2 block of its own, undamped and independent of c_d. With A(c) = A(c_ref) + (c − c_ref) ∂A/∂c, a
 //! pattern taken over both terms holds for every c (an entry zero in both is zero at every c),
 //! so the blocks are found once per satellite; blocks without a c_d-dependent entry are solved
 //! once, and each evaluation solves only the rest (for the default flexible satellite, 16 of
