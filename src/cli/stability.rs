@@ -416,21 +416,12 @@ pub fn run_boundary(
                 })
             };
             println!("R = {:.6}, ω_s = {:.4} rad/s", b.inertia_ratio, b.spin_rate);
-            if b.stable_somewhere {
-                println!(
-                    "  lower c_d1: {}",
-                    show(b.lower, "none (stable down to the search minimum)")
-                );
-                println!(
-                    "  upper c_d2: {}",
-                    show(b.upper, "none (stable up to the search maximum)")
-                );
-            } else {
-                println!(
-                    "  no c_d stabilizes the nutation (best Re N = {:.3e} 1/s)",
-                    b.best.1
-                );
-            }
+            print_band_ends(
+                b.stable_somewhere,
+                &show(b.lower, "none (stable down to the search minimum)"),
+                &show(b.upper, "none (stable up to the search maximum)"),
+                b.best.1,
+            );
             println!(
                 "  most stabilizing c_d ≈ {:.4e} lb-s/ft, Re N = {:.4e} 1/s ({} evaluations)",
                 n_s_per_m_to_lbf_s_per_ft(b.best.0),
@@ -627,4 +618,15 @@ pub fn run_sweep(
     }
     w.flush()?;
     Ok(())
+}
+
+/// Prints the ends of a c_d band (`lower`, `upper`: each end as text) or, when no c_d
+/// stabilizes the nutation, the best growth rate reached (1/s).
+pub(super) fn print_band_ends(stable_somewhere: bool, lower: &str, upper: &str, best_re: f64) {
+    if stable_somewhere {
+        println!("  lower c_d1: {lower}");
+        println!("  upper c_d2: {upper}");
+    } else {
+        println!("  no c_d stabilizes the nutation (best Re N = {best_re:.3e} 1/s)");
+    }
 }

@@ -10,7 +10,9 @@
 //!   of the vehicle's spin rate × the damper's c_d (`nutate::api::vary::grid_keys`); JSON
 //!   `nutate/sweep-vehicle/1`, CSV otherwise (one column per key).
 
-use super::stability::{BoundaryArgs, BoundaryKind, SweepArgs, parse_list, quantity};
+use super::stability::{
+    BoundaryArgs, BoundaryKind, SweepArgs, parse_list, print_band_ends, quantity,
+};
 use super::{Global, print_json};
 use anyhow::Context;
 use nutate::api::vary::{BandSearch, band_key, grid_keys, with_value};
@@ -103,21 +105,12 @@ fn vehicle_boundary(
     };
     let b = &out.band;
     println!("vehicle {:?}, damper {:?} ({})", v.name, name, b.key);
-    if b.stable_somewhere {
-        println!(
-            "  lower c_d1: {}",
-            show(b.lower, "none (stable down to the search minimum)")
-        );
-        println!(
-            "  upper c_d2: {}",
-            show(b.upper, "none (stable up to the search maximum)")
-        );
-    } else {
-        println!(
-            "  no c_d stabilizes the nutation (best Re N = {:.3e} 1/s)",
-            b.best.1
-        );
-    }
+    print_band_ends(
+        b.stable_somewhere,
+        &show(b.lower, "none (stable down to the search minimum)"),
+        &show(b.upper, "none (stable up to the search maximum)"),
+        b.best.1,
+    );
     println!(
         "  most stabilizing c_d ≈ {:.4e} N s/m, Re N = {:.4e} 1/s ({} evaluations)",
         b.best.0, b.best.1, b.evaluations

@@ -36,7 +36,9 @@
 //! ```
 
 use crate::error::{SimError, invalid, positive};
-use crate::lumped::{MAX_STEPS, NutationFit, SimulationOptions, fit_oscillation};
+use crate::lumped::{
+    MAX_STEPS, NutationFit, SimulationOptions, fit_oscillation, nearest_eigenvalue,
+};
 use nalgebra::{DMatrix, DVector};
 use nutate_spacecraft::Vehicle;
 use nutate_spacecraft::vehicle::cyclic_coordinates;
@@ -163,13 +165,7 @@ pub fn simulate_vehicle(
             ),
         ));
     }
-    let distance = |l: &C64| (l.re - nut.re).abs() + (l.im - nut.im).abs();
-    let best = pairs
-        .values
-        .iter()
-        .enumerate()
-        .min_by(|a, b| distance(a.1).total_cmp(&distance(b.1)))
-        .map(|(i, _)| i)
+    let best = nearest_eigenvalue(&pairs.values, C64::new(nut.re, nut.im))
         .ok_or(StabilityError::NoNutationMode)?;
     let x = &pairs.vectors[best];
     let n = sys.dof;

@@ -95,6 +95,7 @@ use serde::Serialize;
 
 mod build;
 mod run;
+pub(crate) use run::nearest_eigenvalue;
 pub use run::{
     LinearStart, MAX_STEPS, NutationFit, Sample, Simulation, SimulationOptions, fit_nutation,
     fit_oscillation,

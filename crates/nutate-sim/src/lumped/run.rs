@@ -103,13 +103,7 @@ impl LumpedModel {
         let sys = state_space(&transverse.model)?;
         let tol = desc.satellite.analysis.residual_tolerance;
         let pairs = eigenpairs(&sys.a, Solver::Auto, tol)?;
-        let distance = |l: &C64| (l.re - nut.re).abs() + (l.im - nut.im).abs();
-        let best = pairs
-            .values
-            .iter()
-            .enumerate()
-            .min_by(|a, b| distance(a.1).total_cmp(&distance(b.1)))
-            .map(|(i, _)| i)
+        let best = nearest_eigenvalue(&pairs.values, C64::new(nut.re, nut.im))
             .ok_or(StabilityError::NoNutationMode)?;
         let v = &pairs.vectors[best];
         let n = sys.dof;
@@ -360,4 +354,16 @@ pub fn fit_oscillation(samples: &[(f64, [f64; 2])], settle: f64) -> Result<Nutat
         samples: used.len(),
         residual: (res / sig.max(1e-300)).sqrt(),
     })
+}
+
+/// Index of the eigenvalue of `values` nearest to `target` (1-norm of the difference): the
+/// nutation eigenvalue of a model found again among all the eigenvalues of its state matrix.
+/// `None` for no eigenvalues.
+pub(crate) fn nearest_eigenvalue(values: &[C64], target: C64) -> Option<usize> {
+    let distance = |l: &C64| (l.re - target.re).abs() + (l.im - target.im).abs();
+    values
+        .iter()
+        .enumerate()
+        .min_by(|a, b| distance(a.1).total_cmp(&distance(b.1)))
+        .map(|(i, _)| i)
 }
