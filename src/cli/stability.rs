@@ -406,22 +406,8 @@ pub fn run_boundary(
                 return print_json(&out);
             }
             let b = &out.band;
-            let show = |x: Option<f64>, open: &str| {
-                x.map_or(open.to_string(), |v| {
-                    format!(
-                        "{:.8e} lb-s/ft ({:.8e} N s/m)",
-                        n_s_per_m_to_lbf_s_per_ft(v),
-                        v
-                    )
-                })
-            };
             println!("R = {:.6}, ω_s = {:.4} rad/s", b.inertia_ratio, b.spin_rate);
-            print_band_ends(
-                b.stable_somewhere,
-                &show(b.lower, "none (stable down to the search minimum)"),
-                &show(b.upper, "none (stable up to the search maximum)"),
-                b.best.1,
-            );
+            print_band_ends(b.stable_somewhere, b.lower, b.upper, b.best.1);
             println!(
                 "  most stabilizing c_d ≈ {:.4e} lb-s/ft, Re N = {:.4e} 1/s ({} evaluations)",
                 n_s_per_m_to_lbf_s_per_ft(b.best.0),
@@ -620,10 +606,27 @@ pub fn run_sweep(
     Ok(())
 }
 
-/// Prints the ends of a c_d band (`lower`, `upper`: each end as text) or, when no c_d
-/// stabilizes the nutation, the best growth rate reached (1/s).
-pub(super) fn print_band_ends(stable_somewhere: bool, lower: &str, upper: &str, best_re: f64) {
+/// Prints the ends of a c_d band (N·s/m; `None`: the band reaches that end of the search
+/// range), in lbf·s/ft and N·s/m, or, when no c_d stabilizes the nutation, the best growth
+/// rate reached (1/s).
+pub(super) fn print_band_ends(
+    stable_somewhere: bool,
+    lower: Option<f64>,
+    upper: Option<f64>,
+    best_re: f64,
+) {
+    let show = |x: Option<f64>, open: &str| {
+        x.map_or(open.to_string(), |v| {
+            format!(
+                "{:.8e} lb-s/ft ({:.8e} N s/m)",
+                n_s_per_m_to_lbf_s_per_ft(v),
+                v
+            )
+        })
+    };
     if stable_somewhere {
+        let lower = show(lower, "none (stable down to the search minimum)");
+        let upper = show(upper, "none (stable up to the search maximum)");
         println!("  lower c_d1: {lower}");
         println!("  upper c_d2: {upper}");
     } else {

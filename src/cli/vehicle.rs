@@ -20,7 +20,6 @@ use nutate::api::vehicle::{damper_key, ratio_refusal, spin_key};
 use nutate::config::NutateConfig;
 use nutate_spacecraft::Vehicle;
 use nutate_stability::boundary::BoundaryOptions;
-use nutate_units::n_s_per_m_to_lbf_s_per_ft;
 
 /// Relative tolerance of a band end, as the paper's band (`BoundaryOptions::cd_rel_tol`).
 fn ln_tolerance() -> f64 {
@@ -94,23 +93,9 @@ fn vehicle_boundary(
     if g.json {
         return print_json(&out);
     }
-    let show = |x: Option<f64>, open: &str| {
-        x.map_or(open.to_string(), |c| {
-            format!(
-                "{:.8e} lb-s/ft ({:.8e} N s/m)",
-                n_s_per_m_to_lbf_s_per_ft(c),
-                c
-            )
-        })
-    };
     let b = &out.band;
     println!("vehicle {:?}, damper {:?} ({})", v.name, name, b.key);
-    print_band_ends(
-        b.stable_somewhere,
-        &show(b.lower, "none (stable down to the search minimum)"),
-        &show(b.upper, "none (stable up to the search maximum)"),
-        b.best.1,
-    );
+    print_band_ends(b.stable_somewhere, b.lower, b.upper, b.best.1);
     println!(
         "  most stabilizing c_d ≈ {:.4e} N s/m, Re N = {:.4e} 1/s ({} evaluations)",
         b.best.0, b.best.1, b.evaluations
