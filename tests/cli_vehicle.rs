@@ -274,3 +274,55 @@ fn fuel_by_tank_runs_and_bad_fill_is_named() {
         assert!(e.contains(field), "{set}: {e}");
     }
 }
+
+/// `montecarlo` on a `[vehicle]`: the single spinner with an energy sink, its spin-axis
+/// moment I3 drawn uniformly. The energy-sink rule decides every sample: with I1 = I2 =
+/// 100 kg m² (plus the damper's ≈ 2 kg m² about the mass centre), I3 ∈ [60, 90] kg m² is a
+/// minor-axis spin and every sample grows, I3 ∈ [115, 140] kg m² a major-axis spin and every
+/// sample decays. The nominal outcome is `nutate eigen`'s, to the bit.
+#[test]
+fn vehicle_montecarlo_follows_the_major_axis_rule() {
+    let file = example("single_spin_sink.toml");
+    let run = |low: f64, high: f64| {
+        let params = format!(
+            "montecarlo.parameters=[{{\"key\": \"vehicle.bus.inertia.2.2\", \"distribution\": \
+             \"uniform\", \"low\": {low}, \"high\": {high}}}]"
+        );
+        json(&nutate(&[
+            "--config",
+            &file,
+            "--set",
+            &params,
+            "montecarlo",
+            "--samples",
+            "24",
+            "--seed",
+            "4",
+            "--json",
+        ]))
+    };
+    let minor = run(60.0, 90.0);
+    assert_eq!(minor["summary"]["unstable"], 24, "{minor}");
+    let major = run(115.0, 140.0);
+    assert_eq!(major["summary"]["unstable"], 0, "{major}");
+    let eigen = json(&nutate(&["--config", &file, "eigen", "--json"]));
+    let nominal = &major["nominal"];
+    assert_eq!(nominal["stable"], eigen["verdict"]["stable"], "{eigen}");
+    assert_eq!(
+        f(nominal, "nutation_re").to_bits(),
+        f(&eigen["nutation"], "re").to_bits(),
+        "{eigen}"
+    );
+    // A paper key on a vehicle is refused, naming the prefix to use.
+    let o = nutate(&[
+        "--config",
+        &file,
+        "--set",
+        "montecarlo.parameters=[{\"key\": \"satellite.damper.mass\", \"distribution\": \"normal\", \"std\": 0.1}]",
+        "montecarlo",
+        "--samples",
+        "2",
+    ]);
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("\"vehicle.\""), "{}", stderr(&o));
+}

@@ -158,8 +158,6 @@ pub(crate) fn montecarlo<'py>(
     figures: Option<std::path::PathBuf>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let cfg = load_config(config, set)?;
-    cfg.paper_spacecraft("nutate.montecarlo")
-        .map_err(|e| to_py_err(&e))?;
     let none = |_: usize, _: usize| {};
     let out = py
         .detach(|| run(&cfg, samples, seed, &none))
@@ -196,8 +194,6 @@ pub(crate) fn montecarlo_samples(
     set: Option<&Bound<'_, PyDict>>,
 ) -> PyResult<MonteCarloSamples> {
     let cfg = load_config(config, set)?;
-    cfg.paper_spacecraft("nutate.montecarlo")
-        .map_err(|e| to_py_err(&e))?;
     let none = |_: usize, _: usize| {};
     let samples = py
         .detach(|| chunk(&cfg, start, count, seed, &none))
@@ -217,8 +213,6 @@ pub(crate) fn montecarlo_summary<'py>(
     set: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let cfg = load_config(config, set)?;
-    cfg.paper_spacecraft("nutate.montecarlo")
-        .map_err(|e| to_py_err(&e))?;
     let parts: Vec<Samples> = parts.iter().map(|p| p.samples.clone()).collect();
     let summary = py
         .detach(|| summarize_chunks(&cfg, parts))

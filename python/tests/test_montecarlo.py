@@ -1,9 +1,10 @@
 """Monte Carlo from Python: the deterministic limit, an exactly known probability, seeds."""
 
 import numpy as np
+import pytest
 
 import nutate
-from conftest import CD_KEY, LOGNORMAL_CD
+from conftest import CD_KEY, LOGNORMAL_CD, REPO
 
 
 def test_zero_width_distributions_reproduce_the_deterministic_verdict():
@@ -57,3 +58,25 @@ def test_figures(tmp_path):
     names = sorted(p.name for p in tmp_path.iterdir())
     assert "montecarlo_decay_time.png" in names and "montecarlo_growth_rate.svg" in names
     assert all((tmp_path / n).stat().st_size > 0 for n in names)
+
+
+def test_montecarlo_on_a_vehicle_equals_the_command_line(cli):
+    """A ``[vehicle]`` configuration (the single spinner with an energy sink, its damper
+    coefficient log-normal): the package's run is the command's, sample for sample, and the
+    seed alone decides the samples, in one run or in chunks."""
+    path = str(REPO / "examples" / "spacecraft" / "single_spin_sink.toml")
+    key = "vehicle.dampers.0.pendulum.damping_coefficient"
+    param = {"key": key, "distribution": "log_normal", "sigma": 1.0}
+    overrides = {"montecarlo.parameters": [param]}
+    want = cli.json(
+        "--config", path, "montecarlo", "--samples", "40", "--seed", "2", overrides=overrides
+    )
+    got = nutate.montecarlo(40, 2, config=path, set=overrides)
+    assert got["nominal"] == want["nominal"]
+    assert got["summary"] == want["summary"]
+    parts = [nutate.montecarlo_samples(s, 20, 2, config=path, set=overrides) for s in (20, 0)]
+    assert nutate.montecarlo_summary(parts, config=path, set=overrides) == want["summary"]
+    # A key of the paper's satellite is refused for a vehicle, naming the prefix to use.
+    bad = {"montecarlo.parameters": LOGNORMAL_CD}
+    with pytest.raises(nutate.MonteCarloError, match='"vehicle."'):
+        nutate.montecarlo(2, config=path, set=bad)

@@ -3,9 +3,11 @@
 
 use crate::config::NutateConfig;
 use nutate_montecarlo::{
-    MonteCarloConfig, MonteCarloError, Outcome, Plan, Progress, Samples, Summary, merge, summarize,
+    MonteCarloConfig, MonteCarloError, Outcome, Plan, Progress, SamplePlan, Samples, Summary,
+    VehiclePlan, merge, summarize,
 };
 use nutate_reproduce::model::{Axis, Plot, Series, Style};
+use nutate_stability::VehicleOptions;
 use serde::Serialize;
 use std::path::{Path, PathBuf};
 
@@ -33,11 +35,35 @@ pub fn settings(cfg: &NutateConfig, samples: Option<usize>, seed: Option<u64>) -
     mc
 }
 
-/// Runs `samples` samples (default `montecarlo.samples`) from index 0 with `seed` (default
-/// `montecarlo.seed`) on the configured spacecraft.
+/// The plan of a run on the configured spacecraft: the `[vehicle]` when the configuration has
+/// one (keys `vehicle.…`, analysed with the configuration's ε and residual tolerance), the
+/// paper's satellite otherwise (keys `satellite.…`, `array.…`).
 ///
 /// # Errors
-/// As [`Plan::new`] and [`Plan::run`].
+/// As [`Plan::new`] and [`VehiclePlan::new`].
+pub fn plan(
+    cfg: &NutateConfig,
+    mc: &MonteCarloConfig,
+) -> Result<Box<dyn SamplePlan>, MonteCarloError> {
+    Ok(match &cfg.vehicle {
+        Some(v) => {
+            let a = &cfg.satellite.analysis;
+            let options = VehicleOptions {
+                epsilon: a.epsilon,
+                residual_tolerance: a.residual_tolerance,
+                ..VehicleOptions::default()
+            };
+            Box::new(VehiclePlan::new(v, mc, options)?)
+        }
+        None => Box::new(Plan::new(&cfg.spacecraft(), mc)?),
+    })
+}
+
+/// Runs `samples` samples (default `montecarlo.samples`) from index 0 with `seed` (default
+/// `montecarlo.seed`) on the configured spacecraft ([`plan`]).
+///
+/// # Errors
+/// As [`plan`] and [`SamplePlan::run`].
 pub fn run(
     cfg: &NutateConfig,
     samples: Option<usize>,
@@ -45,7 +71,7 @@ pub fn run(
     progress: Progress<'_>,
 ) -> Result<MonteCarloOutput, MonteCarloError> {
     let mc = settings(cfg, samples, seed);
-    let plan = Plan::new(&cfg.spacecraft(), &mc)?;
+    let plan = plan(cfg, &mc)?;
     let nominal = plan.nominal()?;
     let samples = plan.run(0, mc.samples, progress)?;
     Ok(MonteCarloOutput {
@@ -59,7 +85,7 @@ pub fn run(
 /// same values and outcomes as those samples of a whole run.
 ///
 /// # Errors
-/// As [`Plan::new`] and [`Plan::run`].
+/// As [`plan`] and [`SamplePlan::run`].
 pub fn chunk(
     cfg: &NutateConfig,
     start: u64,
@@ -68,7 +94,7 @@ pub fn chunk(
     progress: Progress<'_>,
 ) -> Result<Samples, MonteCarloError> {
     let mc = settings(cfg, None, seed);
-    Plan::new(&cfg.spacecraft(), &mc)?.run(start, count, progress)
+    plan(cfg, &mc)?.run(start, count, progress)
 }
 
 /// The statistics of merged chunks, with the configuration's confidence level and bins.

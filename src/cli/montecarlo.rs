@@ -1,6 +1,6 @@
-//! `nutate montecarlo`: the probability that the configured design is unstable given the
-//! uncertainty of its parameters (section `[montecarlo]` of the configuration, see
-//! `nutate_montecarlo`).
+//! `nutate montecarlo`: the probability that the configured design (the paper's satellite, or
+//! the `[vehicle]` when the configuration has one) is unstable given the uncertainty of its
+//! parameters (section `[montecarlo]` of the configuration, see `nutate_montecarlo`).
 //!
 //! `--samples N` and `--seed S` override `montecarlo.samples` and `montecarlo.seed`;
 //! `--figures DIR` writes the decay-time and margin histograms (SVG and PNG); `--csv FILE`
@@ -44,7 +44,6 @@ struct Output<'a> {
 /// Runs `nutate montecarlo`.
 pub fn run_montecarlo(args: &Args, g: &Global) -> anyhow::Result<()> {
     let cfg = g.config()?;
-    cfg.paper_spacecraft("montecarlo")?;
     let total = args.samples.unwrap_or(cfg.montecarlo.samples) as u64;
     let bar = if g.quiet {
         ProgressBar::hidden()

@@ -48,12 +48,13 @@ impl DistributionKind {
 }
 
 /// One uncertain parameter: a dotted key of the spacecraft description (as `--set` takes it,
-/// `satellite.…` or `array.…`, list entries by index) and its distribution, in the key's SI
-/// unit.
+/// `satellite.…` or `array.…` for the paper's satellite, `vehicle.…` for a `[vehicle]`, list
+/// entries by index) and its distribution, in the key's SI unit.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Uncertain {
-    /// Dotted key, e.g. `satellite.damper.damping_coefficient` (N s/m).
+    /// Dotted key, e.g. `satellite.damper.damping_coefficient` or
+    /// `vehicle.dampers.0.pendulum.damping_coefficient` (N s/m).
     pub key: String,
     /// The distribution family.
     pub distribution: DistributionKind,
@@ -219,8 +220,9 @@ pub struct MonteCarloConfig {
     pub confidence: f64,
     /// Histogram bins of the decay-time and growth-rate spreads.
     pub bins: usize,
-    /// Which assembly builds each sample's model (default: the reference assembly the sweeps
-    /// and boundary searches use, tested equal to the component assembly).
+    /// Which assembly builds each sample's model of the paper's satellite (default: the
+    /// reference assembly the sweeps and boundary searches use, tested equal to the component
+    /// assembly); a `[vehicle]` is always assembled by the component builder.
     pub assembly: AssemblyKind,
     /// What to do with unphysical samples.
     pub invalid_samples: InvalidSamples,

@@ -17,18 +17,26 @@ pub(crate) struct KeyPath {
 }
 
 impl KeyPath {
-    /// Resolves `key` in `tree` (a serialised [`nutate_spacecraft::Spacecraft`]); returns the
-    /// path and the configured value there (`None` for null, an unset optional).
+    /// Resolves `key` in `tree` (a serialised description: the paper's
+    /// [`nutate_spacecraft::Spacecraft`], or `{"vehicle": …}`), whose first step must be one
+    /// of `roots`; returns the path and the configured value there (`None` for null, an
+    /// unset optional).
     ///
     /// # Errors
     /// A reason naming the missing part or the non-numeric leaf.
-    pub(crate) fn resolve(tree: &Value, key: &str) -> Result<(Self, Option<f64>), String> {
+    pub(crate) fn resolve(
+        tree: &Value,
+        key: &str,
+        roots: &[&str],
+    ) -> Result<(Self, Option<f64>), String> {
         let key = key.trim();
         let first = key.split('.').next().unwrap_or("");
-        if first != "satellite" && first != "array" {
+        if !roots.contains(&first) {
+            let starts: Vec<String> = roots.iter().map(|r| format!("\"{r}.\"")).collect();
             return Err(format!(
-                "uncertain keys are in the spacecraft description: they start with \
-                 \"satellite.\" or \"array.\", not \"{first}\""
+                "uncertain keys are in the spacecraft description: they start with {}, not \
+                 \"{first}\"",
+                starts.join(" or ")
             ));
         }
         let mut node = tree;
@@ -126,22 +134,27 @@ impl KeyPath {
 mod tests {
     use super::*;
 
+    const ROOTS: &[&str] = &["satellite", "array"];
+
     #[test]
     fn resolves_fields_indices_and_nulls() {
         let tree = serde_json::json!({"satellite": {"a": 2.5, "list": [1.0, 3.0], "opt": null},
                                       "array": {"b": 1}});
-        let (p, v) = KeyPath::resolve(&tree, "satellite.list.1").unwrap();
+        let (p, v) = KeyPath::resolve(&tree, "satellite.list.1", ROOTS).unwrap();
         assert_eq!(v, Some(3.0));
         let mut t = tree.clone();
         assert!(p.set(&mut t, 4.0));
         assert_eq!(t["satellite"]["list"][1], 4.0);
-        assert_eq!(KeyPath::resolve(&tree, "satellite.opt").unwrap().1, None);
-        assert!(KeyPath::resolve(&tree, "satellite.nope").is_err());
+        assert_eq!(
+            KeyPath::resolve(&tree, "satellite.opt", ROOTS).unwrap().1,
+            None
+        );
+        assert!(KeyPath::resolve(&tree, "satellite.nope", ROOTS).is_err());
         assert!(
-            KeyPath::resolve(&tree, "od.x")
+            KeyPath::resolve(&tree, "od.x", ROOTS)
                 .unwrap_err()
                 .contains("\"od\"")
         );
-        assert!(KeyPath::resolve(&tree, "satellite.list.7").is_err());
+        assert!(KeyPath::resolve(&tree, "satellite.list.7", ROOTS).is_err());
     }
 }

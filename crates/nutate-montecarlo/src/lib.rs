@@ -1,10 +1,12 @@
-//! Monte Carlo stability margins of the dual-spin satellite: the probability that a design is
-//! unstable given the uncertainty of its parameters.
+//! Monte Carlo stability margins of a spacecraft: the probability that a design is unstable
+//! given the uncertainty of its parameters.
 //!
 //! The `[montecarlo]` section of the configuration ([`MonteCarloConfig`]) lists uncertain
 //! parameters, each a dotted key of the spacecraft description (the keys `--set` takes:
-//! `satellite.damper.damping_coefficient`, `satellite.fuel.viscosity`, `array.length`, …) with
-//! a normal, uniform or log-normal distribution in the key's SI unit. A run ([`Plan::run`])
+//! `satellite.damper.damping_coefficient`, `satellite.fuel.viscosity`, `array.length`, … for
+//! the paper's satellite, [`Plan`]; `vehicle.dampers.0.pendulum.damping_coefficient`,
+//! `vehicle.rotors.0.spin_rate`, … for a spacecraft of any topology, [`VehiclePlan`]) with
+//! a normal, uniform or log-normal distribution in the key's SI unit. A run ([`SamplePlan::run`])
 //! draws every sample from its own random stream (ChaCha8, stream = sample index, so results
 //! do not depend on threads or chunking), builds the sample's description, and analyses it
 //! with `nutate_stability` (the ε verdict, the nutation eigenvalue N and its decay time
@@ -17,8 +19,8 @@
 //! * Spearman's rank correlation of each parameter with the margin and with instability —
 //!   which parameters drive the risk.
 //!
-//! Layering: above `nutate-spacecraft` (the description) and `nutate-stability` (the
-//! analysis); the `nutate` command, its Python package and its figures sit above this crate.
+//! Layering: above `nutate-spacecraft` (the descriptions), `nutate-lagrange` (the expansion
+//! cache of a vehicle's unchanged parts) and `nutate-stability` (the analysis); the `nutate` command, its Python package and its figures sit above this crate.
 //!
 //! ```
 //! use nutate_montecarlo::{MonteCarloConfig, Plan, Uncertain, no_progress, summarize};
@@ -46,12 +48,14 @@
 
 mod config;
 mod distribution;
+mod draws;
 mod error;
 mod keys;
 mod run;
 mod sections;
 pub mod stats;
 mod summary;
+mod vehicle;
 
 pub use config::{
     DistributionKind, InvalidSamples, MAX_BINS, MAX_SAMPLES, MonteCarloConfig, Uncertain,
@@ -59,8 +63,9 @@ pub use config::{
 };
 pub use distribution::{Resolved, stream};
 pub use error::{MonteCarloError, SampleProblem};
-pub use run::{Evaluation, Outcome, Plan, Progress, Samples, merge, no_progress};
+pub use run::{Evaluation, Outcome, Plan, Progress, SamplePlan, Samples, merge, no_progress};
 pub use summary::{Sensitivity, Summary, summarize};
+pub use vehicle::VehiclePlan;
 
 use nutate_spacecraft::Spacecraft;
 

@@ -1,18 +1,15 @@
-//! Drawing and evaluating samples: the plan (the nominal description as a JSON tree, the
-//! resolved keys and distributions, the family whose wing modes are shared), one evaluation
-//! per sample index, a parallel run over a range of indices, and the merge of chunks.
+//! The outcome of a sample, the trait every plan implements ([`SamplePlan`]), the plan of a
+//! run on the paper's satellite (its draws, and the family whose wing modes are shared), and
+//! the merge of chunks.
 
-use crate::config::{InvalidSamples, MonteCarloConfig, check_samples};
-use crate::distribution::{Resolved, stream};
+use crate::config::MonteCarloConfig;
+use crate::distribution::Resolved;
+use crate::draws::Draws;
 use crate::error::{MonteCarloError, SampleProblem};
-use crate::keys::KeyPath;
-use crate::sections::{Sections, cannot_store};
+use crate::sections::Sections;
 use nutate_spacecraft::Spacecraft;
 use nutate_stability::Family;
-use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
-use serde_json::Value;
-use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// A progress callback: (samples done, samples in the run), called from worker threads.
 pub type Progress<'a> = &'a (dyn Fn(usize, usize) + Sync);
@@ -60,63 +57,63 @@ pub struct Samples {
     pub evaluations: Vec<Evaluation>,
 }
 
-/// A run ready to evaluate samples.
+/// A run of samples, whatever the description it perturbs: the paper's satellite
+/// ([`Plan`]) or a spacecraft of any topology ([`crate::VehiclePlan`]). The command line and
+/// the Python package run either through this trait.
+pub trait SamplePlan: Sync {
+    /// The uncertain keys, in the order of [`Evaluation::values`].
+    fn keys(&self) -> &[String];
+
+    /// The run's seed.
+    fn seed(&self) -> u64;
+
+    /// The deterministic outcome of the nominal description (nothing drawn), with the same
+    /// assembly and solver as every sample.
+    ///
+    /// # Errors
+    /// A failed analysis of the nominal description.
+    fn nominal(&self) -> Result<Outcome, MonteCarloError>;
+
+    /// Evaluates samples `start .. start + count` in parallel (rayon); the result depends on
+    /// the seed and the indices alone, not on threads or chunks.
+    ///
+    /// # Errors
+    /// A sample count of 0 or above [`crate::MAX_SAMPLES`]; the failure of the lowest-index
+    /// failing sample.
+    fn run(
+        &self,
+        start: u64,
+        count: usize,
+        progress: Progress<'_>,
+    ) -> Result<Samples, MonteCarloError>;
+}
+
+/// A run on the paper's satellite, ready to evaluate samples.
 #[derive(Debug, Clone)]
 pub struct Plan {
-    tree: Value,
-    keys: Vec<String>,
-    paths: Vec<KeyPath>,
-    distributions: Vec<Resolved>,
+    draws: Draws,
     family: Family,
     /// The sections the keys lie in, re-read per sample (`None`: the whole tree is).
     sections: Option<Sections>,
     /// Whether every sample has the nominal wing (no key under `array.` or
     /// `satellite.flexible.`), so the family's wing modes serve every sample.
     shared_wing: bool,
-    invalid: InvalidSamples,
-    seed: u64,
 }
 
 impl Plan {
-    /// Checks the section and resolves every key against the nominal description `base`.
+    /// Checks the section and resolves every key (`satellite.…` or `array.…`) against the
+    /// nominal description `base`.
     ///
     /// # Errors
     /// The first problem of the section, an empty parameter list, a key that names no number,
     /// a distribution without its centre, or a nominal description that cannot be analysed.
     pub fn new(base: &Spacecraft, cfg: &MonteCarloConfig) -> Result<Self, MonteCarloError> {
-        if let Some(e) = cfg.validate().into_iter().next() {
-            return Err(e);
-        }
-        if cfg.parameters.is_empty() {
-            return Err(MonteCarloError::NoParameters);
-        }
         let tree = serde_json::to_value(base).map_err(|e| MonteCarloError::Key {
             index: 0,
             key: String::new(),
             reason: format!("the description does not serialise: {e}"),
         })?;
-        let mut paths = Vec::new();
-        let mut distributions = Vec::new();
-        for (index, p) in cfg.parameters.iter().enumerate() {
-            let key_err = |reason: String| MonteCarloError::Key {
-                index,
-                key: p.key.clone(),
-                reason,
-            };
-            let (path, nominal) = KeyPath::resolve(&tree, &p.key).map_err(key_err)?;
-            let d = Resolved::new(p, nominal).ok_or_else(|| {
-                key_err(format!(
-                    "the configuration has no value there (null); give {} explicitly",
-                    if p.distribution == crate::DistributionKind::Normal {
-                        "mean"
-                    } else {
-                        "median"
-                    }
-                ))
-            })?;
-            paths.push(path);
-            distributions.push(d);
-        }
+        let draws = Draws::new(tree, cfg, &["satellite", "array"])?;
         let shared_wing = cfg.parameters.iter().all(|p| {
             let k = p.key.trim();
             !(k.starts_with("array.") || k.starts_with("satellite.flexible."))
@@ -124,51 +121,42 @@ impl Plan {
         let family =
             Family::new(base, cfg.assembly).map_err(|e| MonteCarloError::Nominal(Box::new(e)))?;
         Ok(Self {
-            sections: Sections::new(base, &tree, &paths),
-            tree,
-            keys: cfg.parameters.iter().map(|p| p.key.clone()).collect(),
-            paths,
-            distributions,
+            sections: Sections::new(base, &draws.tree, &draws.paths),
+            draws,
             family,
             shared_wing,
-            invalid: cfg.invalid_samples,
-            seed: cfg.seed,
         })
     }
 
     /// The uncertain keys.
     #[must_use]
     pub fn keys(&self) -> &[String] {
-        &self.keys
+        &self.draws.keys
     }
 
     /// The resolved distributions, in the order of the keys.
     #[must_use]
     pub fn distributions(&self) -> &[Resolved] {
-        &self.distributions
+        &self.draws.distributions
     }
 
     /// The run's seed.
     #[must_use]
     pub fn seed(&self) -> u64 {
-        self.seed
+        self.draws.seed
     }
 
     /// The same plan with another seed.
     #[must_use]
     pub fn with_seed(mut self, seed: u64) -> Self {
-        self.seed = seed;
+        self.draws.seed = seed;
         self
     }
 
     /// The values drawn for sample `index` (a function of seed and index alone).
     #[must_use]
     pub fn draw(&self, index: u64) -> Vec<f64> {
-        let mut rng = stream(self.seed, index);
-        self.distributions
-            .iter()
-            .map(|d| d.draw(&mut rng))
-            .collect()
+        self.draws.draw(index)
     }
 
     /// The description of a sample with the drawn `values`: the nominal description with
@@ -191,12 +179,7 @@ impl Plan {
     /// # Errors
     /// [`SampleProblem::Type`] if a value does not fit its field.
     pub fn description_from_tree(&self, values: &[f64]) -> Result<Spacecraft, SampleProblem> {
-        let mut tree = self.tree.clone();
-        for (path, &x) in self.paths.iter().zip(values) {
-            if !path.set(&mut tree, x) {
-                return Err(cannot_store(x));
-            }
-        }
+        let tree = self.draws.tree_with(values)?;
         Spacecraft::deserialize(tree).map_err(|e| SampleProblem::Type(e.to_string()))
     }
 
@@ -205,15 +188,6 @@ impl Plan {
     #[must_use]
     pub fn reads_sections(&self) -> bool {
         self.sections.is_some()
-    }
-
-    fn label(&self, values: &[f64]) -> String {
-        self.keys
-            .iter()
-            .zip(values)
-            .map(|(k, v)| format!("{k} = {v:e}"))
-            .collect::<Vec<_>>()
-            .join(", ")
     }
 
     /// The deterministic outcome of the nominal description (nothing drawn), with the same
@@ -246,37 +220,8 @@ impl Plan {
                 desc.resolve().map_err(SampleProblem::from)
             }
         });
-        let sat = match resolved {
-            Ok(sat) => sat,
-            Err(problem) => {
-                return match self.invalid {
-                    InvalidSamples::Error => Err(MonteCarloError::InvalidSample {
-                        index,
-                        values: self.label(&values),
-                        source: Box::new(problem),
-                    }),
-                    InvalidSamples::Discard => Ok(Evaluation {
-                        index,
-                        values,
-                        outcome: None,
-                        discarded: Some(problem.to_string()),
-                    }),
-                };
-            }
-        };
-        let rep = self
-            .family
-            .analyze(&sat)
-            .map_err(|source| MonteCarloError::Analysis {
-                index,
-                values: self.label(&values),
-                source: Box::new(source),
-            })?;
-        Ok(Evaluation {
-            index,
-            values,
-            outcome: Some(outcome(&rep)),
-            discarded: None,
+        self.draws.evaluation(index, values, resolved, |sat| {
+            Ok(outcome(&self.family.analyze(&sat)?))
         })
     }
 
@@ -291,35 +236,45 @@ impl Plan {
         count: usize,
         progress: Progress<'_>,
     ) -> Result<Samples, MonteCarloError> {
-        check_samples(count)?;
-        let done = AtomicUsize::new(0);
-        let results: Vec<Result<Evaluation, MonteCarloError>> = (0..count as u64)
-            .into_par_iter()
-            .map(|k| {
-                let r = self.evaluate(start + k);
-                progress(done.fetch_add(1, Ordering::Relaxed) + 1, count);
-                r
-            })
-            .collect();
-        // Collected in index order, so the error reported is the lowest index's whatever the
-        // scheduling.
-        let evaluations = results.into_iter().collect::<Result<Vec<_>, _>>()?;
-        Ok(Samples {
-            keys: self.keys.clone(),
-            seed: self.seed,
-            evaluations,
-        })
+        self.draws
+            .run(start, count, progress, || (), |(), k| self.evaluate(k))
+    }
+}
+
+impl SamplePlan for Plan {
+    fn keys(&self) -> &[String] {
+        Plan::keys(self)
+    }
+    fn seed(&self) -> u64 {
+        Plan::seed(self)
+    }
+    fn nominal(&self) -> Result<Outcome, MonteCarloError> {
+        Plan::nominal(self)
+    }
+    fn run(
+        &self,
+        start: u64,
+        count: usize,
+        progress: Progress<'_>,
+    ) -> Result<Samples, MonteCarloError> {
+        Plan::run(self, start, count, progress)
     }
 }
 
 fn outcome(rep: &nutate_stability::EigenReport) -> Outcome {
-    let n = rep.nutation();
-    Outcome {
-        stable: rep.verdict.is_stable(),
-        max_growth_rate: rep.verdict.max_growth_rate,
-        nutation_re: n.re,
-        nutation_frequency: n.frequency,
-        decay_time: n.decay_time,
+    Outcome::of(rep.nutation(), &rep.verdict)
+}
+
+impl Outcome {
+    /// The outcome of an analysis with nutation mode `n` and verdict `verdict`.
+    pub(crate) fn of(n: &nutate_stability::Mode, verdict: &nutate_stability::Verdict) -> Self {
+        Self {
+            stable: verdict.is_stable(),
+            max_growth_rate: verdict.max_growth_rate,
+            nutation_re: n.re,
+            nutation_frequency: n.frequency,
+            decay_time: n.decay_time,
+        }
     }
 }
 
