@@ -2,8 +2,11 @@
 //! `vehicle.dampers.0.pendulum.damping_coefficient`, `vehicle.rotors.1.spin_rate`, …): the
 //! nutation eigenvalue along a list of values, and the value at which the nutation's growth
 //! rate crosses ε. Each point is the configuration with `key=value` applied as `--set` applies
-//! it and validated as every command validates, then analysed — the paper's satellite, or the
-//! `[vehicle]` when the configuration has one.
+//! it, then analysed — the paper's satellite, or the `[vehicle]` when the configuration has
+//! one. The configuration is validated once per run as every command validates it; a point
+//! checks the parameter windows of the sections its key changes
+//! ([`NutateConfig::problems_after_setting`]) and leaves the model's assembly to its analysis,
+//! which builds it once (a vehicle's unchanged parts taken from the run's `ExpansionCache`).
 //!
 //! ```
 //! let cfg = nutate::config::NutateConfig::default();
@@ -56,6 +59,9 @@ pub enum VaryError {
         #[source]
         source: RootError<Box<VaryError>>,
     },
+    /// The configuration is invalid before any key is set.
+    #[error("the configuration to vary")]
+    Base(#[source] Box<ConfigError>),
     /// A `[vehicle]` command names a damper that the vehicle does not have, or none when it
     /// has several.
     #[error("--damper {given}: {reason}; the vehicle's pendulum dampers (vehicle.dampers[].name): {}",
@@ -119,23 +125,53 @@ pub fn with_value(cfg: &NutateConfig, key: &str, value: f64) -> Result<NutateCon
 /// [`VaryError::Config`] naming the key whose override is refused, or, when the changed
 /// configuration is invalid, the last key of `sets` (the problems name their own keys).
 pub fn with_values(cfg: &NutateConfig, sets: &[(&str, f64)]) -> Result<NutateConfig, VaryError> {
-    fn wrap(key: &str, value: f64) -> impl Fn(ConfigError) -> VaryError + '_ {
-        move |source| VaryError::Config {
-            key: key.into(),
-            value,
-            source: Box::new(source),
-        }
+    let c = set_values(cfg, sets)?;
+    match sets.last() {
+        Some(&(key, value)) => c.checked().map_err(config_error(key, value)),
+        None => Ok(c),
     }
+}
+
+/// The [`VaryError::Config`] of `key = value`.
+fn config_error(key: &str, value: f64) -> impl Fn(ConfigError) -> VaryError + '_ {
+    move |source| VaryError::Config {
+        key: key.into(),
+        value,
+        source: Box::new(source),
+    }
+}
+
+/// `Ok` when `cfg`, the configuration a run varies, is valid: checked once per run, so that
+/// each point checks only what its keys change ([`point_config`]).
+fn check_base(cfg: &NutateConfig) -> Result<(), VaryError> {
+    cfg.validate().map_err(|e| VaryError::Base(Box::new(e)))
+}
+
+/// A point of a sweep or a boundary search: `cfg` (valid: checked once by the caller) with
+/// `sets` applied and the sections they change checked
+/// ([`NutateConfig::problems_after_setting`]); the model itself is assembled once, by the
+/// analysis of the point.
+fn point_config(cfg: &NutateConfig, sets: &[(&str, f64)]) -> Result<NutateConfig, VaryError> {
+    let c = set_values(cfg, sets)?;
+    let keys: Vec<&str> = sets.iter().map(|&(k, _)| k).collect();
+    let problems = c.problems_after_setting(&keys);
+    match sets.last() {
+        Some(&(key, value)) if !problems.is_empty() => {
+            Err(config_error(key, value)(ConfigError::Invalid { problems }))
+        }
+        _ => Ok(c),
+    }
+}
+
+/// `cfg` with every `(key, value)` of `sets` applied in order, not validated.
+fn set_values(cfg: &NutateConfig, sets: &[(&str, f64)]) -> Result<NutateConfig, VaryError> {
     let mut c = cfg.clone();
     for &(key, value) in sets {
         c = c
             .with_overrides(&[format!("{key}={value:?}")])
-            .map_err(wrap(key, value))?;
+            .map_err(config_error(key, value))?;
     }
-    match sets.last() {
-        Some(&(key, value)) => c.checked().map_err(wrap(key, value)),
-        None => Ok(c),
-    }
+    Ok(c)
 }
 
 /// The nutation eigenvalue of `cfg` with `key = value`.
@@ -143,6 +179,7 @@ pub fn with_values(cfg: &NutateConfig, sets: &[(&str, f64)]) -> Result<NutateCon
 /// # Errors
 /// [`VaryError::Config`], [`VaryError::Analysis`].
 pub fn nutation_at(cfg: &NutateConfig, key: &str, value: f64) -> Result<KeyPoint, VaryError> {
+    check_base(cfg)?;
     nutation_reusing(cfg, key, value, &mut ExpansionCache::new())
 }
 
@@ -178,7 +215,7 @@ fn evaluate(
     sets: &[(&str, f64)],
     cache: &mut ExpansionCache,
 ) -> Result<Evaluated, VaryError> {
-    let c = with_values(cfg, sets)?;
+    let c = point_config(cfg, sets)?;
     let (key, value) = sets.last().map_or(("(none)", f64::NAN), |&(k, v)| (k, v));
     let wrap = |source: StabilityError| VaryError::Analysis {
         key: key.into(),
@@ -223,6 +260,7 @@ pub fn sweep_key(
     key: &str,
     values: &[f64],
 ) -> Result<Vec<KeyPoint>, VaryError> {
+    check_base(cfg)?;
     let mut cache = ExpansionCache::new();
     values
         .iter()
@@ -259,6 +297,7 @@ pub fn boundary_key(
     hi: f64,
     epsilon: f64,
 ) -> Result<KeyBoundary, VaryError> {
+    check_base(cfg)?;
     let mut cache = ExpansionCache::new();
     let ends = [
         nutation_reusing(cfg, key, lo, &mut cache)?,
@@ -338,6 +377,7 @@ pub fn band_key(cfg: &NutateConfig, key: &str, search: &BandSearch) -> Result<Ke
     } else {
         0.5 * (lo + hi)
     };
+    check_base(cfg)?;
     let mut cache = ExpansionCache::new();
     let mut evaluations = 0;
     // Re N − ε at ln x.
@@ -414,6 +454,7 @@ pub struct GridPoint {
 /// # Errors
 /// The first point's failure.
 pub fn grid_keys(cfg: &NutateConfig, axes: &[(&str, &[f64])]) -> Result<Vec<GridPoint>, VaryError> {
+    check_base(cfg)?;
     let mut cache = ExpansionCache::new();
     let total: usize = axes.iter().map(|(_, v)| v.len()).product();
     let mut out = Vec::with_capacity(total);
@@ -435,4 +476,31 @@ pub fn grid_keys(cfg: &NutateConfig, axes: &[(&str, &[f64])]) -> Result<Vec<Grid
         });
     }
     Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A run checks its configuration once, before any point: an invalid one is refused as
+    /// such, not as the first point's failure; a point's bad value names its key and value.
+    #[test]
+    fn the_base_is_checked_once_and_a_point_names_its_key() {
+        let bad = NutateConfig::default()
+            .with_overrides(&["satellite.damper.mass=-1".to_string()])
+            .unwrap();
+        let e = sweep_key(&bad, "satellite.spin_rate", &[7.0]).unwrap_err();
+        assert!(matches!(e, VaryError::Base(_)), "{e}");
+        let e = sweep_key(
+            &NutateConfig::default(),
+            "satellite.damper.mass",
+            &[0.1, -1.0],
+        )
+        .unwrap_err();
+        assert!(
+            matches!(&e, VaryError::Config { key, value, .. }
+                if key == "satellite.damper.mass" && *value == -1.0),
+            "{e}"
+        );
+    }
 }

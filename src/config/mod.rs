@@ -269,6 +269,46 @@ impl NutateConfig {
         out
     }
 
+    /// The problems that setting the dotted `keys` can have brought into this configuration,
+    /// when it had none before they were set: the parameter windows of the sections the keys
+    /// lie in (`satellite`/`array`, `vehicle`, `od`, `montecarlo`), checked as
+    /// [`Self::problems`] checks them. The model of a changed `[satellite]` or `[vehicle]` is
+    /// not resolved or assembled here: the analysis that follows does that once (a sweep
+    /// point, a boundary evaluation) and reports a failure with the key and value, instead
+    /// of assembling it twice per point. A key in no known section gives all of
+    /// [`Self::problems`].
+    #[must_use]
+    pub fn problems_after_setting(&self, keys: &[&str]) -> Vec<String> {
+        let section = |k: &&str| k.trim().split('.').next().unwrap_or("").to_string();
+        let sections: std::collections::BTreeSet<String> = keys.iter().map(section).collect();
+        let known = ["satellite", "array", "vehicle", "od", "montecarlo"];
+        if sections.iter().any(|s| !known.contains(&s.as_str())) {
+            return self.problems();
+        }
+        let touched = |name: &str| sections.contains(name);
+        let mut out = Vec::new();
+        if touched("satellite") || touched("array") {
+            out.extend(spacecraft_field_problems(&self.spacecraft()));
+        }
+        if touched("vehicle")
+            && let Some(v) = &self.vehicle
+        {
+            out.extend(v.validate().iter().map(ToString::to_string));
+        }
+        if touched("od") {
+            out.extend(od_problems(&self.od));
+        }
+        if touched("montecarlo") {
+            out.extend(
+                self.montecarlo
+                    .validate()
+                    .iter()
+                    .map(|e| format!("montecarlo: {e}")),
+            );
+        }
+        out
+    }
+
     /// The configuration if it has no [`Self::problems`].
     ///
     /// # Errors
@@ -486,19 +526,7 @@ pub fn read_regular_file(path: &Path) -> Result<String, ConfigError> {
 /// the description (`boundary cd --ratio`) run it again on the changed description.
 #[must_use]
 pub fn spacecraft_problems(desc: &nutate_spacecraft::Spacecraft) -> Vec<String> {
-    let mut out: Vec<String> = desc
-        .array
-        .validate()
-        .iter()
-        .map(ToString::to_string)
-        .collect();
-    let mounted = desc.satellite.array_mount.mounted;
-    out.extend(
-        desc.validate()
-            .into_iter()
-            .filter(|e| !(mounted && matches!(e, nutate_spacecraft::SpacecraftError::Modes(_))))
-            .map(|e| e.to_string()),
-    );
+    let mut out = spacecraft_field_problems(desc);
     if out.is_empty() {
         let model = desc
             .resolve()
@@ -516,6 +544,25 @@ pub fn spacecraft_problems(desc: &nutate_spacecraft::Spacecraft) -> Vec<String> 
             out.push(format!("the model: {text}{hint}"));
         }
     }
+    out
+}
+
+/// The parameter windows of the paper's satellite and its wing, without resolving or
+/// assembling the model (the first part of [`spacecraft_problems`]).
+fn spacecraft_field_problems(desc: &nutate_spacecraft::Spacecraft) -> Vec<String> {
+    let mut out: Vec<String> = desc
+        .array
+        .validate()
+        .iter()
+        .map(ToString::to_string)
+        .collect();
+    let mounted = desc.satellite.array_mount.mounted;
+    out.extend(
+        desc.validate()
+            .into_iter()
+            .filter(|e| !(mounted && matches!(e, nutate_spacecraft::SpacecraftError::Modes(_))))
+            .map(|e| e.to_string()),
+    );
     out
 }
 
@@ -663,6 +710,39 @@ mod tests {
         assert!(!text.contains("did you mean"), "{text}");
         let e = NutateConfig::load(None, &["array.widht=2".into()]).unwrap_err();
         assert!(e.to_string().contains("did you mean 'width'?"), "{e}");
+    }
+
+    /// A point of a sweep checks the windows of the sections its keys change: the same
+    /// problem lines as the full check for a field out of its window, nothing for an
+    /// untouched section, and the full check for a key outside every known section.
+    #[test]
+    fn problems_after_setting_checks_the_changed_sections() {
+        let set = |expr: &str| {
+            NutateConfig::default()
+                .with_overrides(&[expr.to_string()])
+                .unwrap()
+        };
+        let bad = set("satellite.damper.mass=-1");
+        let after = bad.problems_after_setting(&["satellite.damper.mass"]);
+        assert!(!after.is_empty());
+        assert!(
+            after.iter().all(|p| bad.problems().contains(p)),
+            "{after:?}"
+        );
+        assert!(after.iter().any(|p| p.contains("damper")), "{after:?}");
+        // The bad damper is not in the od section.
+        assert!(bad.problems_after_setting(&["od.seed"]).is_empty());
+        let mut vehicle = NutateConfig::default();
+        vehicle.vehicle = Some(nutate_spacecraft::Vehicle {
+            bus: nutate_spacecraft::vehicle::Bus {
+                mass: -3.0,
+                ..nutate_spacecraft::vehicle::Bus::default()
+            },
+            ..nutate_spacecraft::Vehicle::default()
+        });
+        let after = vehicle.problems_after_setting(&["vehicle.bus.mass"]);
+        assert!(after.iter().any(|p| p.contains("vehicle.bus")), "{after:?}");
+        assert_eq!(bad.problems_after_setting(&["elsewhere.x"]), bad.problems());
     }
 
     #[test]
