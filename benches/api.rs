@@ -8,7 +8,7 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use nutate::config::NutateConfig;
-use nutate::montecarlo::{MonteCarloConfig, Plan, Uncertain, no_progress};
+use nutate::montecarlo::{MonteCarloConfig, Plan, SamplePlan, Uncertain, no_progress};
 use nutate::spacecraft::AssemblyKind;
 use nutate::stability::Family;
 use std::hint::black_box;
@@ -57,9 +57,9 @@ fn montecarlo(c: &mut Criterion) {
     let mut g = c.benchmark_group("montecarlo_rigid");
     // The stages of one sample: the draw, the sample's description, its resolution (the
     // satellite section's check and the derived numbers), assembly and eigen-analysis.
-    let values = plan.draw(7);
+    let values = plan.draws().draw(7);
     g.bench_function("stage_draw", |b| {
-        b.iter(|| black_box(plan.draw(black_box(7))))
+        b.iter(|| black_box(plan.draws().draw(black_box(7))))
     });
     g.bench_function("stage_description", |b| {
         b.iter(|| black_box(plan.description(black_box(&values)).unwrap()))

@@ -260,13 +260,17 @@ impl NutateConfig {
             out.extend(vehicle_problems(v));
         }
         out.extend(od_problems(&self.od));
-        out.extend(
-            self.montecarlo
-                .validate()
-                .iter()
-                .map(|e| format!("montecarlo: {e}")),
-        );
+        out.extend(self.montecarlo_problems());
         out
+    }
+
+    /// The problems of the `[montecarlo]` section, one line each.
+    fn montecarlo_problems(&self) -> Vec<String> {
+        self.montecarlo
+            .validate()
+            .iter()
+            .map(|e| format!("montecarlo: {e}"))
+            .collect()
     }
 
     /// The problems that setting the dotted `keys` can have brought into this configuration,
@@ -299,12 +303,7 @@ impl NutateConfig {
             out.extend(od_problems(&self.od));
         }
         if touched("montecarlo") {
-            out.extend(
-                self.montecarlo
-                    .validate()
-                    .iter()
-                    .map(|e| format!("montecarlo: {e}")),
-            );
+            out.extend(self.montecarlo_problems());
         }
         out
     }

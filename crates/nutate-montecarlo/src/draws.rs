@@ -13,9 +13,10 @@ use rayon::prelude::*;
 use serde_json::Value;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-/// The keys of a plan resolved against its nominal tree, and how samples are drawn.
+/// The uncertain keys of a plan resolved against its nominal description (as a JSON tree),
+/// their distributions, and the seeded draw of each sample ([`crate::SamplePlan::draws`]).
 #[derive(Debug, Clone)]
-pub(crate) struct Draws {
+pub struct Draws {
     pub(crate) tree: Value,
     pub(crate) keys: Vec<String>,
     pub(crate) paths: Vec<KeyPath>,
@@ -74,8 +75,28 @@ impl Draws {
         })
     }
 
-    /// The values drawn for sample `index` (a function of seed and index alone).
-    pub(crate) fn draw(&self, index: u64) -> Vec<f64> {
+    /// The uncertain keys, in the order of the drawn values.
+    #[must_use]
+    pub fn keys(&self) -> &[String] {
+        &self.keys
+    }
+
+    /// The resolved distributions, in the order of the keys.
+    #[must_use]
+    pub fn distributions(&self) -> &[Resolved] {
+        &self.distributions
+    }
+
+    /// The run's seed.
+    #[must_use]
+    pub fn seed(&self) -> u64 {
+        self.seed
+    }
+
+    /// The values drawn for sample `index`, SI, one per key (a function of seed and index
+    /// alone: sample i draws from ChaCha8 stream i of the seed).
+    #[must_use]
+    pub fn draw(&self, index: u64) -> Vec<f64> {
         let mut rng = stream(self.seed, index);
         self.distributions
             .iter()

@@ -23,7 +23,7 @@
 //! cache of a vehicle's unchanged parts) and `nutate-stability` (the analysis); the `nutate` command, its Python package and its figures sit above this crate.
 //!
 //! ```
-//! use nutate_montecarlo::{MonteCarloConfig, Plan, Uncertain, no_progress, summarize};
+//! use nutate_montecarlo::{MonteCarloConfig, Plan, SamplePlan, Uncertain, no_progress, summarize};
 //! use nutate_spacecraft::Spacecraft;
 //!
 //! // A ±5 % uniform damper coefficient around the default design (stable, c_d inside its
@@ -62,6 +62,7 @@ pub use config::{
     check_samples,
 };
 pub use distribution::{Resolved, stream};
+pub use draws::Draws;
 pub use error::{MonteCarloError, SampleProblem};
 pub use run::{Evaluation, Outcome, Plan, Progress, SamplePlan, Samples, merge, no_progress};
 pub use summary::{Sensitivity, Summary, summarize};

@@ -3,7 +3,6 @@
 //! the merge of chunks.
 
 use crate::config::MonteCarloConfig;
-use crate::distribution::Resolved;
 use crate::draws::Draws;
 use crate::error::{MonteCarloError, SampleProblem};
 use crate::sections::Sections;
@@ -61,11 +60,8 @@ pub struct Samples {
 /// ([`Plan`]) or a spacecraft of any topology ([`crate::VehiclePlan`]). The command line and
 /// the Python package run either through this trait.
 pub trait SamplePlan: Sync {
-    /// The uncertain keys, in the order of [`Evaluation::values`].
-    fn keys(&self) -> &[String];
-
-    /// The run's seed.
-    fn seed(&self) -> u64;
+    /// The uncertain keys, their distributions, the seed and the draw of each sample.
+    fn draws(&self) -> &Draws;
 
     /// The deterministic outcome of the nominal description (nothing drawn), with the same
     /// assembly and solver as every sample.
@@ -128,37 +124,6 @@ impl Plan {
         })
     }
 
-    /// The uncertain keys.
-    #[must_use]
-    pub fn keys(&self) -> &[String] {
-        &self.draws.keys
-    }
-
-    /// The resolved distributions, in the order of the keys.
-    #[must_use]
-    pub fn distributions(&self) -> &[Resolved] {
-        &self.draws.distributions
-    }
-
-    /// The run's seed.
-    #[must_use]
-    pub fn seed(&self) -> u64 {
-        self.draws.seed
-    }
-
-    /// The same plan with another seed.
-    #[must_use]
-    pub fn with_seed(mut self, seed: u64) -> Self {
-        self.draws.seed = seed;
-        self
-    }
-
-    /// The values drawn for sample `index` (a function of seed and index alone).
-    #[must_use]
-    pub fn draw(&self, index: u64) -> Vec<f64> {
-        self.draws.draw(index)
-    }
-
     /// The description of a sample with the drawn `values`: the nominal description with
     /// the sections holding the keys re-read with the values set (the same description as
     /// [`Self::description_from_tree`], to the bit, for less work).
@@ -190,29 +155,12 @@ impl Plan {
         self.sections.is_some()
     }
 
-    /// The deterministic outcome of the nominal description (nothing drawn), with the same
-    /// assembly and solver as every sample.
-    ///
-    /// # Errors
-    /// A failed eigen-analysis of the nominal description.
-    pub fn nominal(&self) -> Result<Outcome, MonteCarloError> {
-        let sat = self
-            .family
-            .resolve(self.family.base())
-            .map_err(|e| MonteCarloError::Nominal(Box::new(e)))?;
-        let rep = self
-            .family
-            .analyze(&sat)
-            .map_err(|e| MonteCarloError::Nominal(Box::new(e)))?;
-        Ok(outcome(&rep))
-    }
-
     /// Draws and evaluates sample `index`.
     ///
     /// # Errors
     /// An invalid sample (with `invalid_samples = "error"`) or a failed eigen-analysis.
     pub fn evaluate(&self, index: u64) -> Result<Evaluation, MonteCarloError> {
-        let values = self.draw(index);
+        let values = self.draws.draw(index);
         let resolved = self.description(&values).and_then(|desc| {
             if self.shared_wing {
                 self.family.resolve(&desc).map_err(SampleProblem::from)
@@ -224,13 +172,26 @@ impl Plan {
             Ok(outcome(&self.family.analyze(&sat)?))
         })
     }
+}
 
-    /// Evaluates samples `start .. start + count` in parallel (rayon).
-    ///
-    /// # Errors
-    /// A sample count of 0 or above [`crate::MAX_SAMPLES`]; the failure of the lowest-index
-    /// failing sample.
-    pub fn run(
+impl SamplePlan for Plan {
+    fn draws(&self) -> &Draws {
+        &self.draws
+    }
+
+    fn nominal(&self) -> Result<Outcome, MonteCarloError> {
+        let sat = self
+            .family
+            .resolve(self.family.base())
+            .map_err(|e| MonteCarloError::Nominal(Box::new(e)))?;
+        let rep = self
+            .family
+            .analyze(&sat)
+            .map_err(|e| MonteCarloError::Nominal(Box::new(e)))?;
+        Ok(outcome(&rep))
+    }
+
+    fn run(
         &self,
         start: u64,
         count: usize,
@@ -238,26 +199,6 @@ impl Plan {
     ) -> Result<Samples, MonteCarloError> {
         self.draws
             .run(start, count, progress, || (), |(), k| self.evaluate(k))
-    }
-}
-
-impl SamplePlan for Plan {
-    fn keys(&self) -> &[String] {
-        Plan::keys(self)
-    }
-    fn seed(&self) -> u64 {
-        Plan::seed(self)
-    }
-    fn nominal(&self) -> Result<Outcome, MonteCarloError> {
-        Plan::nominal(self)
-    }
-    fn run(
-        &self,
-        start: u64,
-        count: usize,
-        progress: Progress<'_>,
-    ) -> Result<Samples, MonteCarloError> {
-        Plan::run(self, start, count, progress)
     }
 }
 

@@ -10,7 +10,6 @@
 //! a fresh analysis bit for bit), so results still depend on (seed, index) alone.
 
 use crate::config::MonteCarloConfig;
-use crate::distribution::Resolved;
 use crate::draws::Draws;
 use crate::error::{MonteCarloError, SampleProblem};
 use crate::run::{Evaluation, Outcome, Progress, SamplePlan, Samples};
@@ -82,37 +81,6 @@ impl VehiclePlan {
         Ok(Self { draws, options })
     }
 
-    /// The uncertain keys.
-    #[must_use]
-    pub fn keys(&self) -> &[String] {
-        &self.draws.keys
-    }
-
-    /// The resolved distributions, in the order of the keys.
-    #[must_use]
-    pub fn distributions(&self) -> &[Resolved] {
-        &self.draws.distributions
-    }
-
-    /// The run's seed.
-    #[must_use]
-    pub fn seed(&self) -> u64 {
-        self.draws.seed
-    }
-
-    /// The same plan with another seed.
-    #[must_use]
-    pub fn with_seed(mut self, seed: u64) -> Self {
-        self.draws.seed = seed;
-        self
-    }
-
-    /// The values drawn for sample `index` (a function of seed and index alone).
-    #[must_use]
-    pub fn draw(&self, index: u64) -> Vec<f64> {
-        self.draws.draw(index)
-    }
-
     /// The vehicle of a sample with the drawn `values`, checked as a description.
     ///
     /// # Errors
@@ -121,21 +89,6 @@ impl VehiclePlan {
     /// problem of [`Vehicle::validate`] (it names the field and the value).
     pub fn description(&self, values: &[f64]) -> Result<Vehicle, SampleProblem> {
         read(self.draws.tree_with(values)?)
-    }
-
-    /// The deterministic outcome of the nominal vehicle (nothing drawn), read back and
-    /// analysed as every sample is.
-    ///
-    /// # Errors
-    /// A nominal vehicle that cannot be analysed.
-    pub fn nominal(&self) -> Result<Outcome, MonteCarloError> {
-        let v = read(self.draws.tree.clone()).map_err(|e| MonteCarloError::InvalidSample {
-            index: 0,
-            values: "the nominal vehicle, nothing drawn".into(),
-            source: Box::new(e),
-        })?;
-        self.outcome(&v, &mut ExpansionCache::new())
-            .map_err(|e| MonteCarloError::Nominal(Box::new(e)))
     }
 
     fn outcome(
@@ -160,28 +113,10 @@ impl VehiclePlan {
         index: u64,
         cache: &mut ExpansionCache,
     ) -> Result<Evaluation, MonteCarloError> {
-        let values = self.draw(index);
+        let values = self.draws.draw(index);
         let described = self.description(&values);
         self.draws
             .evaluation(index, values, described, |v| self.outcome(&v, cache))
-    }
-
-    /// Evaluates samples `start .. start + count` in parallel (rayon), one expansion cache
-    /// per worker thread.
-    ///
-    /// # Errors
-    /// A sample count of 0 or above [`crate::MAX_SAMPLES`]; the failure of the lowest-index
-    /// failing sample.
-    pub fn run(
-        &self,
-        start: u64,
-        count: usize,
-        progress: Progress<'_>,
-    ) -> Result<Samples, MonteCarloError> {
-        self.draws
-            .run(start, count, progress, ExpansionCache::new, |cache, k| {
-                self.evaluate_with(k, cache)
-            })
     }
 }
 
@@ -196,22 +131,32 @@ fn read(tree: Value) -> Result<Vehicle, SampleProblem> {
     Ok(v)
 }
 
+/// Each worker thread keeps one expansion cache.
 impl SamplePlan for VehiclePlan {
-    fn keys(&self) -> &[String] {
-        VehiclePlan::keys(self)
+    fn draws(&self) -> &Draws {
+        &self.draws
     }
-    fn seed(&self) -> u64 {
-        VehiclePlan::seed(self)
-    }
+
+    /// The nominal vehicle (nothing drawn), read back and analysed as every sample is.
     fn nominal(&self) -> Result<Outcome, MonteCarloError> {
-        VehiclePlan::nominal(self)
+        let v = read(self.draws.tree.clone()).map_err(|e| MonteCarloError::InvalidSample {
+            index: 0,
+            values: "the nominal vehicle, nothing drawn".into(),
+            source: Box::new(e),
+        })?;
+        self.outcome(&v, &mut ExpansionCache::new())
+            .map_err(|e| MonteCarloError::Nominal(Box::new(e)))
     }
+
     fn run(
         &self,
         start: u64,
         count: usize,
         progress: Progress<'_>,
     ) -> Result<Samples, MonteCarloError> {
-        VehiclePlan::run(self, start, count, progress)
+        self.draws
+            .run(start, count, progress, ExpansionCache::new, |cache, k| {
+                self.evaluate_with(k, cache)
+            })
     }
 }

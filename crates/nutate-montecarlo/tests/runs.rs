@@ -3,8 +3,8 @@
 //! instability brackets one known exactly from the c_d boundary.
 
 use nutate_montecarlo::{
-    InvalidSamples, MonteCarloConfig, MonteCarloError, Plan, Uncertain, merge, no_progress,
-    summarize,
+    InvalidSamples, MonteCarloConfig, MonteCarloError, Plan, SamplePlan, Uncertain, merge,
+    no_progress, summarize,
 };
 use nutate_spacecraft::{AssemblyKind, Spacecraft};
 use nutate_stability::boundary::{BoundaryOptions, cd_band};
@@ -98,7 +98,7 @@ fn results_do_not_depend_on_threads_or_chunks() {
     let other = uncertain_cd_plan(8).run(0, 24, &no_progress).unwrap();
     assert_ne!(other.evaluations[0].values, one.evaluations[0].values);
     // A sample's values are the plan's draw for its index.
-    assert_eq!(one.evaluations[5].values, plan.draw(5));
+    assert_eq!(one.evaluations[5].values, plan.draws().draw(5));
 }
 
 #[test]
@@ -233,7 +233,7 @@ fn section_descriptions_equal_the_whole_tree_read_back() {
     assert!(plan.reads_sections());
     let (mut valid, mut invalid) = (0, 0);
     for index in 0..300 {
-        let values = plan.draw(index);
+        let values = plan.draws().draw(index);
         let fast = plan.description(&values);
         let tree = plan.description_from_tree(&values);
         assert_eq!(fast, tree, "sample {index}");
@@ -269,7 +269,7 @@ fn section_descriptions_equal_the_whole_tree_read_back() {
     };
     let plan = Plan::new(&base, &cfg).unwrap();
     assert!(plan.reads_sections());
-    let values = plan.draw(0);
+    let values = plan.draws().draw(0);
     let fast = plan.description(&values).unwrap_err();
     assert_eq!(fast, plan.description_from_tree(&values).unwrap_err());
     assert!(fast.to_string().contains("expected usize"), "{fast}");

@@ -95,7 +95,7 @@ fn results_do_not_depend_on_threads_chunks_or_caches() {
     assert_eq!(merge(vec![on(2, 8, 4), on(1, 0, 8)]).unwrap(), one);
     // One sample alone, with a fresh cache, is the same sample.
     assert_eq!(plan.evaluate(5).unwrap(), one.evaluations[5]);
-    assert_eq!(one.evaluations[5].values, plan.draw(5));
+    assert_eq!(one.evaluations[5].values, plan.draws().draw(5));
     // Through the trait object the command line uses.
     let dynamic: &dyn SamplePlan = &plan;
     assert_eq!(dynamic.run(0, 12, &no_progress).unwrap(), one);
