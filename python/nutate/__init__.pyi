@@ -43,7 +43,8 @@ def modes(
     lateral_hz: Optional[float] = None,
 ) -> dict[str, Any]:
     """Array natural frequencies: bending, twisting, lateral (numpy, Hz), critical_tension
-    [N/m], array, modal_data (with modal=True)."""
+    [N/m], array, modal_data (with modal=True). Of the [array] wing, also for a [vehicle]
+    configuration (as the command)."""
 
 class LinearModel:
     """M q̈ + (G + D) q̇ + (K + H) q = f0, labelled, SI; matrices row-major numpy arrays."""
@@ -70,13 +71,17 @@ class LinearModel:
     def coupling(self) -> dict[str, Any]: ...
     @property
     def residual(self) -> Optional[str]: ...
+    @property
+    def cyclic(self) -> list[str]:
+        """Coordinates state_space() keeps as rates only (as eigen)."""
     def to_dict(self) -> dict[str, Any]: ...
     def state_space(self) -> dict[str, Any]:
         """{A, B, C, D, state_names, input_names}: ẏ = A y + B u, x = C y + D u."""
 
 def linearize(
     *, config: ConfigArg = None, set: SetArg = None, coupling_tolerance: float = 1e-12
-) -> LinearModel: ...
+) -> LinearModel:
+    """The paper satellite's or the [vehicle]'s linearized equations."""
 
 def eigen(
     *,
@@ -86,16 +91,21 @@ def eigen(
     assembly: str = "lagrange",
 ) -> dict[str, Any]:
     """eigenvalues (complex numpy; Re 1/s, Im rad/s), labels, modes, nutation_mode, nutation,
-    decay_time [s], stable, verdict, ..."""
+    decay_time [s], stable, verdict, solver, max_residual, state_names; the paper's satellite:
+    inertia_ratio, spin_rate [rad/s], eq3_nutation_frequency [rad/s], decoupling,
+    builder_coupling, assembly; a [vehicle]: name, inertial_nutation_frequency [rad/s],
+    bus_nutation_frequency [rad/s], cyclic (assembly="reference" refused)."""
 
 def boundary_cd(
     ratio: Optional[float] = None,
     spin: Optional[float] = None,
     *,
+    damper: Optional[str] = None,
     config: ConfigArg = None,
     set: SetArg = None,
 ) -> dict[str, Any]:
-    """The stabilizing band [lower, upper] of c_d [N s/m] (and in lb-s/ft)."""
+    """The stabilizing band [lower, upper] of c_d [N s/m] (and in lb-s/ft); for a [vehicle]
+    of its pendulum damper `damper` (ratio refused), spin [rad/s] its spin rate."""
 
 def boundary_ratio(
     cd: Optional[float] = None,
@@ -106,17 +116,19 @@ def boundary_ratio(
     config: ConfigArg = None,
     set: SetArg = None,
 ) -> dict[str, Any]:
-    """The inertia-ratio boundary R* at c_d [N s/m]."""
+    """The inertia-ratio boundary R* at c_d [N s/m] (a [vehicle] refused: ConfigError)."""
 
 def sweep(
-    ratios: Numbers,
+    ratios: Optional[Numbers] = None,
     spins: Optional[Numbers] = None,
     cds: Optional[Numbers] = None,
     *,
+    damper: Optional[str] = None,
     config: ConfigArg = None,
     set: SetArg = None,
 ) -> dict[str, Any]:
-    """Grid ratios × spins [rad/s] × cds [N s/m]: numpy arrays in grid order and shape."""
+    """Grid ratios × spins [rad/s] × cds [N s/m]: numpy arrays in grid order and shape; for a
+    [vehicle] spins × the c_d of `damper` (ratios refused): name, keys, values (2-D), ..."""
 
 class MonteCarloSamples:
     """The samples of a Monte Carlo run or chunk (picklable)."""

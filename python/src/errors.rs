@@ -15,7 +15,9 @@ pyo3::create_exception!(
     ConfigError,
     NutateError,
     "The configuration (config= or set=) cannot be read, names an unknown key, or has a \
-     physical problem; the message names the field and the value."
+     physical problem, or an argument does not apply to it (the paper satellite's inertia \
+     ratio for a [vehicle], a vehicle's damper for the paper's satellite); the message names \
+     the field or option and the value."
 );
 pyo3::create_exception!(
     _nutate,
@@ -93,6 +95,20 @@ impl Classified for nutate::api::stability::QueryError {
         match self {
             Self::Input(e) => e.exception(message),
             Self::Stability(e) => e.exception(message),
+        }
+    }
+}
+
+impl Classified for nutate::api::vary::VaryError {
+    fn exception(&self, message: String) -> PyErr {
+        use nutate::api::vary::VaryError as V;
+        match self {
+            V::Config { source, .. } => source.exception(message),
+            V::Analysis { source, .. } => source.exception(message),
+            V::Root { .. } => StabilityError::new_err(message),
+            V::Argument { source, .. } => source.exception(message),
+            // What was asked does not fit the configuration: an argument problem.
+            _ => ConfigError::new_err(message),
         }
     }
 }

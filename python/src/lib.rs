@@ -10,8 +10,10 @@ mod model;
 mod montecarlo;
 mod od;
 mod pyser;
+mod spectrum;
 mod stability;
 mod strings;
+mod vehicle;
 
 use pyo3::prelude::*;
 

@@ -3,7 +3,9 @@
 use crate::convert::{load_config, matrix, ser_to_py, to_py, vector};
 use crate::errors::{self, to_py_err};
 use nalgebra::Vector3;
-use nutate::api::linearize::{linearize_system, satellite_system, state_space};
+use nutate::api::linearize::{
+    Cyclic, linearize_system, satellite_system, state_space, vehicle_system,
+};
 use nutate::lagrange::LinearSystem;
 use nutate::modes::{
     ModeClass, array_critical_tension, array_frequencies, euler_tension, modal_data,
@@ -21,6 +23,10 @@ use serde::{Deserialize, Serialize};
 /// (the wing's configuration, SI), and with ``modal`` ``modal_data`` (per class: class,
 /// index, mode {name, frequency [rad/s], modal_mass [kg], momentum [kg],
 /// angular_momentum [kg m]}, strain_stiffness [N/m]).
+///
+/// As the command, always of the configuration's ``[array]`` wing (the paper's FRUSA
+/// wing), also when the configuration has a ``[vehicle]``, whose appendages carry their own
+/// modal data.
 #[pyfunction]
 #[pyo3(signature = (*, config=None, set=None, modal=false, lateral_hz=None))]
 pub(crate) fn modes<'py>(
@@ -83,6 +89,8 @@ struct Stored {
     system: LinearSystem,
     coupling: serde_json::Value,
     residual: Option<String>,
+    /// The coordinates `state_space` keeps as rates only.
+    cyclic: Vec<String>,
 }
 
 /// The labelled linearized equations M q̈ + (G + D) q̇ + (K + H) q = f0 of the satellite.
@@ -161,6 +169,13 @@ impl LinearModel {
     fn coupling<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         to_py(py, &self.stored.coupling)
     }
+    /// The coordinates ``state_space()`` keeps as rates only, as ``eigen`` does: the attitude
+    /// angles (group nutation) of the paper's satellite; every coordinate whose value enters
+    /// no force (zero K and H rows and columns) of a ``[vehicle]``.
+    #[getter]
+    fn cyclic(&self) -> Vec<String> {
+        self.stored.cyclic.clone()
+    }
     /// Why the nominal motion is not a solution (None when it is).
     #[getter]
     fn residual(&self) -> Option<String> {
@@ -171,13 +186,15 @@ impl LinearModel {
         ser_to_py(py, &self.stored.system)
     }
     /// First-order form ẏ = A y + B u, x = C y + D u: y = (q̇ of every coordinate, q of the
-    /// non-cyclic ones; the attitude angles are cyclic), u the generalized forces on the
-    /// coordinates, B = [M⁻¹; 0], C = I, D = 0. A's eigenvalues are those of ``eigen``
-    /// plus the zero eigenvalues of the spin and despin coordinates that ``eigen`` leaves out
-    /// when they decouple (its ``decoupling`` report). Returns a dict {A, B, C, D, state_names, input_names} (hand
-    /// A, B, C, D to ``control.ss``).
+    /// non-cyclic ones, see ``cyclic``), u the generalized forces on the coordinates,
+    /// B = [M⁻¹; 0], C = I, D = 0. A's eigenvalues are those of ``eigen``: for a
+    /// ``[vehicle]`` exactly those (and ``state_names`` are ``eigen``'s); for the paper's
+    /// satellite those plus the zero eigenvalues of the spin and despin coordinates that
+    /// ``eigen`` leaves out when they decouple (its ``decoupling`` report). Returns a dict
+    /// {A, B, C, D, state_names, input_names} (hand A, B, C, D to ``control.ss``).
     fn state_space<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let ss = state_space(&self.stored.system.model).map_err(|e| to_py_err(&e))?;
+        let ss = state_space(&self.stored.system.model, &self.stored.cyclic)
+            .map_err(|e| to_py_err(&e))?;
         let d = PyDict::new(py);
         d.set_item("A", matrix(py, &ss.a))?;
         d.set_item("B", matrix(py, &ss.b))?;
@@ -216,11 +233,12 @@ pub(crate) fn _linear_model_from_json(text: &str) -> PyResult<LinearModel> {
     Ok(LinearModel { stored })
 }
 
-/// The labelled linearized equations of the configured satellite (``nutate linearize``).
+/// The labelled linearized equations of the configured satellite, or of its ``[vehicle]``
+/// (``nutate linearize``).
 ///
 /// ``coupling_tolerance``: entries below this fraction of their matrix's largest entry count
 /// as zero in the decoupling analysis. Returns a ``LinearModel`` (attributes M, G, D, K, H,
-/// f0, coordinates, names, groups, coupling, residual; ``state_space()``).
+/// f0, coordinates, names, groups, coupling, residual, cyclic; ``state_space()``).
 #[pyfunction]
 #[pyo3(signature = (*, config=None, set=None, coupling_tolerance=1e-12))]
 pub(crate) fn linearize(
@@ -229,17 +247,21 @@ pub(crate) fn linearize(
     set: Option<&Bound<'_, PyDict>>,
     coupling_tolerance: f64,
 ) -> PyResult<LinearModel> {
-    let desc = load_config(config, set)?
-        .paper_spacecraft("this function")
-        .map_err(|e| to_py_err(&e))?;
-    let lin = py.detach(|| {
-        let sys = satellite_system(&desc).map_err(|e| to_py_err(&e))?;
-        linearize_system(&sys, coupling_tolerance).map_err(|e| to_py_err(&e))
+    let cfg = load_config(config, set)?;
+    let (lin, cyclic) = py.detach(|| {
+        let (sys, cyclic) = match &cfg.vehicle {
+            Some(v) => (vehicle_system(v), Cyclic::Unforced),
+            None => (satellite_system(&cfg.spacecraft()), Cyclic::AttitudeAngles),
+        };
+        let sys = sys.map_err(|e| to_py_err(&e))?;
+        let lin = linearize_system(&sys, coupling_tolerance).map_err(|e| to_py_err(&e))?;
+        Ok::<_, PyErr>((lin, cyclic))
     })?;
     let coupling =
         serde_json::to_value(&lin.coupling).map_err(|e| errors::internal(&e.to_string()))?;
     Ok(LinearModel {
         stored: Stored {
+            cyclic: cyclic.names(&lin.system.model),
             system: lin.system,
             coupling,
             residual: lin.residual.map(|e| errors::chain(&e)),

@@ -1,19 +1,22 @@
-//! `eigen`, `boundary_cd`, `boundary_ratio` and `sweep`.
+//! `eigen`, `boundary_cd`, `boundary_ratio` and `sweep` (a configuration with a `[vehicle]`
+//! goes to `vehicle.rs`).
 
 use crate::convert::{load_config, numbers, ser_to_py, vector};
 use crate::errors::{self, to_py_err};
 use crate::pyser::to_python_with;
+use crate::spectrum::spectrum_items;
 use crate::strings::Strings;
-use numpy::{Complex64, PyArray1};
+use numpy::PyArray1;
 use nutate::api::stability::{
-    RatioQuery, SweepAxes, boundary_cd as band, boundary_ratio as ratio, eigen as analyze,
-    sweep as grid,
+    RatioQuery, SweepAxes, boundary_cd as band, boundary_ratio as ratio, default_ratios,
+    eigen as analyze, sweep as grid,
 };
+use nutate::api::vehicle::{assembly_for_vehicle, boundary_ratio_refusal, only_for_vehicle};
 use nutate::spacecraft::AssemblyKind;
 use nutate::stability::{AnalysisOptions, EigenReport, Solver};
 use pyo3::intern;
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyList};
+use pyo3::types::PyDict;
 
 fn solver(name: &str) -> PyResult<Solver> {
     match name {
@@ -36,19 +39,23 @@ fn assembly(name: &str) -> PyResult<AssemblyKind> {
     }
 }
 
-/// Eigen-analysis of the configured satellite (``nutate eigen``).
+/// Eigen-analysis of the configured satellite, or of its ``[vehicle]`` (``nutate eigen``).
 ///
 /// Returns a dict: ``eigenvalues`` (complex numpy array, Re in 1/s, Im in rad/s, one per mode
 /// in the order of ``modes``), ``labels`` (dominant coordinate group of each mode),
-/// ``modes`` (list of dicts: re [1/s], im [rad/s], frequency [rad/s], decay_time [s],
-/// label, participation), ``nutation_mode`` (index), ``nutation`` (re, im, frequency,
-/// decay_time), ``decay_time`` (nutation decay time −1/Re N [s]), ``stable`` (bool),
-/// ``verdict`` (stable, epsilon [1/s], max_growth_rate [1/s], unstable_modes,
-/// neutral_modes), ``inertia_ratio``, ``spin_rate`` [rad/s], ``eq3_nutation_frequency``
-/// [rad/s], ``solver``, ``max_residual``, ``state_names``, ``decoupling``,
-/// ``builder_coupling``, ``assembly``.
+/// ``modes`` (list of dicts: re [1/s], im [rad/s], frequency [rad/s], decay_time [s; inf
+/// for a neutral mode, |Re| ≤ ε], label, participation), ``nutation_mode`` (index),
+/// ``nutation`` (re, im, frequency, decay_time), ``decay_time`` (nutation decay time
+/// −1/Re N [s]), ``stable`` (bool), ``verdict`` (stable, epsilon [1/s], max_growth_rate
+/// [1/s], unstable_modes, neutral_modes), ``solver``, ``max_residual``, ``state_names``;
+/// for the paper's satellite also ``inertia_ratio``, ``spin_rate`` [rad/s],
+/// ``eq3_nutation_frequency`` [rad/s], ``decoupling``, ``builder_coupling``, ``assembly``;
+/// for a ``[vehicle]`` instead ``name``, ``inertial_nutation_frequency`` (H/√(I1 I2)
+/// [rad/s]), ``bus_nutation_frequency`` (the same seen in bus axes [rad/s]) and ``cyclic``
+/// (the coordinates kept as rates only).
 ///
-/// ``solver``: "auto" | "nutate" | "faer"; ``assembly``: "lagrange" | "reference".
+/// ``solver``: "auto" | "nutate" | "faer"; ``assembly``: "lagrange" | "reference" (the
+/// paper's satellite only: a ``[vehicle]`` refuses "reference" with ``ConfigError``).
 #[pyfunction]
 #[pyo3(signature = (*, config=None, set=None, solver="auto", assembly="lagrange"))]
 pub(crate) fn eigen<'py>(
@@ -63,66 +70,27 @@ pub(crate) fn eigen<'py>(
         assembly: self::assembly(assembly)?,
         solver: self::solver(solver)?,
     };
-    let desc = cfg
-        .paper_spacecraft("nutate.eigen")
-        .map_err(|e| to_py_err(&e))?;
+    if let Some(v) = &cfg.vehicle {
+        assembly_for_vehicle(options.assembly).map_err(|e| to_py_err(&e))?;
+        return crate::vehicle::eigen(py, &cfg, v, options.solver);
+    }
+    let desc = cfg.spacecraft();
     let rep = py
         .detach(|| analyze(&desc, &options))
         .map_err(|e| to_py_err(&e))?;
     report_dict(py, &rep)
 }
 
-/// The dict `eigen` returns for `rep` (its docstring lists the keys).
+/// The dict `eigen` returns for the paper satellite's `rep` (its docstring lists the keys).
 ///
 /// Its cost is that of the Python objects, so none is made twice: the keys are PyO3's
-/// interned strings (`intern!`: made on first use, then immutable and shared by every
-/// call, the Python equivalent of a string constant), the group and coordinate names that
-/// every mode repeats come from one [`Strings`] table per call, and a sequence of numbers
-/// becomes its list directly. python/bench/eigen_overhead.py measures it.
+/// interned strings, the group and coordinate names that every mode and coupling entry
+/// repeats come from one [`Strings`] table per call ([`spectrum_items`]), and a sequence of
+/// numbers becomes its list directly. python/bench/eigen_overhead.py measures it.
 fn report_dict<'py>(py: Python<'py>, rep: &EigenReport) -> PyResult<Bound<'py, PyDict>> {
     let s = Strings::new(py);
-    let n = rep.nutation();
     let d = PyDict::new(py);
-    let eig: Vec<Complex64> = rep
-        .modes
-        .iter()
-        .map(|m| Complex64::new(m.re, m.im))
-        .collect();
-    d.set_item(intern!(py, "eigenvalues"), PyArray1::from_vec(py, eig))?;
-    let labels = rep.modes.iter().map(|m| s.get(&m.label));
-    d.set_item(intern!(py, "labels"), PyList::new(py, labels)?)?;
-    let modes = PyList::empty(py);
-    for m in &rep.modes {
-        let md = PyDict::new(py);
-        md.set_item(intern!(py, "re"), m.re)?;
-        md.set_item(intern!(py, "im"), m.im)?;
-        md.set_item(intern!(py, "frequency"), m.frequency)?;
-        md.set_item(intern!(py, "decay_time"), m.decay_time)?;
-        md.set_item(intern!(py, "label"), s.get(&m.label))?;
-        let part = PyDict::new(py);
-        for (group, x) in &m.participation {
-            part.set_item(s.get(group), x)?;
-        }
-        md.set_item(intern!(py, "participation"), part)?;
-        modes.append(md)?;
-    }
-    d.set_item(intern!(py, "modes"), modes)?;
-    d.set_item(intern!(py, "nutation_mode"), rep.nutation_mode)?;
-    let nd = PyDict::new(py);
-    nd.set_item(intern!(py, "re"), n.re)?;
-    nd.set_item(intern!(py, "im"), n.im)?;
-    nd.set_item(intern!(py, "frequency"), n.frequency)?;
-    nd.set_item(intern!(py, "decay_time"), n.decay_time)?;
-    d.set_item(intern!(py, "nutation"), nd)?;
-    d.set_item(intern!(py, "decay_time"), n.decay_time)?;
-    d.set_item(intern!(py, "stable"), rep.verdict.is_stable())?;
-    let v = PyDict::new(py);
-    v.set_item(intern!(py, "stable"), rep.verdict.is_stable())?;
-    v.set_item(intern!(py, "epsilon"), rep.verdict.epsilon)?;
-    v.set_item(intern!(py, "max_growth_rate"), rep.verdict.max_growth_rate)?;
-    v.set_item(intern!(py, "unstable_modes"), &rep.verdict.unstable_modes)?;
-    v.set_item(intern!(py, "neutral_modes"), &rep.verdict.neutral_modes)?;
-    d.set_item(intern!(py, "verdict"), v)?;
+    spectrum_items(&d, &s, &rep.modes, rep.nutation_mode, &rep.verdict)?;
     d.set_item(intern!(py, "inertia_ratio"), rep.inertia_ratio)?;
     d.set_item(intern!(py, "spin_rate"), rep.spin_rate)?;
     d.set_item(
@@ -156,9 +124,7 @@ pub(crate) fn _eigen_boundary(py: Python<'_>, repeat: usize) -> PyResult<Bound<'
         assembly: AssemblyKind::Lagrange,
         solver: Solver::Auto,
     };
-    let desc = load_config(None, None)?
-        .paper_spacecraft("nutate.eigen")
-        .map_err(|e| to_py_err(&e))?;
+    let desc = load_config(None, None)?.spacecraft();
     let rep = analyze(&desc, &options).map_err(|e| to_py_err(&e))?;
     let mut d = report_dict(py, &rep)?;
     for _ in 1..repeat {
@@ -175,18 +141,31 @@ pub(crate) fn _eigen_boundary(py: Python<'_>, repeat: usize) -> PyResult<Bound<'
 /// ``lower``, ``upper`` (c_d1, c_d2 [N s/m]; None where stable to the search end),
 /// ``lower_lb_s_per_ft``, ``upper_lb_s_per_ft`` (the same in lb-s/ft), ``best`` ((c_d [N s/m],
 /// Re N [1/s]) of the most stabilizing c_d found), ``evaluations``.
+///
+/// For a ``[vehicle]``: the band of the c_d of its pendulum damper ``damper`` (its
+/// ``vehicle.dampers[].name``; needed when it has several), ``spin`` [rad/s] setting its only
+/// rotor's spin rate (relative to the bus) or, without rotors, the bus's; ``ratio`` is
+/// refused (``ConfigError`` naming the keys to vary with ``nutate vary`` instead). Returns
+/// ``name``, ``damper``, ``key`` (the dotted key varied), ``stable_somewhere``, ``lower``,
+/// ``upper`` [N s/m], ``lower_lb_s_per_ft``, ``upper_lb_s_per_ft``, ``best`` ((c_d [N s/m],
+/// Re N [1/s])), ``threshold`` [1/s], ``evaluations``. ``damper`` on the paper's satellite
+/// is refused (``ConfigError``).
 #[pyfunction]
-#[pyo3(signature = (ratio=None, spin=None, *, config=None, set=None))]
+#[pyo3(signature = (ratio=None, spin=None, *, damper=None, config=None, set=None))]
 pub(crate) fn boundary_cd<'py>(
     py: Python<'py>,
     ratio: Option<f64>,
     spin: Option<f64>,
+    damper: Option<&str>,
     config: Option<&Bound<'py, PyAny>>,
     set: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let desc = load_config(config, set)?
-        .paper_spacecraft("this function")
-        .map_err(|e| to_py_err(&e))?;
+    let cfg = load_config(config, set)?;
+    if let Some(v) = &cfg.vehicle {
+        return crate::vehicle::boundary_cd(py, &cfg, v, damper, ratio, spin);
+    }
+    only_for_vehicle("--damper", damper).map_err(|e| to_py_err(&e))?;
+    let desc = cfg.spacecraft();
     let b = py
         .detach(|| band(&desc, ratio, spin))
         .map_err(|e| to_py_err(&e))?;
@@ -206,6 +185,9 @@ pub(crate) fn boundary_cd<'py>(
 /// ``epsilon``: instability threshold ε [1/s]. Returns a dict: ``damping_coefficient``
 /// [N s/m], ``spin_rate`` [rad/s], ``threshold`` [1/s], ``inertia_ratio`` (R*, unstable
 /// below and stable above; None if stable over the searched range).
+///
+/// A ``[vehicle]`` is refused (``ConfigError``: the paper's inertia ratio has no single
+/// meaning for a general vehicle; the message names the keys to vary with ``nutate vary``).
 #[pyfunction]
 #[pyo3(signature = (cd=None, spin=None, *, rotor_only=false, epsilon=0.0, config=None, set=None))]
 pub(crate) fn boundary_ratio<'py>(
@@ -217,9 +199,11 @@ pub(crate) fn boundary_ratio<'py>(
     config: Option<&Bound<'py, PyAny>>,
     set: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let desc = load_config(config, set)?
-        .paper_spacecraft("this function")
-        .map_err(|e| to_py_err(&e))?;
+    let cfg = load_config(config, set)?;
+    if let Some(v) = &cfg.vehicle {
+        return Err(to_py_err(&boundary_ratio_refusal(v)));
+    }
+    let desc = cfg.spacecraft();
     let query = RatioQuery {
         damping_coefficient: cd,
         spin_rate: spin,
@@ -234,28 +218,44 @@ pub(crate) fn boundary_ratio<'py>(
 
 /// Full eigen-analysis on the grid ratios × spins × cds (``nutate sweep``), in parallel.
 ///
-/// ``ratios``: inertia ratios; ``spins``: spin rates [rad/s] (default: the configuration's
-/// ``satellite.spin_rates``); ``cds``: damper coefficients [N s/m] (default: the configured
-/// one). Returns a dict of 1-D numpy arrays in grid order (R outermost, c_d innermost):
-/// ``inertia_ratio``, ``spin_rate`` [rad/s], ``damping_coefficient`` [N s/m],
-/// ``nutation_re`` [1/s], ``nutation_im`` [rad/s], ``max_growth_rate`` [1/s], ``stable``
-/// (bool), and ``shape`` (len(ratios), len(spins), len(cds)) to reshape them.
+/// ``ratios``: inertia ratios (default: 0.3 to 1.1 in 9 steps, as the command line's);
+/// ``spins``: spin rates [rad/s] (default: the configuration's ``satellite.spin_rates``);
+/// ``cds``: damper coefficients [N s/m] (default: the configured one). Returns a dict of 1-D
+/// numpy arrays in grid order (R outermost, c_d innermost): ``inertia_ratio``, ``spin_rate``
+/// [rad/s], ``damping_coefficient`` [N s/m], ``nutation_re`` [1/s], ``nutation_im``
+/// [rad/s], ``max_growth_rate`` [1/s], ``stable`` (bool), and ``shape`` (len(ratios),
+/// len(spins), len(cds)) to reshape them. ``damper`` on the paper's satellite is refused
+/// (``ConfigError``).
+///
+/// For a ``[vehicle]``: the grid of its spin rate (``spins`` [rad/s]: its only rotor's, or
+/// without rotors the bus's) × the c_d of its pendulum damper ``damper`` (``cds`` [N s/m];
+/// ``damper`` needed when it has several), each axis only when given (neither: the
+/// configured point alone); ``ratios`` is refused (``ConfigError`` naming the keys to vary
+/// instead). Returns ``name``, ``keys`` (the dotted keys varied, outermost first),
+/// ``values`` (2-D numpy array, one row per point, one column per key, SI),
+/// ``nutation_re`` [1/s] and ``nutation_im`` [rad/s] (the nutation family's least stable
+/// mode), ``max_growth_rate`` [1/s], ``stable`` (bool), and ``shape`` (one length per key).
 #[pyfunction]
-#[pyo3(signature = (ratios, spins=None, cds=None, *, config=None, set=None))]
+#[pyo3(signature = (ratios=None, spins=None, cds=None, *, damper=None, config=None, set=None))]
 pub(crate) fn sweep<'py>(
     py: Python<'py>,
-    ratios: &Bound<'py, PyAny>,
+    ratios: Option<&Bound<'py, PyAny>>,
     spins: Option<&Bound<'py, PyAny>>,
     cds: Option<&Bound<'py, PyAny>>,
+    damper: Option<&str>,
     config: Option<&Bound<'py, PyAny>>,
     set: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let desc = load_config(config, set)?
-        .paper_spacecraft("this function")
-        .map_err(|e| to_py_err(&e))?;
-    let ratios = numbers(ratios, "ratios")?;
+    let cfg = load_config(config, set)?;
+    let ratios = ratios.map(|r| numbers(r, "ratios")).transpose()?;
     let spins = spins.map(|s| numbers(s, "spins")).transpose()?;
     let cds = cds.map(|c| numbers(c, "cds")).transpose()?;
+    if let Some(v) = &cfg.vehicle {
+        return crate::vehicle::sweep(py, &cfg, v, ratios.as_deref(), spins, cds, damper);
+    }
+    only_for_vehicle("--damper", damper).map_err(|e| to_py_err(&e))?;
+    let desc = cfg.spacecraft();
+    let ratios = ratios.unwrap_or_else(default_ratios);
     let axes = SweepAxes::new(&desc, &ratios, spins.as_deref(), cds.as_deref());
     let shape = (axes.ratios.len(), axes.spins.len(), axes.cds.len());
     let none = |_: usize, _: usize| {};

@@ -79,14 +79,3 @@ def test_montecarlo_errors():
     neg = [{"key": CD_KEY, "distribution": "uniform", "low": 2.0, "high": 1.0}]
     with pytest.raises(nutate.ConfigError, match=r"parameters\[0\]\.high"):
         nutate.montecarlo(10, set={"montecarlo.parameters": neg})
-
-
-def test_a_vehicle_configuration_is_refused_not_ignored():
-    # The package analyses the paper's satellite; a [vehicle] (docs/spacecraft.md) is for the
-    # command line's eigen/linearize/vary so far, and must not be silently replaced.
-    import pathlib
-
-    spinner = pathlib.Path(__file__).parents[2] / "examples" / "spacecraft" / "single_spin_sink.toml"
-    for f in (nutate.eigen, nutate.linearize, nutate.boundary_cd):
-        with pytest.raises(nutate.ConfigError, match=r"\[vehicle\]"):
-            f(config=str(spinner))

@@ -20,6 +20,7 @@ pub mod od;
 pub mod stability;
 pub mod vary;
 pub mod vehicle;
+pub mod vehicle_stability;
 
 use crate::config::{ConfigError, NutateConfig};
 use std::path::Path;

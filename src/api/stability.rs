@@ -8,7 +8,7 @@
 use crate::config::{ConfigError, spacecraft_problems};
 use nutate_spacecraft::Spacecraft;
 use nutate_stability::boundary::{BoundaryOptions, CdBand, cd_band, ratio_boundary};
-use nutate_stability::sweep::{Progress, SweepPoint, grid};
+use nutate_stability::sweep::{Progress, SweepPoint, grid, linspace};
 use nutate_stability::{AnalysisOptions, EigenReport, StabilityError, analyze};
 use serde::Serialize;
 
@@ -159,6 +159,13 @@ pub fn boundary_ratio(desc: &Spacecraft, query: &RatioQuery) -> Result<RatioBoun
         threshold: query.epsilon,
         inertia_ratio: ratio_boundary(&desc, &opts)?,
     })
+}
+
+/// The inertia ratios `nutate sweep` takes when none are given: 0.3 to 1.1 in 9 even steps
+/// (the command line's `0.3:1.1:9`).
+#[must_use]
+pub fn default_ratios() -> Vec<f64> {
+    linspace(0.3, 1.1, 9)
 }
 
 /// The axes of a [`sweep`]: inertia ratios, spin rates (rad/s) and damper coefficients

@@ -17,7 +17,7 @@ use crate::config::{ConfigError, NutateConfig};
 use nutate_lagrange::ExpansionCache;
 use nutate_roots::{Options, RootError, golden_section, try_brent};
 use nutate_stability::{
-    AnalysisOptions, StabilityError, VehicleOptions, analyze, analyze_vehicle_reusing,
+    AnalysisOptions, Solver, StabilityError, VehicleOptions, analyze, analyze_vehicle_reusing,
 };
 use serde::Serialize;
 
@@ -78,6 +78,36 @@ pub enum VaryError {
         value: String,
         /// What to do instead (the dotted key to vary, the command to use).
         instead: String,
+    },
+    /// An option that selects a part of a `[vehicle]` description (`--damper`) given for the
+    /// paper's satellite.
+    #[error(
+        "{option} {value}: selects a part of a [vehicle] description; this configuration is \
+         the paper's satellite ([satellite], one damper: satellite.damper)"
+    )]
+    NeedsVehicle {
+        /// The option (`--damper`).
+        option: String,
+        /// Its value as given.
+        value: String,
+    },
+    /// A `[vehicle]` command's option whose value could not be applied (`--spin` on a
+    /// vehicle: the configuration with the spin rate set is invalid).
+    #[error("{option} {value}")]
+    Argument {
+        /// The option (`--spin`).
+        option: String,
+        /// Its value as given.
+        value: String,
+        /// Why it could not be applied.
+        #[source]
+        source: Box<VaryError>,
+    },
+    /// A function of `[vehicle]` descriptions was given a configuration without one.
+    #[error("{command} of a [vehicle] description: this configuration has no [vehicle] section")]
+    NoVehicle {
+        /// The function.
+        command: String,
     },
 }
 
@@ -187,12 +217,7 @@ fn evaluate(
     };
     let (modes, omega_n, verdict) = match &c.vehicle {
         Some(v) => {
-            let a = &c.satellite.analysis;
-            let opts = VehicleOptions {
-                epsilon: a.epsilon,
-                residual_tolerance: a.residual_tolerance,
-                ..VehicleOptions::default()
-            };
+            let opts = VehicleOptions::from_config(&c.satellite.analysis, Solver::Auto);
             let rep = analyze_vehicle_reusing(v, &opts, cache).map_err(wrap)?;
             (rep.modes, rep.bus_nutation_frequency, rep.verdict)
         }

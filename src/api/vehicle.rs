@@ -10,7 +10,12 @@
 //!   (`vehicle.bus.spin_rate`); with several rotors it is ambiguous ([`spin_key`]);
 //! - the inertia ratio R = I_s/√(I1 I2) of the paper has no single meaning for a general
 //!   vehicle (which rotor, which inertia varies with it): [`ratio_refusal`] names the keys
-//!   to vary with `nutate vary` instead.
+//!   to vary with `nutate vary` instead;
+//! - the hand-derived reference assembly is the paper satellite's only
+//!   ([`assembly_for_vehicle`]), and `--damper` has no meaning without a vehicle
+//!   ([`only_for_vehicle`]).
+//!
+//! The computations themselves are [`crate::api::vehicle_stability`]'s.
 //!
 //! ```
 //! let v = nutate_spacecraft::Vehicle::default();
@@ -19,7 +24,7 @@
 //! ```
 
 use crate::api::vary::VaryError;
-use nutate_spacecraft::Vehicle;
+use nutate_spacecraft::{AssemblyKind, Vehicle};
 
 /// The dotted key of the damping coefficient c_d (N·s/m) of the damper `name` (`None`: the
 /// vehicle's only damper), and that damper's name.
@@ -112,5 +117,45 @@ pub fn ratio_refusal(v: &Vehicle, option: &str, value: &str) -> VaryError {
              vehicle; vary the inertia you mean by its dotted key: `nutate vary boundary --key \
              KEY --range LO:HI` (or `vary sweep`), KEY e.g. {key}"
         ),
+    }
+}
+
+/// The refusal of `nutate boundary ratio` on a vehicle ([`ratio_refusal`]).
+#[must_use]
+pub fn boundary_ratio_refusal(v: &Vehicle) -> VaryError {
+    ratio_refusal(v, "boundary ratio", "(the R boundary)")
+}
+
+/// `Ok` for the assembly of a vehicle (`nutate-lagrange` components), the refusal of the
+/// hand-derived reference assembly, which exists for the paper's satellite only.
+///
+/// # Errors
+/// [`VaryError::NotForVehicle`] for [`AssemblyKind::Reference`].
+pub fn assembly_for_vehicle(assembly: AssemblyKind) -> Result<(), VaryError> {
+    match assembly {
+        AssemblyKind::Lagrange => Ok(()),
+        AssemblyKind::Reference => Err(VaryError::NotForVehicle {
+            option: "--assembly".into(),
+            value: assembly.name().into(),
+            instead: "the reference assembly is the hand-derived model of the paper's \
+                      satellite; a vehicle is assembled from nutate-lagrange components \
+                      (--assembly lagrange, the default)"
+                .into(),
+        }),
+    }
+}
+
+/// `Ok` unless an option that selects a part of a `[vehicle]` description (`option`, e.g.
+/// `--damper`, with its `value`) was given for the paper's satellite.
+///
+/// # Errors
+/// [`VaryError::NeedsVehicle`] naming the option and its value.
+pub fn only_for_vehicle(option: &str, value: Option<&str>) -> Result<(), VaryError> {
+    match value {
+        Some(v) => Err(VaryError::NeedsVehicle {
+            option: option.into(),
+            value: v.into(),
+        }),
+        None => Ok(()),
     }
 }

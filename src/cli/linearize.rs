@@ -1,10 +1,12 @@
 //! `nutate linearize`: the labelled linearized equations M q̈ + (G + D) q̇ + (K + H) q = f0 of
-//! the rigid dual-spin satellite, with the second-order energies and the decoupling analysis.
+//! the rigid dual-spin satellite or of a `[vehicle]`, with the second-order energies and the
+//! decoupling analysis.
 //!
 //! Model: the spacecraft of the configuration (`--config`, `--set satellite.…`, `--set
 //! array.…`), assembled by `nutate_spacecraft::component::build_system` from
 //! `nutate-lagrange` and `nutate-damping` components (the wings rigid, or modal appendages
-//! with `satellite.flexible.enabled`). With `--example`, the documented built-in example
+//! with `satellite.flexible.enabled`), or its `[vehicle]` when it has one
+//! (`nutate_spacecraft::Vehicle::build_system`). With `--example`, the documented built-in example
 //! `nutate_lagrange::example::DualSpinExample` instead (despun platform, rotor spinning at ω_s,
 //! rotor fuel body in despun tilts ξ by Eq. 11 with the Eq. 12 torque, platform pendulum
 //! damper), whose spin rate `--spin-rate` sets.
@@ -27,7 +29,7 @@
 
 use super::{Global, print_json};
 use anyhow::Context;
-use nutate::api::linearize::{linearize_system, satellite_system};
+use nutate::api::linearize::{linearize_system, satellite_system, vehicle_system};
 use nutate_lagrange::example::DualSpinExample;
 use nutate_lagrange::{CouplingReport, LinearSystem, System};
 use serde::Serialize;
@@ -89,7 +91,7 @@ fn model(args: &Args, g: &Global) -> anyhow::Result<(System, &'static str, serde
     );
     let cfg = g.config()?;
     if let Some(v) = &cfg.vehicle {
-        let sys = v.build_system().context("assembling the vehicle")?;
+        let sys = vehicle_system(v).context("assembling the vehicle")?;
         return Ok((sys, VEHICLE, serde_json::to_value(v)?));
     }
     let desc = cfg.spacecraft();

@@ -16,8 +16,10 @@ use super::{Global, print_json};
 use anyhow::Context;
 use indicatif::{ProgressBar, ProgressStyle};
 use nutate::api::stability::{
-    RatioQuery, SweepAxes, boundary_cd, boundary_ratio, eigen, ratio_search_range, sweep,
+    RatioQuery, SweepAxes, boundary_cd, boundary_ratio, default_ratios, eigen, ratio_search_range,
+    sweep,
 };
+use nutate::api::vehicle::{assembly_for_vehicle, only_for_vehicle};
 use nutate_spacecraft::{AssemblyKind, groups};
 use nutate_stability::eigen::Solver;
 use nutate_stability::sweep::{SweepPoint, linspace};
@@ -132,25 +134,18 @@ pub struct SweepArgs {
     pub damper: Option<String>,
 }
 
-/// The inertia ratios `nutate sweep` takes when `--ratios` is not given.
-const DEFAULT_RATIOS: &str = "0.3:1.1:9";
+fn assembly(a: AssemblyArg) -> AssemblyKind {
+    match a {
+        AssemblyArg::Lagrange => AssemblyKind::Lagrange,
+        AssemblyArg::Reference => AssemblyKind::Reference,
+    }
+}
 
 fn solver(s: SolverArg) -> Solver {
     match s {
         SolverArg::Auto => Solver::Auto,
         SolverArg::Nutate => Solver::Nutate,
         SolverArg::Faer => Solver::Faer,
-    }
-}
-
-fn vehicle_options(
-    a: &nutate_spacecraft::AnalysisConfig,
-    args: &EigenArgs,
-) -> nutate_stability::VehicleOptions {
-    nutate_stability::VehicleOptions {
-        solver: solver(args.solver),
-        epsilon: a.epsilon,
-        residual_tolerance: a.residual_tolerance,
     }
 }
 
@@ -176,7 +171,8 @@ fn run_mode_convergence(
             nutate_spacecraft::Vehicle::from_satellite(&sat)?
         }
     };
-    let opts = vehicle_options(&cfg.satellite.analysis, args);
+    let opts =
+        nutate_stability::VehicleOptions::from_config(&cfg.satellite.analysis, solver(args.solver));
     let study = nutate_stability::vehicle::mode_convergence_study(&v, n, &opts)
         .context("mode convergence")?;
     if g.json {
@@ -236,17 +232,9 @@ fn run_vehicle_eigen(
     args: &EigenArgs,
     g: &Global,
 ) -> anyhow::Result<()> {
-    anyhow::ensure!(
-        args.assembly == AssemblyArg::Lagrange,
-        "--assembly reference covers the paper's satellite only, not a [vehicle] description"
-    );
-    let opts = nutate_stability::VehicleOptions {
-        solver: solver(args.solver),
-        epsilon: analysis.epsilon,
-        residual_tolerance: analysis.residual_tolerance,
-    };
-    let rep =
-        nutate_stability::analyze_vehicle(v, &opts).context("eigen-analysis of the vehicle")?;
+    assembly_for_vehicle(assembly(args.assembly))?;
+    let rep = nutate::api::vehicle_stability::eigen(v, analysis, solver(args.solver))
+        .context("eigen-analysis of the vehicle")?;
     if g.json {
         return print_json(&nutate::output::VehicleEigenOutput::new(&rep));
     }
@@ -319,10 +307,7 @@ pub fn run_eigen(args: &EigenArgs, g: &Global) -> anyhow::Result<()> {
     let desc = cfg.spacecraft();
     // Either assembly carries the flexible wings when `satellite.flexible.enabled`.
     let options = AnalysisOptions {
-        assembly: match args.assembly {
-            AssemblyArg::Lagrange => AssemblyKind::Lagrange,
-            AssemblyArg::Reference => AssemblyKind::Reference,
-        },
+        assembly: assembly(args.assembly),
         solver: solver(args.solver),
     };
     let rep: EigenReport = eigen(&desc, &options).context("eigen-analysis")?;
@@ -394,7 +379,7 @@ pub fn run_boundary(
             spin,
             damper,
         } => {
-            not_without_vehicle("--damper", damper.as_deref())?;
+            only_for_vehicle("--damper", damper.as_deref())?;
             let spin = spin
                 .as_deref()
                 .map(|w| quantity("--spin", w, "rad/s"))
@@ -461,17 +446,6 @@ pub fn run_boundary(
     Ok(())
 }
 
-/// `Err` when an option of `[vehicle]` descriptions was given for the paper's satellite.
-fn not_without_vehicle(option: &str, value: Option<&str>) -> anyhow::Result<()> {
-    match value {
-        Some(v) => anyhow::bail!(
-            "{option} {v}: selects a part of a [vehicle] description; this configuration is \
-             the paper's satellite ([satellite], one damper: satellite.damper)"
-        ),
-        None => Ok(()),
-    }
-}
-
 /// The command-line options given, with their SI values, for an error's context.
 fn options_given(options: &[(&str, Option<f64>)]) -> String {
     let given: Vec<String> = options
@@ -531,15 +505,13 @@ pub fn run_sweep(
     args: &SweepArgs,
     g: &Global,
 ) -> anyhow::Result<()> {
-    not_without_vehicle("--damper", args.damper.as_deref())?;
+    only_for_vehicle("--damper", args.damper.as_deref())?;
     let desc = cfg.spacecraft();
     let max = g.max_points;
-    let ratios = parse_list(
-        "--ratios",
-        args.ratios.as_deref().unwrap_or(DEFAULT_RATIOS),
-        "1",
-        max,
-    )?;
+    let ratios = match &args.ratios {
+        Some(r) => parse_list("--ratios", r, "1", max)?,
+        None => default_ratios(),
+    };
     let spins = args
         .spins
         .as_deref()

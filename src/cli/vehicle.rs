@@ -3,11 +3,12 @@
 //!
 //! - `boundary cd [--damper NAME] [--spin W]`: the band [c_d1, c_d2] of the damper's c_d
 //!   over which the nutation family decays, searched over the same c_d range as the paper's
-//!   band (1e-9 … 1e4 lbf·s/ft) by `nutate::api::vary::band_key`; JSON
+//!   band (1e-9 … 1e4 lbf·s/ft) by `nutate::api::vehicle_stability::boundary_cd`; JSON
 //!   `nutate/boundary-cd-vehicle/1`.
 //! - `boundary ratio` and `--ratio`/`--ratios`: refused with the dotted keys to vary instead.
 //! - `sweep [--spins LIST] [--cds LIST --damper NAME]`: the nutation eigenvalue on the grid
-//!   of the vehicle's spin rate × the damper's c_d (`nutate::api::vary::grid_keys`); JSON
+//!   of the vehicle's spin rate × the damper's c_d (`nutate::api::vehicle_stability::sweep`);
+//!   JSON
 //!   `nutate/sweep-vehicle/1`, CSV otherwise (one column per key).
 
 use super::stability::{
@@ -15,16 +16,11 @@ use super::stability::{
 };
 use super::{Global, print_json};
 use anyhow::Context;
-use nutate::api::vary::{BandSearch, band_key, grid_keys, with_value};
-use nutate::api::vehicle::{damper_key, ratio_refusal, spin_key};
+use nutate::api::vary::VaryError;
+use nutate::api::vehicle::boundary_ratio_refusal;
+use nutate::api::vehicle_stability::{Given, boundary_cd, sweep, sweep_axes};
 use nutate::config::NutateConfig;
 use nutate_spacecraft::Vehicle;
-use nutate_stability::boundary::BoundaryOptions;
-
-/// Relative tolerance of a band end, as the paper's band (`BoundaryOptions::cd_rel_tol`).
-fn ln_tolerance() -> f64 {
-    BoundaryOptions::default().cd_rel_tol
-}
 
 /// Runs `nutate boundary`: the damper band of a `[vehicle]`, else the paper satellite's
 /// boundaries (`super::stability::run_boundary`).
@@ -59,36 +55,24 @@ fn vehicle_boundary(
             spin,
             damper,
         } => (ratio, spin, damper),
-        BoundaryKind::Ratio { .. } => {
-            return Err(ratio_refusal(v, "boundary ratio", "(the R boundary)").into());
+        BoundaryKind::Ratio { .. } => return Err(boundary_ratio_refusal(v).into()),
+    };
+    let spin = spin
+        .as_deref()
+        .map(|text| quantity("--spin", text, "rad/s").map(|value| Given { value, text }))
+        .transpose()?;
+    let found = boundary_cd(cfg, damper.as_deref(), *ratio, spin);
+    // The refusals and the option errors say what to change; the search's own failures get
+    // the command's context.
+    let found = match found {
+        Err(
+            e @ (VaryError::Root { .. } | VaryError::Analysis { .. } | VaryError::Config { .. }),
+        ) => {
+            return Err(anyhow::Error::new(e).context("c_d band of the vehicle"));
         }
+        other => other?,
     };
-    if let Some(r) = ratio {
-        return Err(ratio_refusal(v, "--ratio", &r.to_string()).into());
-    }
-    let (key, name) = damper_key(v, damper.as_deref())?;
-    let cfg = match spin {
-        Some(text) => {
-            let w = quantity("--spin", text, "rad/s")?;
-            let spin = spin_key(v, "--spin", text)?;
-            with_value(cfg, &spin, w).with_context(|| format!("--spin {text}"))?
-        }
-        None => cfg.clone(),
-    };
-    let start = cfg
-        .vehicle
-        .as_ref()
-        .and_then(|v| v.dampers.iter().find(|d| d.name == name))
-        .map_or(0.0, |d| d.pendulum.damping_coefficient);
-    let b = BoundaryOptions::default();
-    let search = BandSearch {
-        min: b.cd_min,
-        max: b.cd_max,
-        start,
-        threshold: b.threshold,
-        ln_tolerance: ln_tolerance(),
-    };
-    let band = band_key(&cfg, &key, &search).context("c_d band of the vehicle")?;
+    let (name, band) = (found.damper, found.band);
     let out = nutate::output::BoundaryCdVehicleOutput::new(&v.name, &name, band);
     if g.json {
         return print_json(&out);
@@ -110,26 +94,24 @@ fn vehicle_sweep(
     args: &SweepArgs,
     g: &Global,
 ) -> anyhow::Result<()> {
-    if let Some(r) = &args.ratios {
-        return Err(ratio_refusal(v, "--ratios", r).into());
-    }
     let max = g.max_points;
-    let mut axes: Vec<(String, Vec<f64>)> = Vec::new();
-    if let Some(s) = &args.spins {
-        axes.push((
-            spin_key(v, "--spins", s)?,
-            parse_list("--spins", s, "rad/s", max)?,
-        ));
-    }
-    // The damper is checked even without --cds: a wrong name is an error, not ignored.
-    let damper = if args.cds.is_some() || args.damper.is_some() {
-        Some(damper_key(v, args.damper.as_deref())?)
-    } else {
-        None
-    };
-    if let (Some(c), Some((key, _))) = (&args.cds, &damper) {
-        axes.push((key.clone(), parse_list("--cds", c, "N*s/m", max)?));
-    }
+    let spins = args
+        .spins
+        .as_deref()
+        .map(|s| parse_list("--spins", s, "rad/s", max).map(|x| (x, s)))
+        .transpose()?;
+    let cds = args
+        .cds
+        .as_deref()
+        .map(|s| parse_list("--cds", s, "N*s/m", max))
+        .transpose()?;
+    let axes = sweep_axes(
+        cfg,
+        args.ratios.as_deref(),
+        spins,
+        cds,
+        args.damper.as_deref(),
+    )?;
     let total: usize = axes.iter().map(|(_, x)| x.len()).product();
     anyhow::ensure!(
         total <= max,
@@ -139,11 +121,7 @@ fn vehicle_sweep(
             .collect::<Vec<_>>()
             .join(" × ")
     );
-    let refs: Vec<(&str, &[f64])> = axes
-        .iter()
-        .map(|(k, x)| (k.as_str(), x.as_slice()))
-        .collect();
-    let points = grid_keys(cfg, &refs).context("sweep of the vehicle")?;
+    let points = sweep(cfg, &axes).context("sweep of the vehicle")?;
     let keys: Vec<String> = axes.into_iter().map(|(k, _)| k).collect();
     if g.json {
         return print_json(&nutate::output::SweepVehicleOutput {

@@ -171,8 +171,8 @@ pub enum ConfigError {
     #[error(
         "{command} analyses the paper's satellite ([satellite], [array]) only, and this \
          configuration has a [vehicle]: use `nutate eigen`, `linearize`, `eigen \
-         --mode-convergence`, `boundary cd`, `sweep`, `simulate` or `vary` for it, or remove \
-         the [vehicle] section"
+         --mode-convergence`, `boundary cd`, `sweep`, `simulate` or `vary` for it (from \
+         Python: nutate.eigen, linearize, boundary_cd, sweep), or remove the [vehicle] section"
     )]
     VehicleNotSupported {
         /// The command.
@@ -292,8 +292,8 @@ impl NutateConfig {
     }
 
     /// The paper satellite's description for a command that does not take a `[vehicle]` yet
-    /// (`montecarlo`, the Python functions): refused when the configuration has one, rather
-    /// than silently analysing `[satellite]` instead.
+    /// (`montecarlo` and its Python functions): refused when the configuration has one,
+    /// rather than silently analysing `[satellite]` instead.
     ///
     /// # Errors
     /// [`ConfigError::VehicleNotSupported`] naming the command.

@@ -22,6 +22,19 @@ pub struct VehicleOptions {
     pub residual_tolerance: f64,
 }
 
+impl VehicleOptions {
+    /// The options every vehicle command uses: `solver`, with the ε (1/s) and the residual
+    /// tolerance of the configuration's analysis settings (`satellite.analysis`).
+    #[must_use]
+    pub fn from_config(analysis: &nutate_spacecraft::AnalysisConfig, solver: Solver) -> Self {
+        Self {
+            solver,
+            epsilon: analysis.epsilon,
+            residual_tolerance: analysis.residual_tolerance,
+        }
+    }
+}
+
 impl Default for VehicleOptions {
     fn default() -> Self {
         Self {
@@ -84,17 +97,22 @@ fn state_space_of(
         Some(c) => v.linearize_reusing(c)?,
         None => v.linearize()?,
     };
-    let cyclic = cyclic_coordinates(&lin.model);
-    let names: Vec<String> = lin
-        .model
-        .coordinates
-        .iter()
-        .zip(&cyclic)
-        .filter(|(_, c)| **c)
-        .map(|(x, _)| x.name.clone())
-        .collect();
+    let names = cyclic_names(&lin.model);
     let sys = lin.model.state_space(|c| names.contains(&c.name))?;
     Ok((sys, names))
+}
+
+/// The names of the coordinates of a vehicle's linear model that the analysis keeps as rates
+/// only: those whose value enters no force ([`cyclic_coordinates`]), in model order.
+#[must_use]
+pub fn cyclic_names(model: &nutate_core::LinearModel) -> Vec<String> {
+    model
+        .coordinates
+        .iter()
+        .zip(cyclic_coordinates(model))
+        .filter(|(_, c)| *c)
+        .map(|(x, _)| x.name.clone())
+        .collect()
 }
 
 /// Eigen-analysis of a vehicle.
