@@ -14,11 +14,16 @@ pub fn python_default_options() -> AnalysisOptions {
 
 /// `nutate.eigen()` without the Python boundary, call for call as the binding
 /// (`python/src/stability.rs`, `eigen`) makes them: `load_config(None, None)` is
-/// `load_checked(None, &[])` (no `set=`, so no overrides), then `paper_spacecraft` and
-/// `api::stability::eigen` with the default options. The binding adds only argument parsing,
-/// the GIL release around the analysis, and the dict of the result.
+/// `load_checked(None, &[])` (no `set=`, so no overrides), then, the default having no
+/// `[vehicle]`, `spacecraft()` and `api::stability::eigen` with the default options. The
+/// binding adds only argument parsing, the GIL release around the analysis, and the result
+/// (`EigenResult`).
 pub fn eigen_like_python() -> EigenReport {
     let cfg = nutate::api::load_checked(None, &[]).unwrap();
-    let desc = cfg.paper_spacecraft("nutate.eigen").unwrap();
+    assert!(
+        cfg.vehicle.is_none(),
+        "the embedded default has no [vehicle]"
+    );
+    let desc = cfg.spacecraft();
     nutate::api::stability::eigen(&desc, &python_default_options()).unwrap()
 }

@@ -21,13 +21,20 @@ What it does, to be robust on a shared machine:
 * reports medians and minimums of the per-iteration sample means, the median of the
   per-round differences and their spread;
 * times the boundary alone with the hook ``nutate._nutate._eigen_boundary(repeat)``: one
-  analysis, then ``repeat`` times the GIL release and the result's dict, as ``eigen()``
-  does them; ``(t(k + 1) - t(1)) / k`` is that work per call without the Rust work in it.
+  analysis, then ``repeat`` times the GIL release and the result (``EigenResult``), as
+  ``eigen()`` does them; ``(t(k + 1) - t(1)) / k`` is that work per call without the Rust
+  work in it, in wall time and in the process's CPU time (``time.process_time``: on a
+  loaded machine, the time the process ran, not the time it waited for a core). The hook's
+  ``convert`` also times, interleaved with it, ``"all"`` (the result and then every key
+  converted, ``to_dict()``: the coupling reports that the result converts only when asked
+  for) and ``"dict"`` (one plain dict of every key converted at once, as ``eigen()``
+  returned before the result class).
 
 With ``--callgrind`` it counts instructions instead (valgrind's callgrind; independent of
 the machine's load, slow): ``eigen()`` called 21 times against once, the Rust work
 (``examples/eigen_like_python.rs``, same profile) 21 times against once, and the boundary
-hook at 201 against 1, each difference divided by the number of extra calls (Python's
+hook at 201 against 1 (without and with every key converted), each difference divided by
+the number of extra calls (Python's
 string hashing fixed, ``PYTHONHASHSEED=0``, so that dict layouts repeat run to run).
 
 Prints numbers; asserts nothing.
@@ -41,6 +48,7 @@ import statistics
 import subprocess
 import sys
 import tempfile
+import time
 import timeit
 
 # Before numpy loads (nutate imports it): one BLAS thread. nutate makes no BLAS call, but
@@ -96,16 +104,21 @@ def count(profile):
                            "eigen_like_python", profile)
     py = [sys.executable, "-c"]
     loop = "import nutate\nfor _ in range({}): nutate.eigen()"
-    hook = "from nutate import _nutate\n_nutate._eigen_boundary({})"
+    hook = "from nutate import _nutate\n_nutate._eigen_boundary({}, {!r})"
     python, python_tls = per_call(py + [loop.format(21)], py + [loop.format(1)], 20)
     rust, rust_tls = per_call([exe, "21"], [exe, "1"], 20)
-    boundary, _ = per_call(py + [hook.format(201)], py + [hook.format(1)], 200)
+    hook_calls = {c: per_call(py + [hook.format(201, c)], py + [hook.format(1, c)], 200)[0]
+                  for c in ("result", "all", "dict")}
+    boundary = hook_calls["result"]
     print(f"instructions per call (callgrind, profile {profile}):")
     print(f"  nutate.eigen():                {python:12.0f}  (__tls_get_addr {python_tls:9.0f})")
     print(f"  the same Rust work:            {rust:12.0f}  (__tls_get_addr {rust_tls:9.0f})")
     print(f"  difference:                    {python - rust:12.0f} "
           f"({(python - rust) / rust * 100:.2f} % of the Rust work)")
-    print(f"  boundary alone (dict + GIL):   {boundary:12.0f}")
+    print(f"  boundary alone (result + GIL): {boundary:12.0f}")
+    print(f"  the same, every key converted: {hook_calls['all']:12.0f}")
+    print(f"  one plain dict of every key:   {hook_calls['dict']:12.0f}  (eigen() before "
+          f"the result class)")
     print(f"  thread-local look-ups:         {python_tls - rust_tls:12.0f}")
     print(f"  rest:                          {python - rust - boundary - python_tls + rust_tls:12.0f}")
 
@@ -129,13 +142,27 @@ def python_samples(seconds, per_call):
     return [t / number for t in timeit.repeat(nutate.eigen, number=number, repeat=20)]
 
 
-def boundary(k, repeats):
-    """Per-call time (s) of the boundary work alone, one estimate per repeat."""
+def boundary(k, repeats, convert, timer):
+    """Per-call time (s) of the boundary work alone by `timer`, one estimate per repeat
+    (`convert`: the hook's)."""
     out = []
     for _ in range(repeats):
-        t1 = min(timeit.repeat(lambda: _nutate._eigen_boundary(1), number=1, repeat=5))
-        tk = min(timeit.repeat(lambda: _nutate._eigen_boundary(k + 1), number=1, repeat=5))
-        out.append((tk - t1) / k)
+        def best(n):
+            return min(timeit.repeat(lambda: _nutate._eigen_boundary(n, convert), number=1,
+                                     repeat=5, timer=timer))
+        out.append((best(k + 1) - best(1)) / k)
+    return out
+
+
+def boundaries(k, repeats):
+    """The boundary estimates of each hook variant, in wall and CPU time, interleaved (one
+    estimate of each in turn) so that the load's drifts hit all alike."""
+    kinds = [(c, t) for c in ("result", "all", "dict")
+             for t in (time.perf_counter, time.process_time)]
+    out = {kind: [] for kind in kinds}
+    for _ in range(repeats):
+        for c, t in kinds:
+            out[(c, t)] += boundary(k, 1, c, t)
     return out
 
 
@@ -186,9 +213,15 @@ def main():
     q = statistics.quantiles(diffs, n=4) if len(diffs) >= 2 else [diffs[0]] * 3
     print(f"per-round differences: median {us(statistics.median(diffs))}, "
           f"quartiles [{us(q[0])}, {us(q[2])}], range [{us(min(diffs))}, {us(max(diffs))}]")
-    b = boundary(2000, 7)
-    print(f"boundary alone (GIL release + result dict, k = 2000, 7 estimates): "
-          f"median {us(statistics.median(b))}, range [{us(min(b))}, {us(max(b))}]")
+    est = boundaries(2000, 7)
+    print("boundary alone (k = 2000, 7 estimates each, interleaved): median [range]")
+    names = {"result": "GIL release + result (eigen())",
+             "all": "the same, every key converted",
+             "dict": "one plain dict (eigen() before)"}
+    for c in ("result", "all", "dict"):
+        w, p = est[(c, time.perf_counter)], est[(c, time.process_time)]
+        print(f"  {names[c]:32s} wall {us(statistics.median(w))} [{us(min(w))}, "
+              f"{us(max(w))}]   CPU {us(statistics.median(p))} [{us(min(p))}, {us(max(p))}]")
     call = min(timeit.repeat(lambda: nutate.n_s_per_m_to_lbf_s_per_ft(1.0),
                              number=100_000, repeat=7)) / 100_000
     print(f"a call of a one-float PyO3 function (fixed cost of any call): {us(call)}")

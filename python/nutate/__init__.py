@@ -15,6 +15,7 @@ be run from threads or shipped to Dask workers; see docs/python.md.
 from . import _nutate
 from ._nutate import (
     ConfigError,
+    EigenResult,
     LinearModel,
     ModelError,
     ModesError,
@@ -42,6 +43,7 @@ from . import od
 
 __all__ = [
     "ConfigError",
+    "EigenResult",
     "LinearModel",
     "ModelError",
     "ModesError",

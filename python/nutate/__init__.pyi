@@ -2,7 +2,7 @@
 name says otherwise."""
 
 import os
-from typing import Any, Mapping, Optional, Sequence, Tuple, Union
+from typing import Any, Iterator, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -83,13 +83,25 @@ def linearize(
 ) -> LinearModel:
     """The paper satellite's or the [vehicle]'s linearized equations."""
 
+class EigenResult(Mapping[str, Any]):
+    """What eigen() returns: a read-only mapping that reads as the dict of the command's
+    --json (decoupling and builder_coupling converted on first access); pickles as a dict."""
+
+    def __getitem__(self, key: str) -> Any: ...
+    def __iter__(self) -> Iterator[str]: ...
+    def __len__(self) -> int: ...
+    def to_dict(self) -> dict[str, Any]:
+        """A plain, mutable dict of every key."""
+    def copy(self) -> dict[str, Any]:
+        """to_dict()."""
+
 def eigen(
     *,
     config: ConfigArg = None,
     set: SetArg = None,
     solver: str = "auto",
     assembly: str = "lagrange",
-) -> dict[str, Any]:
+) -> EigenResult:
     """eigenvalues (complex numpy; Re 1/s, Im rad/s), labels, modes, nutation_mode, nutation,
     decay_time [s], stable, verdict, solver, max_residual, state_names; the paper's satellite:
     inertia_ratio, spin_rate [rad/s], eq3_nutation_frequency [rad/s], decoupling,

@@ -10,6 +10,7 @@ mod model;
 mod montecarlo;
 mod od;
 mod pyser;
+mod result;
 mod spectrum;
 mod stability;
 mod strings;
@@ -61,6 +62,11 @@ fn _nutate(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(model::linearize, m)?)?;
     m.add_function(wrap_pyfunction!(model::_linear_model_from_json, m)?)?;
     m.add_class::<model::LinearModel>()?;
+    m.add_class::<result::EigenResult>()?;
+    // Reads as a dict: a Mapping for isinstance and for code that dispatches on it.
+    py.import("collections.abc")?
+        .getattr("Mapping")?
+        .call_method1("register", (py.get_type::<result::EigenResult>(),))?;
     m.add_function(wrap_pyfunction!(stability::eigen, m)?)?;
     m.add_function(wrap_pyfunction!(stability::_eigen_boundary, m)?)?;
     m.add_function(wrap_pyfunction!(stability::boundary_cd, m)?)?;

@@ -4,6 +4,7 @@
 use crate::convert::{load_config, numbers, ser_to_py, vector};
 use crate::errors::{self, to_py_err};
 use crate::pyser::to_python_with;
+use crate::result::{Coupling, EigenResult};
 use crate::spectrum::spectrum_items;
 use crate::strings::Strings;
 use numpy::PyArray1;
@@ -17,6 +18,7 @@ use nutate::stability::{AnalysisOptions, EigenReport, Solver};
 use pyo3::intern;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
+use std::sync::Arc;
 
 fn solver(name: &str) -> PyResult<Solver> {
     match name {
@@ -41,8 +43,10 @@ fn assembly(name: &str) -> PyResult<AssemblyKind> {
 
 /// Eigen-analysis of the configured satellite, or of its ``[vehicle]`` (``nutate eigen``).
 ///
-/// Returns a dict: ``eigenvalues`` (complex numpy array, Re in 1/s, Im in rad/s, one per mode
-/// in the order of ``modes``), ``labels`` (dominant coordinate group of each mode),
+/// Returns an ``EigenResult``: a read-only mapping that reads as a dict of the command's
+/// ``--json`` (``to_dict()`` gives that dict; ``decoupling`` and ``builder_coupling`` are
+/// converted when first read). Keys: ``eigenvalues`` (complex numpy array, Re in 1/s, Im in
+/// rad/s, one per mode in the order of ``modes``), ``labels`` (dominant coordinate group of each mode),
 /// ``modes`` (list of dicts: re [1/s], im [rad/s], frequency [rad/s], decay_time [s; inf
 /// for a neutral mode, |Re| ≤ ε], label, participation), ``nutation_mode`` (index),
 /// ``nutation`` (re, im, frequency, decay_time), ``decay_time`` (nutation decay time
@@ -64,7 +68,7 @@ pub(crate) fn eigen<'py>(
     set: Option<&Bound<'py, PyDict>>,
     solver: &str,
     assembly: &str,
-) -> PyResult<Bound<'py, PyDict>> {
+) -> PyResult<EigenResult> {
     let cfg = load_config(config, set)?;
     let options = AnalysisOptions {
         assembly: self::assembly(assembly)?,
@@ -78,19 +82,25 @@ pub(crate) fn eigen<'py>(
     let rep = py
         .detach(|| analyze(&desc, &options))
         .map_err(|e| to_py_err(&e))?;
-    report_dict(py, &rep)
+    let d = report_dict(&Strings::new(py), &rep)?;
+    let coupling = Coupling {
+        decoupling: rep.decoupling,
+        builder_coupling: rep.builder_coupling,
+    };
+    Ok(EigenResult::new(d, Some(Arc::new(coupling))))
 }
 
-/// The dict `eigen` returns for the paper satellite's `rep` (its docstring lists the keys).
+/// The keys of `eigen`'s result for the paper satellite's `rep` that are converted at once
+/// (its docstring lists them; `decoupling` and `builder_coupling` wait in [`Coupling`]).
 ///
 /// Its cost is that of the Python objects, so none is made twice: the keys are PyO3's
-/// interned strings, the group and coordinate names that every mode and coupling entry
-/// repeats come from one [`Strings`] table per call ([`spectrum_items`]), and a sequence of
-/// numbers becomes its list directly. python/bench/eigen_overhead.py measures it.
-fn report_dict<'py>(py: Python<'py>, rep: &EigenReport) -> PyResult<Bound<'py, PyDict>> {
-    let s = Strings::new(py);
+/// interned strings, the group names that every mode repeats come from one [`Strings`]
+/// table per call ([`spectrum_items`]), and a sequence of numbers becomes its list directly.
+/// python/bench/eigen_overhead.py measures it.
+fn report_dict<'py>(s: &Strings<'py>, rep: &EigenReport) -> PyResult<Bound<'py, PyDict>> {
+    let py = s.py();
     let d = PyDict::new(py);
-    spectrum_items(&d, &s, &rep.modes, rep.nutation_mode, &rep.verdict)?;
+    spectrum_items(&d, s, &rep.modes, rep.nutation_mode, &rep.verdict)?;
     d.set_item(intern!(py, "inertia_ratio"), rep.inertia_ratio)?;
     d.set_item(intern!(py, "spin_rate"), rep.spin_rate)?;
     d.set_item(
@@ -101,14 +111,6 @@ fn report_dict<'py>(py: Python<'py>, rep: &EigenReport) -> PyResult<Bound<'py, P
     d.set_item(intern!(py, "max_residual"), rep.max_residual)?;
     // Each name once: made directly, not through the table.
     d.set_item(intern!(py, "state_names"), &rep.state_names)?;
-    d.set_item(
-        intern!(py, "decoupling"),
-        to_python_with(&s, &rep.decoupling)?,
-    )?;
-    d.set_item(
-        intern!(py, "builder_coupling"),
-        to_python_with(&s, &rep.builder_coupling)?,
-    )?;
     d.set_item(intern!(py, "assembly"), rep.assembly.name())?;
     Ok(d)
 }
@@ -116,22 +118,66 @@ fn report_dict<'py>(py: Python<'py>, rep: &EigenReport) -> PyResult<Bound<'py, P
 /// Not API: the benchmark hook of python/bench/eigen_overhead.py. One analysis of the
 /// default configuration as ``eigen()`` makes it, then ``repeat`` (≥ 1) times the per-call
 /// boundary work of ``eigen()`` after its Rust work: a GIL release and re-acquisition
-/// around nothing, and the result's dict. Returns the last dict (equal to ``eigen()``'s).
-/// Timing ``repeat = k + 1`` against ``repeat = 1`` gives k times that work alone.
+/// around nothing, and the result. ``convert``: "result" — the ``EigenResult`` as
+/// ``eigen()`` makes it (its coupling reports shared, where ``eigen()`` moves them); "all"
+/// — that result and every key converted (``to_dict()``), the cost for a caller who reads
+/// everything; "dict" — a plain dict of every key converted at once, as ``eigen()``
+/// returned before the result class (for comparison). Returns the last result (equal to
+/// ``eigen()``'s). Timing ``repeat = k + 1`` against ``repeat = 1`` gives k times that work
+/// alone.
 #[pyfunction]
-pub(crate) fn _eigen_boundary(py: Python<'_>, repeat: usize) -> PyResult<Bound<'_, PyDict>> {
+#[pyo3(signature = (repeat, convert="result"))]
+pub(crate) fn _eigen_boundary<'py>(
+    py: Python<'py>,
+    repeat: usize,
+    convert: &str,
+) -> PyResult<Bound<'py, PyAny>> {
     let options = AnalysisOptions {
         assembly: AssemblyKind::Lagrange,
         solver: Solver::Auto,
     };
     let desc = load_config(None, None)?.spacecraft();
     let rep = analyze(&desc, &options).map_err(|e| to_py_err(&e))?;
-    let mut d = report_dict(py, &rep)?;
+    // Made once and shared by every result (eigen() moves its report's into a new one).
+    let coupling = Arc::new(Coupling {
+        decoupling: rep.decoupling.clone(),
+        builder_coupling: rep.builder_coupling.clone(),
+    });
+    let result = || -> PyResult<EigenResult> {
+        Ok(EigenResult::new(
+            report_dict(&Strings::new(py), &rep)?,
+            Some(Arc::clone(&coupling)),
+        ))
+    };
+    let make = || -> PyResult<Bound<'py, PyAny>> {
+        match convert {
+            "result" => Ok(Bound::new(py, result()?)?.into_any()),
+            "all" => {
+                let r = result()?;
+                std::hint::black_box(r.to_dict(py)?);
+                Ok(Bound::new(py, r)?.into_any())
+            }
+            "dict" => {
+                let s = Strings::new(py);
+                let d = report_dict(&s, &rep)?;
+                d.set_item("decoupling", to_python_with(&s, &rep.decoupling)?)?;
+                d.set_item(
+                    "builder_coupling",
+                    to_python_with(&s, &rep.builder_coupling)?,
+                )?;
+                Ok(d.into_any())
+            }
+            other => Err(errors::config(&format!(
+                "convert = {other:?}: must be \"result\", \"all\" or \"dict\""
+            ))),
+        }
+    };
+    let mut r = make()?;
     for _ in 1..repeat {
         py.detach(|| std::hint::black_box(&rep));
-        d = report_dict(py, &rep)?;
+        r = make()?;
     }
-    Ok(d)
+    Ok(r)
 }
 
 /// The band [c_d1, c_d2] of stabilizing damper coefficients (``nutate boundary cd``).

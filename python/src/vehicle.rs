@@ -4,6 +4,7 @@
 
 use crate::convert::ser_to_py;
 use crate::errors::to_py_err;
+use crate::result::EigenResult;
 use crate::spectrum::spectrum_items;
 use crate::strings::Strings;
 use numpy::IntoPyArray;
@@ -33,11 +34,11 @@ pub(crate) fn eigen<'py>(
     cfg: &NutateConfig,
     v: &Vehicle,
     solver: Solver,
-) -> PyResult<Bound<'py, PyDict>> {
+) -> PyResult<EigenResult> {
     let rep = py
         .detach(|| api::eigen(v, &cfg.satellite.analysis, solver))
         .map_err(|e| to_py_err(&e))?;
-    report_dict(py, &rep)
+    Ok(EigenResult::new(report_dict(py, &rep)?, None))
 }
 
 /// The dict of a vehicle report: the spectrum as for the paper's satellite

@@ -1,9 +1,12 @@
 """numpy arrays in and out, the state-space form, pickling, and threads."""
 
+import collections.abc
+import pathlib
 import pickle
 import threading
 
 import numpy as np
+import pytest
 
 import nutate
 
@@ -88,12 +91,49 @@ def test_modes_units():
 
 def test_the_benchmark_hook_returns_what_eigen_returns():
     # python/bench/eigen_overhead.py times the boundary with this hook; what it converts must
-    # be eigen()'s result (the same dict, eigenvalues to the bit), however often it converts.
+    # be eigen()'s result (the same keys and values, eigenvalues to the bit), however often it
+    # converts and in each of its forms (the result, the result read whole, the plain dict).
     want = nutate.eigen()
-    for repeat in (1, 3):
-        got = nutate._nutate._eigen_boundary(repeat)
+    for repeat, convert in [(1, "result"), (3, "result"), (2, "all"), (2, "dict")]:
+        got = nutate._nutate._eigen_boundary(repeat, convert)
+        assert isinstance(got, dict) == (convert == "dict")
         assert got.keys() == want.keys()
         assert got["eigenvalues"].tobytes() == want["eigenvalues"].tobytes()
         assert {k: v for k, v in got.items() if k != "eigenvalues"} == {
             k: v for k, v in want.items() if k != "eigenvalues"
         }
+
+
+def test_eigen_result_reads_as_a_dict():
+    r = nutate.eigen()
+    assert isinstance(r, nutate.EigenResult) and isinstance(r, collections.abc.Mapping)
+    d = r.to_dict()
+    assert type(d) is dict and dict(r) == d and r == d and d == r and r == r
+    assert list(r) == list(d) == list(r.keys()) and len(r) == len(d)
+    assert r.keys() == d.keys() and list(r.values()) == list(d.values())
+    assert "decoupling" in r and "builder_coupling" in r and "nope" not in r
+    assert r.get("nope") is None and r.get("nope", 3) == 3 and r.get("stable") is r["stable"]
+    with pytest.raises(KeyError, match="nope"):
+        r["nope"]
+    # Converted once, on first access.
+    assert r["builder_coupling"] is r["builder_coupling"]
+    # A plain dict is mutable and independent; the result is read-only and unhashable.
+    d["extra"] = 1
+    assert "extra" not in r
+    with pytest.raises(TypeError):
+        r["extra"] = 1
+    with pytest.raises(TypeError):
+        hash(r)
+    # It pickles (to Dask workers and back) as its dict.
+    back = pickle.loads(pickle.dumps(r))
+    assert type(back) is dict and back.keys() == r.keys()
+    assert np.array_equal(back["eigenvalues"], r["eigenvalues"])
+    assert {k: v for k, v in back.items() if k != "eigenvalues"} == {
+        k: v for k, v in r.items() if k != "eigenvalues"
+    }
+    assert repr(r).startswith("EigenResult({")
+    # A vehicle's result has no lazy keys: the same mapping.
+    path = pathlib.Path(__file__).parents[2] / "examples" / "spacecraft" / "single_spin_sink.toml"
+    v = nutate.eigen(config=path)
+    assert isinstance(v, nutate.EigenResult) and "decoupling" not in v
+    assert list(v) == list(v.to_dict())

@@ -91,6 +91,10 @@ def test_eigen(cli, overrides, solver, assembly):
     n = want["modes"][want["nutation_mode"]]
     assert got["decay_time"] == n["decay_time"]
     assert got["nutation"]["re"] == n["re"]
+    # Converted on first access (EigenResult), equal to the command's.
+    for key in ("decoupling", "builder_coupling", "solver", "max_residual", "state_names",
+                "assembly"):
+        assert got[key] == want[key], key
 
 
 @pytest.mark.parametrize("ratio,spin", [(None, None), (0.6, None), (None, 9.65)])
