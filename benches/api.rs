@@ -27,10 +27,7 @@ fn python_baseline(c: &mut Criterion) {
     g.bench_function("load_checked_default_config", |b| {
         b.iter(|| black_box(nutate::api::load_checked(None, &[]).unwrap()))
     });
-    let desc = nutate::api::load_checked(None, &[])
-        .unwrap()
-        .paper_spacecraft("nutate.eigen")
-        .unwrap();
+    let desc = nutate::api::load_checked(None, &[]).unwrap().spacecraft();
     let options = python_default_options();
     g.bench_function("eigen_checked_description", |b| {
         b.iter(|| black_box(nutate::api::stability::eigen(black_box(&desc), &options).unwrap()))

@@ -524,7 +524,7 @@ mod tests {
         .unwrap_err();
         assert!(
             matches!(&e, VaryError::Config { key, value, .. }
-                if key == "satellite.damper.mass" && *value == -1.0),
+                if key == "satellite.damper.mass" && value.to_bits() == (-1.0f64).to_bits()),
             "{e}"
         );
     }

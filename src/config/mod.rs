@@ -167,17 +167,6 @@ fn parse_hint(message: &str, input: &Value) -> Option<String> {
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum ConfigError {
-    /// The configuration has a `[vehicle]` but the command analyses the paper's satellite only.
-    #[error(
-        "{command} analyses the paper's satellite ([satellite], [array]) only, and this \
-         configuration has a [vehicle]: use `nutate eigen`, `linearize`, `eigen \
-         --mode-convergence`, `boundary cd`, `sweep`, `simulate` or `vary` for it (from \
-         Python: nutate.eigen, linearize, boundary_cd, sweep), or remove the [vehicle] section"
-    )]
-    VehicleNotSupported {
-        /// The command.
-        command: String,
-    },
     /// A `[vehicle]` appendage's modal file could not be loaded.
     #[error("configuration {path}: loading the vehicle's modal files")]
     Vehicle {
@@ -328,24 +317,6 @@ impl NutateConfig {
         } else {
             Err(ConfigError::Invalid { problems })
         }
-    }
-
-    /// The paper satellite's description for a command that does not take a `[vehicle]` yet
-    /// (`montecarlo` and its Python functions): refused when the configuration has one,
-    /// rather than silently analysing `[satellite]` instead.
-    ///
-    /// # Errors
-    /// [`ConfigError::VehicleNotSupported`] naming the command.
-    pub fn paper_spacecraft(
-        &self,
-        command: &str,
-    ) -> Result<nutate_spacecraft::Spacecraft, ConfigError> {
-        if self.vehicle.is_some() {
-            return Err(ConfigError::VehicleNotSupported {
-                command: command.into(),
-            });
-        }
-        Ok(self.spacecraft())
     }
 
     /// The spacecraft description: the satellite section with its wing.
