@@ -58,17 +58,24 @@
 //! # Ok::<(), nutate_eigen::EigenError>(())
 //! ```
 
+mod aed;
 mod balance;
+mod bulges;
 mod cdiv;
 mod checked;
+mod dense;
 mod error;
 mod hessenberg;
 mod householder;
 mod hsein;
 mod lu;
+mod multishift;
 mod options;
 mod pairs;
 mod qr;
+mod reorder;
+#[cfg(test)]
+mod schur_tests;
 mod solver;
 mod trevc;
 mod workspace;

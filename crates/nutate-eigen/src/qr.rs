@@ -45,14 +45,31 @@ pub(crate) fn francis_qr(
     ihi: usize,
     wr: &mut [f64],
     wi: &mut [f64],
-    mut z: Option<&mut [f64]>,
+    z: Option<&mut [f64]>,
     iteration_factor: usize,
 ) -> Result<usize, Stall> {
-    let wantt = z.is_some();
     for j in (0..ilo).chain(ihi + 1..n) {
         wr[j] = h[at(n, j, j)];
         wi[j] = 0.0;
     }
+    francis_block(h, n, ilo, ihi, wr, wi, z, iteration_factor)
+}
+
+/// [`francis_qr`] on the block ilo..=ihi only: the eigenvalues outside it (`wr`, `wi`
+/// there) are left as they are. With `z = Some(..)` the whole of H and Z are updated (the
+/// Schur form); without, only the block.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn francis_block(
+    h: &mut [f64],
+    n: usize,
+    ilo: usize,
+    ihi: usize,
+    wr: &mut [f64],
+    wi: &mut [f64],
+    mut z: Option<&mut [f64]>,
+    iteration_factor: usize,
+) -> Result<usize, Stall> {
+    let wantt = z.is_some();
     if ilo == ihi {
         wr[ilo] = h[at(n, ilo, ilo)];
         wi[ilo] = 0.0;
@@ -166,7 +183,7 @@ fn rotate(x: &mut [f64], y: &mut [f64], c: f64, s: f64) {
 /// The highest k in l..=i with a negligible subdiagonal h[k, k−1] (k = l when none is).
 #[inline]
 #[allow(clippy::too_many_arguments)]
-fn deflation_point(
+pub(crate) fn deflation_point(
     h: &[f64],
     n: usize,
     ilo: usize,
@@ -321,7 +338,7 @@ fn bulge_start(h: &[f64], n: usize, l: usize, i: usize, s: Shifts, ulp: f64) -> 
 /// One implicit double-shift sweep from row m to row i, chasing the bulge with 3×3 (last:
 /// 2×2) reflectors; rows are updated in columns k..=i2, columns in rows i1..=min(k+3, i).
 #[allow(clippy::too_many_arguments)]
-fn sweep(
+pub(crate) fn sweep(
     h: &mut [f64],
     n: usize,
     m: usize,

@@ -2,8 +2,9 @@
 
 use crate::balance::{Balanced, back_transform, balance, norm2};
 use crate::hessenberg::{Extent, apply_q, clear_below_subdiagonal, form_q, reduce};
+use crate::multishift::{Params, Scratch, multishift_qr};
 use crate::pairs::{Eigenpairs, Select};
-use crate::qr::{Stall, francis_qr};
+use crate::qr::Stall;
 use crate::{C64, EigenError, Options, Solver};
 use nalgebra::{DMatrix, DMatrixView, DMatrixViewMut};
 
@@ -32,6 +33,8 @@ pub struct Workspace {
     cv: Vec<C64>,
     balanced: Option<Balanced>,
     sweeps: usize,
+    /// Buffers of the multishift iteration with aggressive early deflation.
+    multishift: Scratch,
 }
 
 /// Square and finite, or the typed reason why not.
@@ -119,7 +122,7 @@ impl Workspace {
         } else {
             None
         };
-        let r = francis_qr(
+        let r = multishift_qr(
             &mut self.h,
             n,
             b.ilo,
@@ -128,6 +131,8 @@ impl Workspace {
             &mut self.wi,
             z,
             opts.iteration_factor,
+            Params::for_order(b.ihi + 1 - b.ilo),
+            &mut self.multishift,
         );
         match r {
             Ok(s) => {
