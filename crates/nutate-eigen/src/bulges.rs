@@ -180,6 +180,10 @@ pub(crate) fn multishift_sweep(
             }
         }
         for step in s0..=s1 {
+            // Rows of U that can be non-zero in the columns of this step's reflectors: from
+            // where the bulge stood at the chunk's start, down to the lowest bulge's reach
+            // (`dlaqr5`'s row limits; U is otherwise the identity there).
+            let u_hi = (ktop + step + 2 - r0).min(w - 1);
             for b in 0..nb {
                 if step < 3 * b {
                     break;
@@ -241,7 +245,9 @@ pub(crate) fn multishift_sweep(
                 left(h, n, r, m, &v, tau, r, r1);
                 right(h, n, r, m, &v, tau, r0, (r + 3).min(kbot));
                 if accumulate {
-                    right(&mut s.u, w, r - r0, m, &v, tau, 0, w - 1);
+                    let c = r - r0;
+                    let lo = (c + s0).saturating_sub(step);
+                    right(&mut s.u, w, c, m, &v, tau, lo, u_hi);
                 } else if let Some(z) = z.as_deref_mut() {
                     right(z, n, r, m, &v, tau, 0, n - 1);
                 }

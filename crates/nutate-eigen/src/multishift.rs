@@ -20,9 +20,21 @@ const fn at(n: usize, i: usize, j: usize) -> usize {
     i + j * n
 }
 
-/// Below this order the whole matrix goes to the double-shift iteration ([`crate::qr`]).
-/// Measured on the satellite state matrices (docs/eigen.md).
-pub(crate) const CROSSOVER: usize = 75;
+/// Below these orders (of the balanced block) the whole matrix goes to the double-shift
+/// iteration ([`crate::qr`]). Measured on the satellite state matrices (instruction counts
+/// and side-by-side times, docs/eigen.md): with the Schur form the multishift path does
+/// fewer instructions from n = 60 on (5 % at 60, 12–14 % at 90–110, 23 % at 160, 33 % at
+/// 300); for eigenvalues only — where the double-shift iteration updates only the active
+/// block and AED still needs the window's Schur vectors — it does 5–15 % more up to
+/// n = 210 and breaks even around 250 (−3 % at 260).
+pub(crate) const CROSSOVER_SCHUR: usize = 60;
+/// See [`CROSSOVER_SCHUR`]: the crossover without Schur vectors.
+pub(crate) const CROSSOVER_VALUES: usize = 250;
+
+/// Active blocks below this order (the top of the matrix, once the bottom has deflated)
+/// are finished by the double-shift iteration in place: for them the window's Schur
+/// factorization costs more than it saves. Measured (docs/eigen.md).
+pub(crate) const SMALL_BLOCK: usize = 40;
 
 /// Iterations without deflation after which the window size is varied (`dlaqr0` KEXNW).
 const KEXNW: usize = 5;
@@ -34,6 +46,9 @@ const NIBBLE: usize = 14;
 /// Tuning of the iteration.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) struct Params {
+    /// Matrices whose balanced block is of order below this go to the double-shift
+    /// iteration entirely.
+    pub crossover: usize,
     /// Active blocks of order below this are finished by the double-shift iteration.
     pub small: usize,
     /// Deflation window (before the `dlaqr0` adjustments).
@@ -46,8 +61,8 @@ impl Params {
     /// `iparmq`'s recommendations for an active block of order nh (shifts: 2 below 30, 4
     /// below 60, 10 below 150, then nh / round(log₂ nh); the window equal to the shift
     /// count up to nh = 500, 3/2 of it above), and the double-shift iteration below
-    /// [`CROSSOVER`].
-    pub(crate) fn for_order(nh: usize) -> Self {
+    /// [`CROSSOVER_SCHUR`] (`schur`: the Schur form is wanted) or [`CROSSOVER_VALUES`].
+    pub(crate) fn for_order(nh: usize, schur: bool) -> Self {
         let mut ns = if nh < 30 {
             2
         } else if nh < 60 {
@@ -63,7 +78,12 @@ impl Params {
         ns = (ns - ns % 2).max(2);
         let window = if nh <= 500 { ns } else { 3 * ns / 2 };
         Self {
-            small: CROSSOVER,
+            crossover: if schur {
+                CROSSOVER_SCHUR
+            } else {
+                CROSSOVER_VALUES
+            },
+            small: SMALL_BLOCK,
             window,
             shifts: ns,
         }
@@ -95,7 +115,7 @@ pub(crate) fn multishift_qr(
     scratch: &mut Scratch,
 ) -> Result<usize, Stall> {
     let nh0 = ihi + 1 - ilo;
-    if nh0 < params.small.max(12) {
+    if nh0 < params.crossover.max(12) {
         return francis_qr(h, n, ilo, ihi, wr, wi, z, iteration_factor);
     }
     let wantt = z.is_some();

@@ -399,6 +399,7 @@ fn check_multishift(a: &[f64], n: usize, params: Params, exact: Option<&[C64]>) 
 
 fn forced(window: usize, shifts: usize) -> Params {
     Params {
+        crossover: 12,
         small: 12,
         window,
         shifts,

@@ -131,7 +131,7 @@ impl Workspace {
             &mut self.wi,
             z,
             opts.iteration_factor,
-            Params::for_order(b.ihi + 1 - b.ilo),
+            Params::for_order(b.ihi + 1 - b.ilo, schur),
             &mut self.multishift,
         );
         match r {
