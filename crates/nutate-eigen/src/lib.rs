@@ -10,7 +10,11 @@
 //! 2. Householder reduction to upper Hessenberg form;
 //! 3. Francis double-shift implicit QR with deflation, updating only the active block when
 //!    only eigenvalues are wanted, and with a bounded iteration budget (a typed
-//!    [`EigenError::NoConvergence`], never an endless loop);
+//!    [`EigenError::NoConvergence`], never an endless loop); above a measured order (60 with
+//!    the Schur form, 250 for eigenvalues only) the multishift iteration of LAPACK's
+//!    `dhseqr` family instead: aggressive early deflation on a trailing window with
+//!    reordering of its Schur form, and chains of small bulges whose reflectors are
+//!    accumulated and applied by matrix–matrix products;
 //! 4. for all eigenvectors: the real Schur form with Z accumulated, the vectors of the
 //!    quasi-triangular factor by back-substitution, V = Z X, balancing undone — O(n³);
 //!    for a few eigenvectors: inverse iteration with the O(n²) LU of the Hessenberg H − λ𝟙.

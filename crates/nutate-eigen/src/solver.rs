@@ -58,7 +58,10 @@ pub enum Task {
 ///   nalgebra's `try_schur` above n = 20; level with nalgebra at n = 10);
 /// - all eigenpairs: this crate up to n = 100, faer's blocked multishift QR above (faer
 ///   wins at n = 110 and from n = 160 on in every run, by 1.3–1.6× at n ≥ 210; between 90
-///   and 150 the order changes from run to run, within ±20 %);
+///   and 150 the order changes from run to run, within ±20 %). Re-measured after this
+///   crate's own multishift iteration with aggressive early deflation (used for the Schur
+///   form from n = 60): faer is still 11–49 % faster at n = 110 and 140–300, level at
+///   120–130, so the row stays;
 /// - selected eigenpairs: this crate (eigenvalues plus O(n²) per vector; faer has no
 ///   selective path).
 pub const DECISION_TABLE: &[(Task, usize, Solver)] = &[

@@ -83,8 +83,11 @@ impl Workspace {
         w
     }
 
-    /// QR sweeps of the last successful iteration (a cost measure: about 2–4 per eigenvalue
-    /// pair for a well-behaved matrix).
+    /// QR sweeps of the last successful iteration (a cost measure). Below the multishift
+    /// crossovers each sweep chases one double-shift bulge (about 2–4 per eigenvalue pair for
+    /// a well-behaved matrix); above them a sweep chases a chain of up to ns/2 bulges
+    /// (ns = 10–36 shifts, docs/eigen.md) and counts once, and the sweeps of the
+    /// double-shift iteration that finishes small blocks are added.
     #[must_use]
     pub fn last_sweeps(&self) -> usize {
         self.sweeps
