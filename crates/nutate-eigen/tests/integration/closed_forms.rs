@@ -1,6 +1,8 @@
 //! Eigenvalues and eigenvectors of matrices whose spectra are known in closed form.
 
-use crate::common::{companion, match_distances, poly_from_real_roots, pseudo_random};
+use crate::common::{
+    companion, cyclic_companion, cyclic_roots, match_distances, poly_from_real_roots, pseudo_random,
+};
 use approx::assert_relative_eq;
 use nalgebra::DMatrix;
 use nutate_eigen::{
@@ -67,17 +69,10 @@ fn companion_matrix_with_complex_roots_of_unity() {
 #[test]
 fn cyclic_companion_x10_terminates_with_exact_moduli() {
     let n = 10;
-    let mut a = DMatrix::zeros(n, n);
-    for i in 1..n {
-        a[(i, i - 1)] = 1.0;
-    }
-    a[(0, n - 1)] = 1.7748;
+    let a = cyclic_companion(n, 1.7748);
     let mut ws = Workspace::new();
     let l = ws.eigenvalues(&a, &Options::default()).unwrap().to_vec();
-    let r = 1.7748_f64.powf(0.1);
-    let expected: Vec<C64> = (0..n)
-        .map(|k| C64::from_polar(r, 2.0 * std::f64::consts::PI * k as f64 / n as f64))
-        .collect();
+    let expected = cyclic_roots(n, 1.7748);
     // A scaled orthogonal matrix (normal): errors of a few ε‖A‖.
     for d in match_distances(&l, &expected) {
         assert!(d < 50.0 * EPS, "error {d:e}");
@@ -90,11 +85,7 @@ fn cyclic_companion_x10_terminates_with_exact_moduli() {
 fn a_spent_iteration_budget_is_a_typed_error() {
     // One iteration per deflation (the smallest budget) cannot finish the cyclic matrix.
     let n = 10;
-    let mut a = DMatrix::zeros(n, n);
-    for i in 1..n {
-        a[(i, i - 1)] = 1.0;
-    }
-    a[(0, n - 1)] = 1.7748;
+    let a = cyclic_companion(n, 1.7748);
     let opts = Options::default()
         .with_iteration_factor(1)
         .with_balancing(Balancing::None);

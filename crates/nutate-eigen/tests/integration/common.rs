@@ -64,3 +64,34 @@ pub fn pseudo_random(n: usize, seed: u64) -> DMatrix<f64> {
         (s >> 11) as f64 / (1u64 << 52) as f64 - 1.0
     })
 }
+
+/// The cyclic companion matrix of xⁿ = c (ones on the subdiagonal, c in the top right
+/// corner): its eigenvalues are c^(1/n) e^(2πik/n), k = 0 … n − 1.
+pub fn cyclic_companion(n: usize, c: f64) -> DMatrix<f64> {
+    let mut a = DMatrix::zeros(n, n);
+    for i in 1..n {
+        a[(i, i - 1)] = 1.0;
+    }
+    a[(0, n - 1)] = c;
+    a
+}
+
+/// The roots of xⁿ = c (the eigenvalues of [`cyclic_companion`]).
+pub fn cyclic_roots(n: usize, c: f64) -> Vec<C64> {
+    let r = c.powf(1.0 / n as f64);
+    (0..n)
+        .map(|k| C64::from_polar(r, 2.0 * std::f64::consts::PI * k as f64 / n as f64))
+        .collect()
+}
+
+/// Condition numbers κ_k = ‖y_k‖‖x_k‖/|y_kᴴx_k| from the right vectors V (unit columns) and
+/// the left ones, the rows of V⁻¹ (y_kᴴ V = e_kᵀ, so y_kᴴ x_k = 1). None if V is singular
+/// to working precision (a defective matrix, where the first-order bound does not hold).
+pub fn condition_numbers(v: &DMatrix<C64>) -> Option<Vec<f64>> {
+    let inv = v.clone().try_inverse()?;
+    Some(
+        (0..v.ncols())
+            .map(|k| inv.row(k).norm() * v.column(k).norm())
+            .collect(),
+    )
+}

@@ -5,7 +5,9 @@
 //! the double-shift iteration, so comparing it with the eigenpairs' values compares the two
 //! iterations.
 
-use crate::common::{match_distances, pseudo_random};
+use crate::common::{
+    condition_numbers, cyclic_companion, cyclic_roots, match_distances, pseudo_random,
+};
 use nalgebra::DMatrix;
 use nutate_eigen::{
     Balancing, C64, EigenError, Options, Select, Solver, SolverChoice, Workspace, faer_eigenvalues,
@@ -23,16 +25,6 @@ fn large_matrices() -> impl Strategy<Value = DMatrix<f64>> {
             DMatrix::from_fn(n, n, |i, j| m[(i, j)] * 10f64.powf(e[i] - e[j]))
         })
     })
-}
-
-/// κ_k from the right vectors (unit columns) and the rows of their inverse.
-fn condition_numbers(v: &DMatrix<C64>) -> Option<Vec<f64>> {
-    let inv = v.clone().try_inverse()?;
-    Some(
-        (0..v.ncols())
-            .map(|k| inv.row(k).norm() * v.column(k).norm())
-            .collect(),
-    )
 }
 
 proptest! {
@@ -76,15 +68,8 @@ proptest! {
 #[test]
 fn large_cyclic_companion_matrices() {
     for (n, c) in [(120, 1.7748), (90, 1.0), (200, 0.5), (260, 1.7748)] {
-        let mut a = DMatrix::zeros(n, n);
-        for i in 1..n {
-            a[(i, i - 1)] = 1.0;
-        }
-        a[(0, n - 1)] = c;
-        let r = f64::powf(c, 1.0 / n as f64);
-        let exact: Vec<C64> = (0..n)
-            .map(|k| C64::from_polar(r, 2.0 * std::f64::consts::PI * k as f64 / n as f64))
-            .collect();
+        let a = cyclic_companion(n, c);
+        let exact = cyclic_roots(n, c);
         let mut ws = Workspace::new();
         let got = ws.eigenvalues(&a, &Options::default()).unwrap().to_vec();
         let tol = 20.0 * n as f64 * EPS * a.norm();
@@ -146,11 +131,7 @@ fn many_lightly_damped_pairs() {
 #[test]
 fn the_multishift_budget_is_bounded_and_typed() {
     let n = 100;
-    let mut a = DMatrix::zeros(n, n);
-    for i in 1..n {
-        a[(i, i - 1)] = 1.0;
-    }
-    a[(0, n - 1)] = 1.7748;
+    let a = cyclic_companion(n, 1.7748);
     let opts = Options::default()
         .with_iteration_factor(1)
         .with_balancing(Balancing::None);

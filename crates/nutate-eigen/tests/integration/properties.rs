@@ -1,8 +1,9 @@
 //! Invariants on random matrices: eigenvalue sets agree with faer's within a bound argued
 //! from each eigenvalue's condition number, and every computed pair has a small residual.
 
+use crate::common::condition_numbers;
 use nalgebra::DMatrix;
-use nutate_eigen::{C64, Options, Select, Workspace, faer_eigenvalues};
+use nutate_eigen::{Options, Select, Workspace, faer_eigenvalues};
 use proptest::prelude::*;
 
 /// Random n×n matrices, entries in [−1, 1], optionally with rows and columns graded by
@@ -17,18 +18,6 @@ fn matrices() -> impl Strategy<Value = DMatrix<f64>> {
                 DMatrix::from_fn(n, n, |i, j| v[i + j * n] * 10f64.powf(e[i] - e[j]))
             })
     })
-}
-
-/// Condition numbers κ_k = ‖y_k‖‖x_k‖/|y_kᴴx_k| from the right vectors V (unit columns) and
-/// the left ones, the rows of V⁻¹ (y_kᴴ V = e_kᵀ, so y_kᴴ x_k = 1). None if V is singular
-/// to working precision (a defective matrix, where the first-order bound does not hold).
-fn condition_numbers(v: &DMatrix<C64>) -> Option<Vec<f64>> {
-    let inv = v.clone().try_inverse()?;
-    Some(
-        (0..v.ncols())
-            .map(|k| inv.row(k).norm() * v.column(k).norm())
-            .collect(),
-    )
 }
 
 proptest! {
