@@ -6,7 +6,7 @@ use crate::config::{InvalidSamples, MonteCarloConfig, check_samples};
 use crate::distribution::{Resolved, stream};
 use crate::error::{MonteCarloError, SampleProblem};
 use crate::keys::KeyPath;
-use crate::run::{Evaluation, Outcome, Progress, Samples};
+use crate::samples::{Evaluation, Outcome, Progress, Samples};
 use crate::sections::cannot_store;
 use nutate_stability::StabilityError;
 use rayon::prelude::*;

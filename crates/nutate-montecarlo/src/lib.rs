@@ -52,6 +52,7 @@ mod draws;
 mod error;
 mod keys;
 mod run;
+mod samples;
 mod sections;
 pub mod stats;
 mod summary;
@@ -64,7 +65,8 @@ pub use config::{
 pub use distribution::{Resolved, stream};
 pub use draws::Draws;
 pub use error::{MonteCarloError, SampleProblem};
-pub use run::{Evaluation, Outcome, Plan, Progress, SamplePlan, Samples, merge, no_progress};
+pub use run::{Plan, SamplePlan, merge};
+pub use samples::{Evaluation, Outcome, Progress, Samples, no_progress};
 pub use summary::{Sensitivity, Summary, summarize};
 pub use vehicle::VehiclePlan;
 

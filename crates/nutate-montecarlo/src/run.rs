@@ -1,60 +1,15 @@
-//! The outcome of a sample, the trait every plan implements ([`SamplePlan`]), the plan of a
-//! run on the paper's satellite (its draws, and the family whose wing modes are shared), and
-//! the merge of chunks.
+//! The trait every plan implements ([`SamplePlan`]), the plan of a run on the paper's
+//! satellite (its draws, and the family whose wing modes are shared), and the merge of
+//! chunks.
 
 use crate::config::MonteCarloConfig;
 use crate::draws::Draws;
 use crate::error::{MonteCarloError, SampleProblem};
+use crate::samples::{Evaluation, Outcome, Progress, Samples};
 use crate::sections::Sections;
 use nutate_spacecraft::Spacecraft;
 use nutate_stability::Family;
-use serde::{Deserialize, Serialize};
-
-/// A progress callback: (samples done, samples in the run), called from worker threads.
-pub type Progress<'a> = &'a (dyn Fn(usize, usize) + Sync);
-
-/// A no-op progress callback.
-pub fn no_progress(_: usize, _: usize) {}
-
-/// What the eigen-analysis of one sample gave.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct Outcome {
-    /// The ε verdict over all modes (no Re λ > ε).
-    pub stable: bool,
-    /// Largest Re λ over all modes (1/s): the stability margin, negative when stable.
-    pub max_growth_rate: f64,
-    /// Re N of the nutation mode (1/s).
-    pub nutation_re: f64,
-    /// |Im N| of the nutation mode (rad/s).
-    pub nutation_frequency: f64,
-    /// Decay time −1/Re N of the nutation (s; negative when it grows).
-    pub decay_time: f64,
-}
-
-/// One sample: its index, the drawn values (in the order of the keys) and its outcome, or why
-/// it was discarded.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Evaluation {
-    /// Sample index in the run.
-    pub index: u64,
-    /// Drawn values, SI, one per uncertain key.
-    pub values: Vec<f64>,
-    /// The analysis result (`None` if discarded).
-    pub outcome: Option<Outcome>,
-    /// Why it was discarded (`invalid_samples = "discard"` only).
-    pub discarded: Option<String>,
-}
-
-/// The evaluated samples of a run or of a chunk of it.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Samples {
-    /// The uncertain keys, in the order of [`Evaluation::values`].
-    pub keys: Vec<String>,
-    /// The run's seed.
-    pub seed: u64,
-    /// The samples, by increasing index.
-    pub evaluations: Vec<Evaluation>,
-}
+use serde::Deserialize;
 
 /// A run of samples, whatever the description it perturbs: the paper's satellite
 /// ([`Plan`]) or a spacecraft of any topology ([`crate::VehiclePlan`]). The command line and
@@ -204,19 +159,6 @@ impl SamplePlan for Plan {
 
 fn outcome(rep: &nutate_stability::EigenReport) -> Outcome {
     Outcome::of(rep.nutation(), &rep.verdict)
-}
-
-impl Outcome {
-    /// The outcome of an analysis with nutation mode `n` and verdict `verdict`.
-    pub(crate) fn of(n: &nutate_stability::Mode, verdict: &nutate_stability::Verdict) -> Self {
-        Self {
-            stable: verdict.is_stable(),
-            max_growth_rate: verdict.max_growth_rate,
-            nutation_re: n.re,
-            nutation_frequency: n.frequency,
-            decay_time: n.decay_time,
-        }
-    }
 }
 
 /// Merges chunks of one run (same keys, same seed) into one sample set ordered by index.

@@ -2,7 +2,7 @@
 //! spread of the nutation decay time and of the stability margin, and which parameters drive
 //! the risk.
 
-use crate::run::Samples;
+use crate::samples::Samples;
 use crate::stats::{Interval, Spread, clopper_pearson, spearman, spread, wilson};
 use serde::{Deserialize, Serialize};
 

@@ -12,7 +12,8 @@
 use crate::config::MonteCarloConfig;
 use crate::draws::Draws;
 use crate::error::{MonteCarloError, SampleProblem};
-use crate::run::{Evaluation, Outcome, Progress, SamplePlan, Samples};
+use crate::run::SamplePlan;
+use crate::samples::{Evaluation, Outcome, Progress, Samples};
 use nutate_lagrange::ExpansionCache;
 use nutate_spacecraft::Vehicle;
 use nutate_stability::{VehicleOptions, analyze_vehicle_reusing};
