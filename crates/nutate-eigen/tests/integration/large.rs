@@ -167,17 +167,9 @@ fn order_256_through_both_multishift_paths() {
     let kappa = condition_numbers(&pairs.vectors).expect("distinct eigenvalues");
     let anorm = a.norm();
     for other in [&theirs, &only] {
-        let mut used = vec![false; n];
-        for (k, l) in pairs.values.iter().enumerate() {
+        let distances = match_distances(other, &pairs.values);
+        for (k, (l, d)) in pairs.values.iter().zip(distances).enumerate() {
             let bound = 20.0 * n as f64 * EPS * anorm * kappa[k] + 8.0 * EPS * anorm;
-            let (j, d) = other
-                .iter()
-                .enumerate()
-                .filter(|(j, _)| !used[*j])
-                .map(|(j, t)| (j, (t - l).norm()))
-                .min_by(|x, y| x.1.total_cmp(&y.1))
-                .unwrap();
-            used[j] = true;
             assert!(d <= bound, "λ = {l}: {d:e} > {bound:e}");
         }
     }
