@@ -2,6 +2,8 @@
 //! analysis, results depend on (seed, index) alone, and the estimated probability of
 //! instability brackets one known exactly from the c_d boundary.
 
+mod common;
+
 use nutate_montecarlo::{
     InvalidSamples, MonteCarloConfig, MonteCarloError, Plan, SamplePlan, Uncertain, merge,
     no_progress, summarize,
@@ -81,13 +83,7 @@ fn uncertain_cd_plan(seed: u64) -> Plan {
 #[test]
 fn results_do_not_depend_on_threads_or_chunks() {
     let plan = uncertain_cd_plan(7);
-    let on = |threads: usize, start: u64, count: usize| {
-        rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build()
-            .unwrap()
-            .install(|| plan.run(start, count, &no_progress).unwrap())
-    };
+    let on = |threads, start, count| common::run_on(&plan, threads, start, count);
     let one = on(1, 0, 24);
     let two = on(2, 0, 24);
     assert_eq!(one, two);

@@ -4,6 +4,8 @@
 //! satellite written as a vehicle is bracketed by the one known exactly from the c_d band of
 //! the hand-derived model (a second method).
 
+mod common;
+
 use nutate_montecarlo::{
     InvalidSamples, MonteCarloConfig, MonteCarloError, SamplePlan, Uncertain, VehiclePlan, merge,
     no_progress, summarize,
@@ -83,13 +85,7 @@ fn results_do_not_depend_on_threads_chunks_or_caches() {
         7,
     );
     let plan = VehiclePlan::new(&v, &cfg, VehicleOptions::default()).unwrap();
-    let on = |threads: usize, start: u64, count: usize| {
-        rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build()
-            .unwrap()
-            .install(|| plan.run(start, count, &no_progress).unwrap())
-    };
+    let on = |threads, start, count| common::run_on(&plan, threads, start, count);
     let one = on(1, 0, 12);
     assert_eq!(one, on(2, 0, 12));
     assert_eq!(merge(vec![on(2, 8, 4), on(1, 0, 8)]).unwrap(), one);
