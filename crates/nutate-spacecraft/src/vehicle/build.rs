@@ -317,31 +317,6 @@ impl Vehicle {
         Ok(MassProperties::composite(&parts)?)
     }
 
-    /// The rigid vehicle's nutation frequency in inertial space (rad/s): H/√(I1 I2) with H
-    /// the spin angular momentum along a3 (bus, rotors and the fuel they carry) and I1, I2 the
-    /// principal transverse moments about the mass centre (Eq. 3's ω_N for the paper's
-    /// dual-spin satellite; I3 Ω/I_t for a single spinner).
-    ///
-    /// # Errors
-    /// As [`Self::mass_properties`].
-    pub fn inertial_nutation_frequency(&self) -> Result<f64, SpacecraftError> {
-        let mp = self.mass_properties()?;
-        let j = mp.inertia.matrix();
-        let t = nalgebra::Matrix2::new(j[(0, 0)], j[(0, 1)], j[(1, 0)], j[(1, 1)])
-            .symmetric_eigen()
-            .eigenvalues;
-        let omega = self.bus.spin_rate;
-        let mut h = j[(2, 2)] * omega;
-        for r in &self.rotors {
-            let mut axial = r.axial_inertia;
-            for f in self.fuel.iter().filter(|f| f.rotor == r.name && f.active) {
-                axial += f.body()?.axial_inertia;
-            }
-            h += axial * r.spin_rate * r.unit_axis().map_or(0.0, |u| u.z);
-        }
-        Ok(h.abs() / (t[0] * t[1]).sqrt())
-    }
-
     /// The components of the vehicle in a `nutate-lagrange` system (kinetic energy about the
     /// system mass centre).
     ///

@@ -25,6 +25,7 @@
 //! ```
 
 mod build;
+mod nutation;
 mod parts;
 mod preset;
 pub mod tank;

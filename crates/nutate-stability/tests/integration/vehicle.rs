@@ -110,6 +110,87 @@ fn a_gyrostat_nutates_at_eq3s_frequency() {
     assert_eq!(rep.cyclic, ["alpha3", "alpha2", "alpha1", "rotor.beta"]);
 }
 
+/// A bus at rest with a wheel whose axis u is tilted from a3 (a V-wheel): the rigid gyrostat
+/// nutates at √(hᵀ J h / det J), h = I_a ω u, not at the a3 share of h over √(I1 I2). J is
+/// the inertia about the mass centre, computed here by the parallel-axis rule: with the wheel
+/// held at its rate by a speed loop it includes the wheel's axial inertia I_a u uᵀ; with the
+/// wheel free it does not (the bus turns about u without turning the wheel), 0.45 % apart
+/// here. Both the eigen-analysis of the builder's whole model and the reported frequency are
+/// checked against the closed form. Tolerance 1e-12: both sides are a few dozen roundings
+/// of O(1)-conditioned quantities (measured 4e-16).
+#[test]
+fn a_tilted_wheel_nutates_at_the_gyrostat_frequency() {
+    for free in [true, false] {
+        let mut v = gyrostat();
+        let axis = Vector3::new(0.3, -0.2, 1.0);
+        v.rotors[0].axis = axis.into();
+        v.rotors[0].free = free;
+        let u = axis.normalize();
+        let (mb, mr) = (300.0, 200.0);
+        let zc = mb * 0.4 / (mb + mr);
+        let shift = |m: f64, d: Vector3<f64>| {
+            (Matrix3::identity() * d.norm_squared() - d * d.transpose()) * m
+        };
+        let axial = if free { 0.0 } else { 80.0 };
+        let j = Matrix3::from_diagonal(&Vector3::new(120.0, 150.0, 90.0))
+            + shift(mb, Vector3::new(0.0, 0.0, 0.4 - zc))
+            + (Matrix3::identity() - u * u.transpose()) * 50.0
+            + u * u.transpose() * axial
+            + shift(mr, Vector3::new(0.0, 0.0, -zc));
+        let h = u * (80.0 * 6.0);
+        let omega = (h.dot(&(j * h)) / j.determinant()).sqrt();
+        let rep = analyze_vehicle(&v, &VehicleOptions::default()).unwrap();
+        approx::assert_relative_eq!(rep.nutation().frequency, omega, max_relative = 1e-12);
+        approx::assert_relative_eq!(rep.inertial_nutation_frequency, omega, max_relative = 1e-12);
+    }
+}
+
+/// A rigid single spinner about its major axis with unequal transverse moments
+/// (I = diag(100, 120, 150) kg m², Ω = 2 rad/s): the body sees the nutation at
+/// ν = Ω √((I3 − I1)(I3 − I2)/(I1 I2)) (Euler's equations linearized), prograde, so the
+/// inertial frequency is Ω + ν; about the minor axis (I3 = 80) it is retrograde, Ω − ν. The
+/// eigen-analysis gives ν; the report's inertial frequency must be Ω ± ν (the a3 momentum
+/// over √(I1 I2) is 1.2 % off here).
+#[test]
+fn an_asymmetric_spinner_nutates_at_eulers_frequency() {
+    for (i3, sense) in [(150.0, 1.0), (80.0, -1.0)] {
+        let (i1, i2, spin): (f64, f64, f64) = (100.0, 120.0, 2.0);
+        let v = Vehicle {
+            bus: Bus {
+                mass: 400.0,
+                centre: [0.0; 3],
+                inertia: diag(i1, i2, i3),
+                spin_rate: spin,
+            },
+            ..Vehicle::default()
+        };
+        let nu = spin * ((i3 - i1) * (i3 - i2) / (i1 * i2)).sqrt();
+        let rep = analyze_vehicle(&v, &VehicleOptions::default()).unwrap();
+        approx::assert_relative_eq!(rep.nutation().frequency, nu, max_relative = 1e-12);
+        approx::assert_relative_eq!(
+            rep.inertial_nutation_frequency,
+            spin + sense * nu,
+            max_relative = 1e-12
+        );
+    }
+}
+
+/// The paper's satellite as a vehicle with its fuel locked in the rotor: the locked fuel
+/// spins with the rotor, so its axial inertia is in the rotor's momentum and the frequency
+/// is the paper's ω_N = R ω_s (Eq. 3) as with active fuel.
+#[test]
+fn locked_fuel_spins_with_its_rotor() {
+    let mut desc = Spacecraft::default();
+    desc.satellite.fuel.mode = nutate_damping::BodyMode::Locked;
+    let sat = desc.resolve().unwrap();
+    let v = Vehicle::from_satellite(&sat).unwrap();
+    approx::assert_relative_eq!(
+        v.inertial_nutation_frequency().unwrap(),
+        sat.nutation_frequency,
+        max_relative = 1e-12
+    );
+}
+
 /// A pendulum damper on the spin axis of a spinner (2 kg on a 0.2 m arm hinged 0.8 m up,
 /// k = 5 N m/rad, c_d = 20 N s/m): an energy sink.
 fn sink(mode: nutate_damping::BodyMode) -> PendulumDamper {
