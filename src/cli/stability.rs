@@ -464,6 +464,25 @@ pub(super) fn quantity(option: &str, text: &str, unit: &str) -> anyhow::Result<f
     nutate_units::quantity::to_si(text, unit).with_context(|| format!("{option} {text}"))
 }
 
+/// A grid axis given on the command line, `None` when the option is absent.
+type GivenList = Option<Vec<f64>>;
+
+impl SweepArgs {
+    /// `--spins` (rad/s) and `--cds` (N·s/m) as lists, each `None` when not given; `max` caps
+    /// each count.
+    pub(super) fn spin_and_cd_lists(&self, max: usize) -> anyhow::Result<(GivenList, GivenList)> {
+        let list = |option, s: &Option<String>, unit| {
+            s.as_deref()
+                .map(|s| parse_list(option, s, unit, max))
+                .transpose()
+        };
+        Ok((
+            list("--spins", &self.spins, "rad/s")?,
+            list("--cds", &self.cds, "N*s/m")?,
+        ))
+    }
+}
+
 /// Parses `start:stop:count` or a comma list of quantities in `unit` (bare numbers are SI);
 /// `max` caps the count.
 pub(super) fn parse_list(
@@ -512,16 +531,7 @@ pub fn run_sweep(
         Some(r) => parse_list("--ratios", r, "1", max)?,
         None => default_ratios(),
     };
-    let spins = args
-        .spins
-        .as_deref()
-        .map(|s| parse_list("--spins", s, "rad/s", max))
-        .transpose()?;
-    let cds = args
-        .cds
-        .as_deref()
-        .map(|s| parse_list("--cds", s, "N*s/m", max))
-        .transpose()?;
+    let (spins, cds) = args.spin_and_cd_lists(max)?;
     let axes = SweepAxes::new(&desc, &ratios, spins.as_deref(), cds.as_deref());
     let total = axes.points();
     anyhow::ensure!(

@@ -11,9 +11,7 @@
 //!   JSON
 //!   `nutate/sweep-vehicle/1`, CSV otherwise (one column per key).
 
-use super::stability::{
-    BoundaryArgs, BoundaryKind, SweepArgs, parse_list, print_band_ends, quantity,
-};
+use super::stability::{BoundaryArgs, BoundaryKind, SweepArgs, print_band_ends, quantity};
 use super::{Global, print_json};
 use anyhow::Context;
 use nutate::api::vary::VaryError;
@@ -95,16 +93,8 @@ fn vehicle_sweep(
     g: &Global,
 ) -> anyhow::Result<()> {
     let max = g.max_points;
-    let spins = args
-        .spins
-        .as_deref()
-        .map(|s| parse_list("--spins", s, "rad/s", max).map(|x| (x, s)))
-        .transpose()?;
-    let cds = args
-        .cds
-        .as_deref()
-        .map(|s| parse_list("--cds", s, "N*s/m", max))
-        .transpose()?;
+    let (spins, cds) = args.spin_and_cd_lists(max)?;
+    let spins = spins.zip(args.spins.as_deref());
     let axes = sweep_axes(
         cfg,
         args.ratios.as_deref(),
