@@ -5,7 +5,8 @@
 //! positive definite, G skew, D symmetric ⪰ 0, K symmetric; the undamped spectrum closed
 //! under λ → −λ; the spectrum unchanged by rotating the whole description (about a3 when it has
 //! pendulum dampers, whose hinge axes are the carrier's a1, a2) and by relabelling (reordering)
-//! its parts.
+//! its parts; the rigid nutation frequency's closed form equal to the rigid vehicle's only
+//! oscillatory eigenvalue.
 #![allow(clippy::field_reassign_with_default)]
 
 use nalgebra::{DMatrix, Matrix3, Rotation3, Vector3};
@@ -209,5 +210,19 @@ proptest! {
         shuffled.appendages.reverse();
         shuffled.dampers.reverse();
         same_spectrum(&spectrum(&v), &spectrum(&shuffled), 1e-9)?;
+    }
+
+    /// The rigid vehicle (dampers removed) has one oscillatory mode, the nutation of the
+    /// torque-free gyrostat, and `inertial_nutation_frequency` (its closed form, the bus at
+    /// rest here) is that mode's frequency for rotors on any axes, held or free: the 3 × 3
+    /// gyrostat formula against the eigenvalues of the builder's whole model. Tolerance as
+    /// above: 1e-9 of the frequency is rounding in models of condition ≤ 1e4.
+    #[test]
+    fn the_rigid_nutation_frequency_is_the_gyrostat_eigenvalue(v in vehicle()) {
+        let mut rigid = v.clone();
+        rigid.dampers.clear();
+        let omega = rigid.inertial_nutation_frequency().unwrap();
+        let top = spectrum(&rigid).iter().map(|z| z.im.abs()).fold(0.0, f64::max);
+        prop_assert!((top - omega).abs() <= 1e-9 * omega, "eigenvalue {top}, formula {omega}");
     }
 }
