@@ -8,6 +8,23 @@ use crate::cdiv::cdiv;
 use crate::{C64, EigenError};
 use nalgebra::DMatrix;
 
+/// A finite shift, or [`EigenError::NonFinite`] with the offending part.
+fn check_shift(shift: C64) -> Result<(), EigenError> {
+    if shift.re.is_finite() && shift.im.is_finite() {
+        Ok(())
+    } else {
+        Err(EigenError::NonFinite {
+            row: 0,
+            col: 0,
+            value: if shift.re.is_finite() {
+                shift.im
+            } else {
+                shift.re
+            },
+        })
+    }
+}
+
 /// LU factors P(M) = L U of a complex square matrix M, column-major, with the row
 /// interchanges as a sequence (row k swapped with `swaps[k]`, LAPACK `ipiv` style).
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -16,6 +33,11 @@ pub struct ComplexLu {
     lu: Vec<C64>,
     swaps: Vec<usize>,
     perturbed: usize,
+    /// The complex copy of the real matrix of the last [`Self::factor_shifted`], for
+    /// [`Self::refactor_shifted`] (empty after [`Self::factor`]).
+    base: Vec<C64>,
+    /// max |a_ij| of that matrix.
+    base_max: f64,
 }
 
 impl ComplexLu {
@@ -45,28 +67,52 @@ impl ComplexLu {
     /// [`EigenError::NotSquare`], [`EigenError::NonFinite`] (for `a` or the shift).
     pub fn factor_shifted(&mut self, a: &DMatrix<f64>, shift: C64) -> Result<(), EigenError> {
         crate::workspace::check_input(a)?;
-        if !(shift.re.is_finite() && shift.im.is_finite()) {
-            return Err(EigenError::NonFinite {
-                row: 0,
-                col: 0,
-                value: if shift.re.is_finite() {
-                    shift.im
-                } else {
-                    shift.re
-                },
-            });
-        }
+        check_shift(shift)?;
         let n = a.nrows();
         self.resize(n);
-        for (dst, &src) in self.lu.iter_mut().zip(a.as_slice()) {
-            *dst = C64::new(src, 0.0);
+        self.base.clear();
+        // Through the contiguous storage (nalgebra's strided element iterator costs several
+        // times the conversion itself at these orders).
+        self.base
+            .extend(a.as_slice().iter().map(|&x| C64::new(x, 0.0)));
+        // Exact (max returns one of its operands), so the scale is that of the fold over
+        // |shift| and every |a_ij| in any order.
+        self.base_max = a.as_slice().iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+        self.shift_and_eliminate(shift);
+        Ok(())
+    }
+
+    /// Factorizes `a − shift·𝟙` for the real matrix `a` of the last
+    /// [`Self::factor_shifted`] (units of `shift`: those of the entries of `a`), without
+    /// checking and converting `a` again: the inner step of an iteration that changes only
+    /// the shift (Rayleigh-quotient iteration). The factors are bit for bit those
+    /// `factor_shifted(a, shift)` gives.
+    ///
+    /// # Errors
+    /// [`EigenError::NonFinite`] for a non-finite shift; [`EigenError::DimensionMismatch`]
+    /// when no real matrix has been factorized (after [`Self::new`] or [`Self::factor`]).
+    pub fn refactor_shifted(&mut self, shift: C64) -> Result<(), EigenError> {
+        check_shift(shift)?;
+        if self.base.len() != self.n * self.n {
+            return Err(EigenError::DimensionMismatch {
+                expected: self.n * self.n,
+                found: self.base.len(),
+            });
         }
+        self.perturbed = 0;
+        self.shift_and_eliminate(shift);
+        Ok(())
+    }
+
+    /// The factors of `base − shift·𝟙` (`base` and `base_max` set, buffers sized).
+    fn shift_and_eliminate(&mut self, shift: C64) {
+        let n = self.n;
+        self.lu.copy_from_slice(&self.base);
         for i in 0..n {
             self.lu[i + i * n] -= shift;
         }
-        let scale = a.iter().fold(shift.norm(), |m, x| m.max(x.abs()));
+        let scale = shift.norm().max(self.base_max);
         self.eliminate(scale);
-        Ok(())
     }
 
     /// Factorizes a complex square matrix.
@@ -93,6 +139,7 @@ impl ComplexLu {
         }
         let n = m.nrows();
         self.resize(n);
+        self.base.clear();
         self.lu.copy_from_slice(m.as_slice());
         let scale = m.iter().fold(0.0_f64, |s, z| s.max(z.norm()));
         self.eliminate(scale);

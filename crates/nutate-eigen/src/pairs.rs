@@ -118,9 +118,10 @@ pub fn relative_residual(a: &DMatrix<f64>, lambda: C64, v: &[C64]) -> f64 {
         return f64::INFINITY;
     }
     let mut r = vec![C64::new(0.0, 0.0); n];
-    for (j, col) in a.column_iter().enumerate() {
-        let vj = v[j];
-        for (ri, &aij) in r.iter_mut().zip(col.iter()) {
+    // Column by column through the contiguous storage (the same order of additions as a
+    // walk over nalgebra's column views, without their strided iterators).
+    for (col, &vj) in a.as_slice().chunks_exact(n.max(1)).zip(v) {
+        for (ri, &aij) in r.iter_mut().zip(col) {
             *ri += vj * aij;
         }
     }

@@ -62,7 +62,10 @@ impl AffineInCd {
 
     /// A at c_d = `c` (N·s/m).
     pub fn at(&self, c: f64) -> DMatrix<f64> {
-        &self.sys.a + &self.slope * (c - self.c_ref)
+        // One pass, entry by entry a + s·Δc: the roundings of `&a + &slope * Δc`, one
+        // allocation instead of two.
+        let dc = c - self.c_ref;
+        self.sys.a.zip_map(&self.slope, |a, s| a + s * dc)
     }
 
     /// Largest Re λ over all modes at c_d = `c` (N·s/m) (1/s): the c-dependent irreducible

@@ -25,9 +25,24 @@ pub(crate) fn normalize(v: &mut [C64]) -> Result<(), StabilityError> {
 /// A·v for real A and complex v.
 #[must_use]
 pub(crate) fn mat_vec(a: &DMatrix<f64>, v: &[C64]) -> Vec<C64> {
-    (0..a.nrows())
-        .map(|i| (0..a.ncols()).map(|j| v[j] * a[(i, j)]).sum())
-        .collect()
+    let mut out = vec![C64::new(0.0, 0.0); a.nrows()];
+    mat_vec_into(a, v, &mut out);
+    out
+}
+
+/// A·v for real A and complex v into `out` (length `a.nrows()`): each entry the sum over
+/// j = 0, 1, … of v_j a_ij from zero, in that order (the same roundings as a `sum()` of the
+/// terms), read along the row of the column-major storage without bounds checks per term.
+pub(crate) fn mat_vec_into(a: &DMatrix<f64>, v: &[C64], out: &mut [C64]) {
+    let n = a.nrows();
+    let s = a.as_slice();
+    for (i, o) in out.iter_mut().enumerate().take(n) {
+        *o = s[i..]
+            .iter()
+            .step_by(n.max(1))
+            .zip(v)
+            .fold(C64::new(0.0, 0.0), |acc, (&x, &vj)| acc + vj * x);
+    }
 }
 
 /// Hermitian inner product wᴴ v.

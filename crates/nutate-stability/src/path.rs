@@ -16,7 +16,8 @@ use crate::eigen::{Solver, eigenpairs};
 use crate::error::StabilityError;
 use crate::family::{Family, Parameter};
 use crate::linalg::{dot_h, mat_vec};
-use crate::track::{Tracked, left_vector, refine};
+use crate::track::{Tracked, left_vector, refine_in};
+use nutate_eigen::ComplexLu;
 use nalgebra::DMatrix;
 use nutate_core::StateSpace;
 use nutate_damping::BodyMode;
@@ -41,6 +42,8 @@ pub struct NutationPath {
     pub decompositions: usize,
     /// LU factorizations so far.
     pub factorizations: usize,
+    /// The Rayleigh steps' factorization buffers, reused from point to point.
+    lu: ComplexLu,
 }
 
 impl NutationPath {
@@ -77,6 +80,7 @@ impl NutationPath {
             evaluations: 0,
             decompositions: 0,
             factorizations: 0,
+            lu: ComplexLu::new(),
         })
     }
 
@@ -171,7 +175,7 @@ impl NutationPath {
                 let mut out = Vec::with_capacity(prev.len());
                 let mut ok = true;
                 for t0 in predicted {
-                    match refine(&a, &t0, tol) {
+                    match refine_in(&mut self.lu, &a, &t0, tol) {
                         Ok(r) => {
                             self.factorizations += r.factorizations;
                             out.push(r);

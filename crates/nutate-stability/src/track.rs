@@ -4,7 +4,7 @@
 //! cubically-like for a simple eigenvalue. A full eigendecomposition is needed only to start.
 
 use crate::error::StabilityError;
-use crate::linalg::{dot_h, mat_vec, normalize};
+use crate::linalg::{dot_h, mat_vec_into, normalize};
 use nalgebra::DMatrix;
 use nutate_eigen::{C64, ComplexLu, relative_residual};
 
@@ -33,23 +33,43 @@ pub fn refine(
     start: &Tracked,
     tolerance: f64,
 ) -> Result<Tracked, StabilityError> {
+    refine_in(&mut ComplexLu::new(), a, start, tolerance)
+}
+
+/// [`refine`] with the factorization buffers of `lu` (reused across calls of the same order,
+/// so a tracking loop does not allocate them per point); the result is bit for bit that of
+/// [`refine`].
+///
+/// # Errors
+/// As [`refine`].
+pub fn refine_in(
+    lu: &mut ComplexLu,
+    a: &DMatrix<f64>,
+    start: &Tracked,
+    tolerance: f64,
+) -> Result<Tracked, StabilityError> {
     let mut mu = start.lambda;
     let mut v = start.right.clone();
     let mut w = start.left.clone();
-    // One factorization buffer for all the steps.
-    let mut lu = ComplexLu::new();
+    let mut av = vec![C64::new(0.0, 0.0); a.nrows()];
     for it in 1..=40 {
-        lu.factor_shifted(a, mu)?;
+        // The matrix is checked and converted once; later steps change only the shift.
+        if it == 1 {
+            lu.factor_shifted(a, mu)?;
+        } else {
+            lu.refactor_shifted(mu)?;
+        }
         lu.solve(&mut v)?;
         normalize(&mut v)?;
         lu.solve_adjoint(&mut w)?;
         normalize(&mut w)?;
         let den = dot_h(&w, &v);
+        mat_vec_into(a, &v, &mut av);
         let next = if den.norm() > 1e-8 {
-            dot_h(&w, &mat_vec(a, &v)) / den
+            dot_h(&w, &av) / den
         } else {
             // Nearly defective: fall back on the one-sided quotient.
-            dot_h(&v, &mat_vec(a, &v))
+            dot_h(&v, &av)
         };
         let step = (next - mu).norm();
         mu = next;
