@@ -292,17 +292,23 @@ impl LumpedModel {
                 partials: Partials::Damper([(3, dir.u1 * d.arm), (4, dir.u2 * d.arm)]),
             });
         }
+        let (eta, eta_rate) = (s.eta.as_slice(), s.eta_rate.as_slice());
         for p in &self.particles {
             let off = p.wing * self.per_wing;
-            let (mut d, mut dd) = (Vector3::zeros(), Vector3::zeros());
-            for (i, phi) in p.shapes.iter().enumerate() {
-                d += phi * s.eta[off + i];
-                dd += phi * s.eta_rate[off + i];
+            // Σ φ_i η_i and Σ φ_i η̇_i component by component in scalars (the roundings of the
+            // Vector3 sums from zero, in the same order; the accumulators stay in registers).
+            let (mut d, mut dd) = ([0.0_f64; 3], [0.0_f64; 3]);
+            let coords = eta[off..].iter().zip(&eta_rate[off..]);
+            for (phi, (&e, &er)) in p.shapes.iter().zip(coords) {
+                for c in 0..3 {
+                    d[c] += phi[c] * e;
+                    dd[c] += phi[c] * er;
+                }
             }
             points.push(Point {
                 mass: p.mass,
-                r: p.position + d,
-                rd: dd,
+                r: p.position + Vector3::from(d),
+                rd: Vector3::from(dd),
                 rdd0: Vector3::zeros(),
                 partials: Partials::Wing {
                     first: 3 + nd + off,
@@ -362,19 +368,58 @@ impl LumpedModel {
         let mut j = self.carrier_inertia;
         let mut b_w = reaction
             - w.cross(&(self.carrier_inertia * w + Vector3::new(0.0, 0.0, self.spin_momentum)));
-        for p in &k.points {
-            let rho = p.r - k.centre;
-            let rho_d = p.rd - k.centre_rate;
-            let a0 = w.cross(&w.cross(&rho)) + w.cross(&rho_d) * 2.0 + p.rdd0 - k.centre_acc0;
-            j += (Matrix3::identity() * rho.norm_squared() - rho * rho.transpose()) * p.mass;
-            b_w -= rho.cross(&a0) * p.mass;
-            for (q, wq) in p.partials.iter() {
-                let h = rho.cross(&wq) * p.mass;
+        // H_q = Σ m ρ × w_q, accumulated per generalized speed and written to both
+        // off-diagonal blocks at the end (each entry the same sum in the same order as
+        // adding every point's term to the matrix directly).
+        let mut coupling = vec![[0.0_f64; 3]; nu];
+        {
+            let rhs = rhs.as_mut_slice();
+            for p in &k.points {
+                let m = p.mass;
+                let rho = p.r - k.centre;
+                let rho_d = p.rd - k.centre_rate;
+                let a0 = w.cross(&w.cross(&rho)) + w.cross(&rho_d) * 2.0 + p.rdd0 - k.centre_acc0;
+                // J += (𝟙|ρ|² − ρρᵀ) m entry by entry, the upper triangle mirrored: the same
+                // products and differences as the matrix expression (ρ_r ρ_c = ρ_c ρ_r).
+                let n2 = rho.norm_squared();
                 for r in 0..3 {
-                    mass[(r, q)] += h[r];
-                    mass[(q, r)] += h[r];
+                    for c in r..3 {
+                        let d = if r == c { n2 } else { 0.0 };
+                        let t = (d - rho[r] * rho[c]) * m;
+                        j[(r, c)] += t;
+                        if c != r {
+                            j[(c, r)] += t;
+                        }
+                    }
                 }
-                rhs[q] -= p.mass * wq.dot(&a0);
+                b_w -= rho.cross(&a0) * m;
+                let mut couple = |q: usize, wq: &Vector3<f64>| {
+                    let h = rho.cross(wq) * m;
+                    let cq = &mut coupling[q];
+                    for r in 0..3 {
+                        cq[r] += h[r];
+                    }
+                    rhs[q] -= m * wq.dot(&a0);
+                };
+                match &p.partials {
+                    Partials::None => {}
+                    Partials::Damper(d) => {
+                        for (q, wq) in d {
+                            couple(*q, wq);
+                        }
+                    }
+                    Partials::Wing { first, shapes } => {
+                        for (i, wq) in shapes.iter().enumerate() {
+                            couple(first + i, wq);
+                        }
+                    }
+                }
+            }
+        }
+        for (q, cq) in coupling.iter().enumerate().skip(3) {
+            for r in 0..3 {
+                mass[(r, q)] = cq[r];
+                mass[(q, r)] = cq[r];
             }
         }
         for r in 0..3 {
