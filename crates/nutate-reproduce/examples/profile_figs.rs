@@ -24,7 +24,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             let opts = BoundaryOptions::default();
             let ratios = linspace(0.2, 1.1, 100);
             for _ in 0..reps {
-                black_box(fig5(&desc, &ratios, &PAPER_SPIN_RATES, &opts, &no_progress)?);
+                black_box(fig5(
+                    &desc,
+                    &ratios,
+                    &PAPER_SPIN_RATES,
+                    &opts,
+                    &no_progress,
+                )?);
             }
         }
         "fig6" => {

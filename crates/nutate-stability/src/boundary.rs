@@ -534,8 +534,22 @@ pub fn cd_boundaries(
     let mut crossings = Vec::new();
     for i in 0..n {
         if (gs[i] > 0.0) != (gs[i + 1] > 0.0) {
+            // Brent starts by evaluating both ends, which the scan already did: the growth is
+            // a function of c_d alone (the same matrix, the same solve), so the scanned values
+            // are exactly what it would compute again.
+            let (ends, values) = ((xs[i], xs[i + 1]), (gs[i], gs[i + 1]));
+            let known = |x: f64| {
+                if x == ends.0 {
+                    Some(values.0)
+                } else if x == ends.1 {
+                    Some(values.1)
+                } else {
+                    None
+                }
+            };
+            let bracketed = |x: f64| known(x).map_or_else(|| g(x), Ok);
             crossings
-                .push(brent(&mut g, xs[i], xs[i + 1], opts.cd_tol, 200, "c_d boundary")?.exp());
+                .push(brent(bracketed, ends.0, ends.1, opts.cd_tol, 200, "c_d boundary")?.exp());
         }
     }
     let stable_somewhere = gs.iter().any(|v| *v <= 0.0);

@@ -66,4 +66,24 @@ mod tests {
         normalize(&mut w).unwrap();
         assert!((dot_h(&w, &w).re - 1.0).abs() < 1e-15);
     }
+
+    #[test]
+    fn mat_vec_is_the_indexed_sum_bit_for_bit() {
+        // A non-square matrix with entries of mixed scales: each entry of A·v must be the
+        // `sum()` of v_j a_ij over j in order, as the tracking loop computed it before.
+        let a = DMatrix::from_fn(4, 3, |i, j| {
+            (1.0 + i as f64).powi(3) * (0.3 - j as f64) * 10f64.powi(i as i32 - 2 * j as i32)
+        });
+        let v = [
+            C64::new(0.7, -1e-3),
+            C64::new(-2.0, 3.5e4),
+            C64::new(1e-9, 0.25),
+        ];
+        let out = mat_vec(&a, &v);
+        for (i, o) in out.iter().enumerate() {
+            let expected: C64 = (0..3).map(|j| v[j] * a[(i, j)]).sum();
+            assert_eq!(o.re.to_bits(), expected.re.to_bits(), "row {i}");
+            assert_eq!(o.im.to_bits(), expected.im.to_bits(), "row {i}");
+        }
+    }
 }

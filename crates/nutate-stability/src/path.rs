@@ -17,10 +17,10 @@ use crate::error::StabilityError;
 use crate::family::{Family, Parameter};
 use crate::linalg::{dot_h, mat_vec};
 use crate::track::{Tracked, left_vector, refine_in};
-use nutate_eigen::ComplexLu;
 use nalgebra::DMatrix;
 use nutate_core::StateSpace;
 use nutate_damping::BodyMode;
+use nutate_eigen::ComplexLu;
 use nutate_spacecraft::{AssemblyKind, Satellite, Spacecraft};
 
 /// Smallest α̇ share for a mode to count as a member of the nutation family.

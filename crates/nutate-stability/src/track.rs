@@ -118,3 +118,49 @@ pub fn left_vector(a: &DMatrix<f64>, lambda: C64) -> Result<Vec<C64>, StabilityE
     }
     Ok(w)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A damped oscillator (−0.05 ± 2i) coupled to two real modes.
+    fn matrix(shift: f64) -> DMatrix<f64> {
+        #[rustfmt::skip]
+        let a = DMatrix::from_row_slice(4, 4, &[
+            -0.05, 2.0, 0.1, 0.0,
+            -2.0, -0.05, 0.0, 0.2,
+            0.3, 0.0, -1.0 + shift, 0.1,
+            0.0, 0.1, 0.0, -3.0,
+        ]);
+        a
+    }
+
+    #[test]
+    fn refining_with_reused_buffers_equals_a_fresh_refinement() {
+        let a = matrix(0.0);
+        let lambda = C64::new(-0.05, 2.0);
+        let start = Tracked {
+            lambda: lambda + C64::new(1e-3, -2e-3),
+            right: vec![
+                C64::new(0.7, 0.0),
+                C64::new(0.0, 0.7),
+                C64::new(0.01, 0.0),
+                C64::new(0.0, 0.01),
+            ],
+            left: left_vector(&a, lambda).unwrap(),
+            factorizations: 0,
+        };
+        let fresh = refine(&a, &start, 1e-10).unwrap();
+        assert!((fresh.lambda - lambda).norm() < 0.05, "{}", fresh.lambda);
+        assert!(relative_residual(&a, fresh.lambda, &fresh.right) < 1e-12);
+        // The buffers last held another matrix's factors (and of another order).
+        let mut lu = ComplexLu::shifted(&DMatrix::identity(6, 6), C64::new(0.5, 0.5)).unwrap();
+        refine_in(&mut lu, &matrix(0.4), &start, 1e-10).unwrap();
+        let reused = refine_in(&mut lu, &a, &start, 1e-10).unwrap();
+        assert_eq!(reused, fresh);
+        assert_eq!(
+            (reused.lambda.re.to_bits(), reused.lambda.im.to_bits()),
+            (fresh.lambda.re.to_bits(), fresh.lambda.im.to_bits())
+        );
+    }
+}

@@ -94,3 +94,56 @@ fn lu_errors_are_typed() {
         Err(EigenError::DimensionMismatch { .. })
     ));
 }
+
+proptest! {
+    /// Refactoring with a new shift gives, bit for bit, the factors (and solves) of a fresh
+    /// `factor_shifted` with that shift: the tracking loop relies on it to change only the
+    /// shift between Rayleigh steps without moving any reported digit.
+    #[test]
+    fn refactoring_a_shift_equals_a_fresh_factorization(
+        n in 1usize..20, seed in 0u64..1000,
+        s1 in (-2.0..2.0f64, -2.0..2.0f64), s2 in (-2.0..2.0f64, -2.0..2.0f64),
+    ) {
+        let a = pseudo_random(n, seed);
+        let (s1, s2) = (C64::new(s1.0, s1.1), C64::new(s2.0, s2.1));
+        let mut reused = ComplexLu::shifted(&a, s1).unwrap();
+        reused.refactor_shifted(s2).unwrap();
+        let fresh = ComplexLu::shifted(&a, s2).unwrap();
+        prop_assert_eq!(reused.perturbed_pivots(), fresh.perturbed_pivots());
+        let b: Vec<C64> = (0..n).map(|i| C64::new(1.0 - 0.2 * i as f64, 0.1 * i as f64)).collect();
+        let bits = |v: &[C64]| v.iter().map(|z| (z.re.to_bits(), z.im.to_bits())).collect::<Vec<_>>();
+        let (mut x1, mut x2) = (b.clone(), b.clone());
+        reused.solve(&mut x1).unwrap();
+        fresh.solve(&mut x2).unwrap();
+        prop_assert_eq!(bits(&x1), bits(&x2));
+        let (mut y1, mut y2) = (b.clone(), b);
+        reused.solve_adjoint(&mut y1).unwrap();
+        fresh.solve_adjoint(&mut y2).unwrap();
+        prop_assert_eq!(bits(&y1), bits(&y2));
+    }
+}
+
+#[test]
+fn refactoring_needs_a_real_matrix_and_a_finite_shift() {
+    let mut lu = ComplexLu::new();
+    let m = DMatrix::from_element(2, 2, C64::new(1.0, 0.5)) + DMatrix::identity(2, 2);
+    lu.factor(&m).unwrap();
+    // After a complex factorization there is no real matrix to shift.
+    assert!(matches!(
+        lu.refactor_shifted(C64::new(0.1, 0.0)),
+        Err(EigenError::DimensionMismatch {
+            expected: 4,
+            found: 0
+        })
+    ));
+    lu.factor_shifted(&DMatrix::identity(2, 2), C64::new(0.5, 0.0))
+        .unwrap();
+    assert!(matches!(
+        lu.refactor_shifted(C64::new(0.0, f64::INFINITY)),
+        Err(EigenError::NonFinite { .. })
+    ));
+    lu.refactor_shifted(C64::new(0.25, 0.0)).unwrap();
+    let mut x = vec![C64::new(1.0, 0.0); 2];
+    lu.solve(&mut x).unwrap();
+    assert!((x[0].re - 1.0 / 0.75).abs() < 1e-15 && x[0].im == 0.0);
+}
