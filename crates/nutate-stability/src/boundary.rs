@@ -539,9 +539,9 @@ pub fn cd_boundaries(
             // are exactly what it would compute again.
             let (ends, values) = ((xs[i], xs[i + 1]), (gs[i], gs[i + 1]));
             let known = |x: f64| {
-                if x == ends.0 {
+                if x.to_bits() == ends.0.to_bits() {
                     Some(values.0)
-                } else if x == ends.1 {
+                } else if x.to_bits() == ends.1.to_bits() {
                     Some(values.1)
                 } else {
                     None
