@@ -4,7 +4,7 @@
 //! cubically-like for a simple eigenvalue. A full eigendecomposition is needed only to start.
 
 use crate::error::StabilityError;
-use crate::linalg::{dot_h, mat_vec, normalize};
+use crate::linalg::{dot_h, mat_vec_into, normalize};
 use nalgebra::DMatrix;
 use nutate_eigen::{C64, ComplexLu, relative_residual};
 
@@ -33,23 +33,43 @@ pub fn refine(
     start: &Tracked,
     tolerance: f64,
 ) -> Result<Tracked, StabilityError> {
+    refine_in(&mut ComplexLu::new(), a, start, tolerance)
+}
+
+/// [`refine`] with the factorization buffers of `lu` (reused across calls of the same order,
+/// so a tracking loop does not allocate them per point); the result is bit for bit that of
+/// [`refine`].
+///
+/// # Errors
+/// As [`refine`].
+pub fn refine_in(
+    lu: &mut ComplexLu,
+    a: &DMatrix<f64>,
+    start: &Tracked,
+    tolerance: f64,
+) -> Result<Tracked, StabilityError> {
     let mut mu = start.lambda;
     let mut v = start.right.clone();
     let mut w = start.left.clone();
-    // One factorization buffer for all the steps.
-    let mut lu = ComplexLu::new();
+    let mut av = vec![C64::new(0.0, 0.0); a.nrows()];
     for it in 1..=40 {
-        lu.factor_shifted(a, mu)?;
+        // The matrix is checked and converted once; later steps change only the shift.
+        if it == 1 {
+            lu.factor_shifted(a, mu)?;
+        } else {
+            lu.refactor_shifted(mu)?;
+        }
         lu.solve(&mut v)?;
         normalize(&mut v)?;
         lu.solve_adjoint(&mut w)?;
         normalize(&mut w)?;
         let den = dot_h(&w, &v);
+        mat_vec_into(a, &v, &mut av);
         let next = if den.norm() > 1e-8 {
-            dot_h(&w, &mat_vec(a, &v)) / den
+            dot_h(&w, &av) / den
         } else {
             // Nearly defective: fall back on the one-sided quotient.
-            dot_h(&v, &mat_vec(a, &v))
+            dot_h(&v, &av)
         };
         let step = (next - mu).norm();
         mu = next;
@@ -97,4 +117,50 @@ pub fn left_vector(a: &DMatrix<f64>, lambda: C64) -> Result<Vec<C64>, StabilityE
         normalize(&mut w)?;
     }
     Ok(w)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A damped oscillator (−0.05 ± 2i) coupled to two real modes.
+    fn matrix(shift: f64) -> DMatrix<f64> {
+        #[rustfmt::skip]
+        let a = DMatrix::from_row_slice(4, 4, &[
+            -0.05, 2.0, 0.1, 0.0,
+            -2.0, -0.05, 0.0, 0.2,
+            0.3, 0.0, -1.0 + shift, 0.1,
+            0.0, 0.1, 0.0, -3.0,
+        ]);
+        a
+    }
+
+    #[test]
+    fn refining_with_reused_buffers_equals_a_fresh_refinement() {
+        let a = matrix(0.0);
+        let lambda = C64::new(-0.05, 2.0);
+        let start = Tracked {
+            lambda: lambda + C64::new(1e-3, -2e-3),
+            right: vec![
+                C64::new(0.7, 0.0),
+                C64::new(0.0, 0.7),
+                C64::new(0.01, 0.0),
+                C64::new(0.0, 0.01),
+            ],
+            left: left_vector(&a, lambda).unwrap(),
+            factorizations: 0,
+        };
+        let fresh = refine(&a, &start, 1e-10).unwrap();
+        assert!((fresh.lambda - lambda).norm() < 0.05, "{}", fresh.lambda);
+        assert!(relative_residual(&a, fresh.lambda, &fresh.right) < 1e-12);
+        // The buffers last held another matrix's factors (and of another order).
+        let mut lu = ComplexLu::shifted(&DMatrix::identity(6, 6), C64::new(0.5, 0.5)).unwrap();
+        refine_in(&mut lu, &matrix(0.4), &start, 1e-10).unwrap();
+        let reused = refine_in(&mut lu, &a, &start, 1e-10).unwrap();
+        assert_eq!(reused, fresh);
+        assert_eq!(
+            (reused.lambda.re.to_bits(), reused.lambda.im.to_bits()),
+            (fresh.lambda.re.to_bits(), fresh.lambda.im.to_bits())
+        );
+    }
 }
