@@ -24,8 +24,8 @@ use crate::pendulum::PendulumDamper;
 use nalgebra::{DMatrix, Matrix3, Vector3};
 use nutate_lagrange::components::{RigidBody, despun_to_rotor};
 use nutate_lagrange::{
-    Angle, Axis, Component, Context, Contribution, CoordId, FrameDef, FrameId, Jet, LagrangeError,
-    Offset, Series, System, debug_key,
+    Angle, Axis, CacheKey, Component, Context, Contribution, CoordId, FrameDef, FrameId, Jet,
+    KeyPart, LagrangeError, Offset, Series, System,
 };
 use std::sync::Arc;
 
@@ -65,18 +65,21 @@ impl Component for PendulumDamperComponent {
     /// Everything the particle's motion depends on, and nothing else: the spring stiffness and
     /// the damping coefficient (which change with every point of an R or c_d sweep) belong to
     /// [`PendulumDamperSpring`].
-    fn cache_key(&self) -> Option<String> {
-        let d = &self.damper;
-        Some(format!(
-            "PendulumDamperParticle {{ mass: {:?}, arm_length: {:?}, hinge_position: {:?}, \
-             arm_direction: {:?}, platform: {:?}, delta: {:?} }}",
-            d.mass(),
-            d.arm_length(),
-            d.hinge_position(),
-            d.arm_direction(),
-            self.platform,
-            self.delta
-        ))
+    fn cache_key(&self) -> Option<CacheKey> {
+        let Self {
+            damper: d,
+            platform,
+            delta,
+        } = self;
+        Some(
+            CacheKey::new("PendulumDamperParticle")
+                .with(&d.mass())
+                .with(&d.arm_length())
+                .with(&d.hinge_position())
+                .with(&d.arm_direction())
+                .with(platform)
+                .with(delta),
+        )
     }
 
     fn name(&self) -> &str {
@@ -122,8 +125,18 @@ impl PendulumDamperSpring {
 }
 
 impl Component for PendulumDamperSpring {
-    fn cache_key(&self) -> Option<String> {
-        debug_key(self)
+    fn cache_key(&self) -> Option<CacheKey> {
+        let Self {
+            stiffness,
+            angular_damping,
+            delta,
+        } = self;
+        Some(
+            CacheKey::new("PendulumDamperSpring")
+                .with(stiffness)
+                .with(angular_damping)
+                .with(delta),
+        )
     }
 
     fn name(&self) -> &str {
@@ -178,6 +191,17 @@ pub struct RotorSpin {
     pub perturbation: Option<CoordId>,
 }
 
+impl KeyPart for RotorSpin {
+    fn add_to(&self, key: &mut CacheKey) {
+        let Self {
+            rate,
+            phase,
+            perturbation,
+        } = self;
+        key.push(rate).push(phase).push(perturbation);
+    }
+}
+
 impl RotorSpin {
     /// ψ3 as a jet.
     fn psi(&self, ctx: &Context<'_>) -> Result<Jet, LagrangeError> {
@@ -229,17 +253,37 @@ impl FuelBoundaryLayer {
 }
 
 impl Component for FuelBoundaryLayer {
-    fn cache_key(&self) -> Option<String> {
-        debug_key(self)
+    fn cache_key(&self) -> Option<CacheKey> {
+        let Self {
+            transverse,
+            spin,
+            xi,
+            axial,
+        } = self;
+        Some(
+            CacheKey::new("FuelBoundaryLayer")
+                .with(transverse)
+                .with(spin)
+                .with(xi)
+                .with(axial),
+        )
     }
 
     fn name(&self) -> &str {
         "fuel boundary layer"
     }
 
+    /// The squared slip rate |φ̇|² depends on the rotor angle and the tilts only: a rebuild
+    /// for another D_f (every point of an inertia-ratio sweep, c_f following Ω_n) takes it
+    /// from the previous one ([`Context::shared`]) and only scales it.
     fn contribute(&self, ctx: &Context<'_>, out: &mut Contribution) -> Result<(), LagrangeError> {
-        let [p1, p2] = self.spin.phi(ctx, self.xi)?;
-        let slip2 = &p1.rate * &p1.rate + &p2.rate * &p2.rate;
+        let key = CacheKey::new("fuel slip rate squared")
+            .with(&self.spin)
+            .with(&self.xi);
+        let slip2 = ctx.shared(&key, || {
+            let [p1, p2] = self.spin.phi(ctx, self.xi)?;
+            Ok(&p1.rate * &p1.rate + &p2.rate * &p2.rate)
+        })?;
         out.add_dissipation(slip2.scale(0.5 * self.transverse));
         if let Some((xi3, d3)) = self.axial {
             let x3 = ctx.coordinate(xi3)?;
@@ -339,8 +383,20 @@ pub struct DissipatorComponent {
 }
 
 impl Component for DissipatorComponent {
-    fn cache_key(&self) -> Option<String> {
-        debug_key(self)
+    fn cache_key(&self) -> Option<CacheKey> {
+        let Self {
+            name,
+            ids,
+            damping,
+            circulatory,
+        } = self;
+        Some(
+            CacheKey::new("DissipatorComponent")
+                .with(name)
+                .with(ids)
+                .with(damping)
+                .with(circulatory),
+        )
     }
 
     fn name(&self) -> &str {

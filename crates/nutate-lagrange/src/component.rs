@@ -4,10 +4,13 @@
 //!
 //! See [`Component`] for how to write a component.
 
+use crate::cache::Shared;
 use crate::coords::{CoordId, CoordinateRegistry};
 use crate::error::LagrangeError;
 use crate::frame_state::{FrameId, FrameState};
+use crate::frames::FrameDef;
 use crate::jet::Jet;
+use crate::key::CacheKey;
 use crate::series::Series;
 use nalgebra::Vector3;
 
@@ -18,7 +21,11 @@ pub struct Context<'a> {
     pub(crate) registry: &'a CoordinateRegistry,
     pub(crate) time: f64,
     pub(crate) frames: &'a [FrameState],
-    pub(crate) frame_names: &'a [String],
+    /// The frame definitions (for their names), in the order of `frames`.
+    pub(crate) frame_defs: &'a [FrameDef],
+    /// Values shared between rebuilds at this instant (see [`Context::shared`]); `None` for a
+    /// fresh expansion.
+    pub(crate) shared: Option<&'a Shared>,
 }
 
 impl<'a> Context<'a> {
@@ -117,13 +124,41 @@ impl<'a> Context<'a> {
         })
     }
 
+    /// `make()`, or a copy of the value it gave when an earlier rebuild of the same model
+    /// through the same [`ExpansionCache`](crate::ExpansionCache) computed it at this instant
+    /// under the same `key`. For the parts of a component's expansion that do not depend on
+    /// the parameters a sweep varies (a fuel damper's slip rate, whose square is scaled by the
+    /// damping coefficient of each point): the component is then re-expanded for the price of
+    /// the rest. `key` must describe everything `make` depends on besides the model's
+    /// coordinates and frames and the time (which the cache's record already belongs to):
+    /// the value is the one `make` would compute, bit for bit. A fresh expansion (no cache)
+    /// always calls `make`.
+    ///
+    /// # Errors
+    /// Those of `make`.
+    pub fn shared<T: Clone + Send + 'static>(
+        &self,
+        key: &CacheKey,
+        make: impl FnOnce() -> Result<T, LagrangeError>,
+    ) -> Result<T, LagrangeError> {
+        let Some(shared) = self.shared else {
+            return make();
+        };
+        if let Some(v) = shared.get::<T>(key) {
+            return Ok(v);
+        }
+        let v = make()?;
+        shared.put(key.clone(), v.clone());
+        Ok(v)
+    }
+
     /// The id of the frame called `name`, if evaluated.
     #[must_use]
     pub fn find_frame(&self, name: &str) -> Option<FrameId> {
-        self.frame_names
+        self.frame_defs
             .iter()
             .take(self.frames.len())
-            .position(|n| n == name)
+            .position(|d| d.name == name)
             .map(FrameId)
     }
 }
@@ -329,15 +364,17 @@ pub trait Component: Send + Sync {
     /// contribution depends on, so that two components with the same key contribute the same
     /// series in the same model. An [`ExpansionCache`](crate::ExpansionCache) reuses the
     /// recorded contribution of a component whose key is unchanged. `None` (the default) means
-    /// "always expand". For a component made of plain data, [`debug_key`] is such a key.
-    fn cache_key(&self) -> Option<String> {
+    /// "always expand". Build it with [`CacheKey::new`] and [`CacheKey::with`] from every
+    /// field (numbers are compared by their bits); for a component made of plain data,
+    /// [`debug_key`] is also such a key, slower to build.
+    fn cache_key(&self) -> Option<CacheKey> {
         None
     }
 }
 
 /// The `Debug` text of a component as its [`Component::cache_key`]: complete for a type whose
 /// fields are all plain data with derived `Debug` (floating-point numbers print exactly, to
-/// the last bit).
-pub fn debug_key<T: core::fmt::Debug>(component: &T) -> Option<String> {
-    Some(format!("{component:?}"))
+/// the last bit). A key built from the fields ([`CacheKey::with`]) costs a fraction of it.
+pub fn debug_key<T: core::fmt::Debug>(component: &T) -> Option<CacheKey> {
+    Some(CacheKey::new("Debug text").with(&format!("{component:?}")))
 }

@@ -10,6 +10,7 @@ use crate::coords::CoordId;
 use crate::error::LagrangeError;
 use crate::frames::{Angle, FrameDef, Offset};
 use crate::jet::Jet;
+use crate::key::CacheKey;
 use crate::system::System;
 use nalgebra::{Matrix3, Vector3};
 use nutate_kinematics::{Axis, EulerSequence};
@@ -97,7 +98,7 @@ fn fuel_tilts(
 }
 
 impl Component for FuelTorque {
-    fn cache_key(&self) -> Option<String> {
+    fn cache_key(&self) -> Option<CacheKey> {
         debug_key(self)
     }
 

@@ -3,11 +3,12 @@
 
 use super::bodies::rotational_energy;
 use super::check_nonneg;
-use crate::component::{Component, Context, Contribution, debug_key};
+use crate::component::{Component, Context, Contribution};
 use crate::coords::CoordId;
 use crate::error::LagrangeError;
 use crate::frame_state::FrameId;
 use crate::jet::Jet;
+use crate::key::CacheKey;
 use crate::series::Series;
 use crate::system::System;
 use nalgebra::{Matrix3, Vector3};
@@ -183,8 +184,20 @@ impl ModalAppendage {
 }
 
 impl Component for ModalAppendage {
-    fn cache_key(&self) -> Option<String> {
-        debug_key(self)
+    fn cache_key(&self) -> Option<CacheKey> {
+        let Self {
+            name,
+            frame,
+            data,
+            coordinates,
+        } = self;
+        Some(
+            CacheKey::new("ModalAppendage")
+                .with(name)
+                .with(frame)
+                .with(data)
+                .with(coordinates),
+        )
     }
 
     fn name(&self) -> &str {

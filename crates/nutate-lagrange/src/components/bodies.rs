@@ -1,11 +1,12 @@
 //! Rigid bodies and particles attached to frames.
 
 use super::check_nonneg;
-use crate::component::{Component, Context, Contribution, debug_key};
+use crate::component::{Component, Context, Contribution};
 use crate::error::LagrangeError;
 use crate::frame_state::FrameId;
 use crate::frames::Offset;
 use crate::jet::Jet;
+use crate::key::CacheKey;
 use crate::series::Series;
 use nalgebra::{Matrix3, Vector3};
 
@@ -130,8 +131,22 @@ impl RigidBody {
 }
 
 impl Component for RigidBody {
-    fn cache_key(&self) -> Option<String> {
-        debug_key(self)
+    fn cache_key(&self) -> Option<CacheKey> {
+        let Self {
+            name,
+            frame,
+            mass,
+            centre,
+            inertia,
+        } = self;
+        Some(
+            CacheKey::new("RigidBody")
+                .with(name)
+                .with(frame)
+                .with(mass)
+                .with(centre)
+                .with(inertia),
+        )
     }
 
     fn name(&self) -> &str {
@@ -184,8 +199,20 @@ impl Particle {
 }
 
 impl Component for Particle {
-    fn cache_key(&self) -> Option<String> {
-        debug_key(self)
+    fn cache_key(&self) -> Option<CacheKey> {
+        let Self {
+            name,
+            frame,
+            mass,
+            position,
+        } = self;
+        Some(
+            CacheKey::new("Particle")
+                .with(name)
+                .with(frame)
+                .with(mass)
+                .with(position),
+        )
     }
 
     fn name(&self) -> &str {

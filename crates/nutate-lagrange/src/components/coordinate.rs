@@ -2,9 +2,10 @@
 //! explicit linear generalized forces (for circulatory terms that no Rayleigh function gives).
 
 use super::check_nonneg;
-use crate::component::{Component, Context, Contribution, debug_key};
+use crate::component::{Component, Context, Contribution};
 use crate::coords::CoordId;
 use crate::error::LagrangeError;
+use crate::key::CacheKey;
 use crate::series::Series;
 
 /// Kinetic energy T = ½ J q̇² on one coordinate (J in kg or kg m²).
@@ -29,8 +30,16 @@ impl CoordinateInertia {
 }
 
 impl Component for CoordinateInertia {
-    fn cache_key(&self) -> Option<String> {
-        debug_key(self)
+    fn cache_key(&self) -> Option<CacheKey> {
+        let Self {
+            coordinate,
+            inertia,
+        } = self;
+        Some(
+            CacheKey::new("CoordinateInertia")
+                .with(coordinate)
+                .with(inertia),
+        )
     }
 
     fn name(&self) -> &str {
@@ -72,8 +81,18 @@ impl CoordinateSpring {
 }
 
 impl Component for CoordinateSpring {
-    fn cache_key(&self) -> Option<String> {
-        debug_key(self)
+    fn cache_key(&self) -> Option<CacheKey> {
+        let Self {
+            coordinate,
+            stiffness,
+            free_value,
+        } = self;
+        Some(
+            CacheKey::new("CoordinateSpring")
+                .with(coordinate)
+                .with(stiffness)
+                .with(free_value),
+        )
     }
 
     fn name(&self) -> &str {
@@ -109,8 +128,16 @@ impl CoordinateDamper {
 }
 
 impl Component for CoordinateDamper {
-    fn cache_key(&self) -> Option<String> {
-        debug_key(self)
+    fn cache_key(&self) -> Option<CacheKey> {
+        let Self {
+            coordinate,
+            coefficient,
+        } = self;
+        Some(
+            CacheKey::new("CoordinateDamper")
+                .with(coordinate)
+                .with(coefficient),
+        )
     }
 
     fn name(&self) -> &str {
@@ -176,8 +203,18 @@ impl LinearForce {
 }
 
 impl Component for LinearForce {
-    fn cache_key(&self) -> Option<String> {
-        debug_key(self)
+    fn cache_key(&self) -> Option<CacheKey> {
+        let Self {
+            name,
+            velocity,
+            displacement,
+        } = self;
+        Some(
+            CacheKey::new("LinearForce")
+                .with(name)
+                .with(velocity)
+                .with(displacement),
+        )
     }
 
     fn name(&self) -> &str {

@@ -1,10 +1,11 @@
 //! A linear spring and dashpot between two points fixed in (possibly different) frames.
 
 use super::check_nonneg;
-use crate::component::{Component, Context, Contribution, debug_key};
+use crate::component::{Component, Context, Contribution};
 use crate::error::LagrangeError;
 use crate::frame_state::FrameId;
 use crate::jet::Jet;
+use crate::key::CacheKey;
 use nalgebra::Vector3;
 use nutate_kinematics::Real;
 
@@ -50,8 +51,22 @@ impl PointSpring {
 }
 
 impl Component for PointSpring {
-    fn cache_key(&self) -> Option<String> {
-        debug_key(self)
+    fn cache_key(&self) -> Option<CacheKey> {
+        let Self {
+            name,
+            ends,
+            stiffness,
+            damping,
+            free_length,
+        } = self;
+        Some(
+            CacheKey::new("PointSpring")
+                .with(name)
+                .with(ends)
+                .with(stiffness)
+                .with(damping)
+                .with(free_length),
+        )
     }
 
     fn name(&self) -> &str {

@@ -219,7 +219,6 @@ impl System {
 
     /// Evaluates every frame at time `t`.
     fn frame_states(&self, t: f64) -> Result<Vec<FrameState>, LagrangeError> {
-        let names: Vec<String> = self.frames.iter().map(|f| f.name.clone()).collect();
         let mut states: Vec<FrameState> = Vec::with_capacity(self.frames.len());
         let inertial = FrameState::inertial();
         for def in &self.frames {
@@ -227,7 +226,8 @@ impl System {
                 registry: &self.registry,
                 time: t,
                 frames: &states,
-                frame_names: &names,
+                frame_defs: &self.frames,
+                shared: None,
             };
             let parent = match def.parent {
                 Some(p) => ctx.frame(p)?,
@@ -253,8 +253,7 @@ impl System {
     /// contribution has non-finite coefficients.
     pub fn expand(&self, t: f64) -> Result<Expansion, LagrangeError> {
         let states = self.frame_states(t)?;
-        let names = self.frame_names();
-        let ctx = self.context(t, &states, &names);
+        let ctx = self.context(t, &states);
         let mut total = self.empty_total();
         for c in &self.components {
             total.absorb(&self.contribution(c.as_ref(), &ctx)?);
@@ -262,16 +261,13 @@ impl System {
         Ok(self.close(t, total))
     }
 
-    fn frame_names(&self) -> Vec<String> {
-        self.frames.iter().map(|f| f.name.clone()).collect()
-    }
-
-    fn context<'a>(&'a self, t: f64, states: &'a [FrameState], names: &'a [String]) -> Context<'a> {
+    fn context<'a>(&'a self, t: f64, states: &'a [FrameState]) -> Context<'a> {
         Context {
             registry: &self.registry,
             time: t,
             frames: states,
-            frame_names: names,
+            frame_defs: &self.frames,
+            shared: None,
         }
     }
 
@@ -306,7 +302,7 @@ impl System {
             // Name the first singular frame if there is one: it is the cause.
             if let Some(k) = ctx.frames.iter().position(|f| !f.is_finite()) {
                 return Err(LagrangeError::SingularExpansion {
-                    component: format!("frame {}", ctx.frame_names[k]),
+                    component: format!("frame {}", ctx.frame_defs[k].name),
                     what: "orientation or velocity".into(),
                 });
             }

@@ -2,8 +2,9 @@
 
 use super::{Expansion, System};
 use crate::cache::ExpansionCache;
-use crate::component::Contribution;
+use crate::component::{Context, Contribution};
 use crate::error::LagrangeError;
+use crate::key::CacheKey;
 use crate::linear::LinearSystem;
 
 impl System {
@@ -49,24 +50,25 @@ impl System {
         cache: &'a mut ExpansionCache,
     ) -> Option<impl FnMut(f64) -> Result<Expansion, LagrangeError> + 'a> {
         let model = self.model_key()?;
-        cache.select(&model);
-        let keys: Vec<Option<String>> = self.components.iter().map(|c| c.cache_key()).collect();
+        cache.select(model);
+        let keys: Vec<Option<CacheKey>> = self.components.iter().map(|c| c.cache_key()).collect();
         Some(move |t| self.expand_reusing(t, cache, &keys))
     }
 
     /// A description of the coordinates, frames and instants (everything a component's
     /// contribution depends on besides the component); `None` if a frame has an undescribed
     /// custom angle.
-    fn model_key(&self) -> Option<String> {
+    fn model_key(&self) -> Option<CacheKey> {
         let described = self
             .frames
             .iter()
             .all(|f| f.rotations.iter().all(|(_, a)| a.is_described()));
         described.then(|| {
-            format!(
-                "{:?}|{:?}|{}|{}",
-                self.registry, self.frames, self.reference_time, self.time_samples
-            )
+            CacheKey::new("System")
+                .with(self.registry.coordinates())
+                .with(&self.frames)
+                .with(&self.reference_time)
+                .with(&self.time_samples)
         })
     }
 
@@ -76,13 +78,18 @@ impl System {
         &self,
         t: f64,
         cache: &mut ExpansionCache,
-        keys: &[Option<String>],
+        keys: &[Option<CacheKey>],
     ) -> Result<Expansion, LagrangeError> {
-        let names = self.frame_names();
         let n = self.components.len();
         let slot = cache.slot(t, n, || self.frame_states(t))?;
-        let ctx = self.context(t, &slot.states, &names);
-        let unchanged = |(key, recorded): (&Option<String>, &Option<(String, Contribution)>)| matches!((recorded, key), (Some((k, _)), Some(key)) if k == key);
+        let ctx = Context {
+            shared: Some(&slot.shared),
+            ..self.context(t, &slot.states)
+        };
+        let unchanged = |(key, recorded): (
+            &Option<CacheKey>,
+            &Option<(CacheKey, Contribution)>,
+        )| matches!((recorded, key), (Some((k, _)), Some(key)) if k == key);
         // Components before the first changed one contribute what they did when the prefix
         // was recorded: their running total is taken as it was summed then.
         let first_changed = keys
