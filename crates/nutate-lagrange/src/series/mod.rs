@@ -195,10 +195,24 @@ impl Series {
     /// The gradient and Hessian as dense arrays over the first `nv` variables (the support
     /// beyond `nv` is ignored).
     pub(crate) fn dense(&self, nv: usize) -> (DVector<f64>, DMatrix<f64>) {
-        let mut g = DVector::zeros(nv);
-        let mut hess = DMatrix::zeros(nv, nv);
+        // `vec!` zeroes by memset; nalgebra's `zeros` writes element by element.
+        let mut g = DVector::from_vec(vec![0.0; nv]);
+        let mut hess = DMatrix::from_vec(nv, nv, vec![0.0; nv * nv]);
         let m = self.m();
         let (sg, sh) = (self.g(), self.h());
+        if m == nv && self.n == nv {
+            // Stored on every variable (the system's totals): positions are indices, and row p
+            // of the packed upper triangle is column p of the lower one, below the diagonal.
+            g.as_mut_slice().copy_from_slice(sg);
+            let h = hess.as_mut_slice();
+            for p in 0..m {
+                let base = packed(m, p, p);
+                h[p * nv + p] = 2.0 * sh[base];
+                h[p * nv + p + 1..(p + 1) * nv].copy_from_slice(&sh[base + 1..base + (m - p)]);
+            }
+            hess.fill_upper_triangle_with_lower_triangle();
+            return (g, hess);
+        }
         for p in 0..m {
             let i = self.idx[p] as usize;
             if i >= nv {
@@ -234,6 +248,10 @@ impl Series {
     ) {
         let len = self.m();
         let (sg, sh) = (self.g(), self.h());
+        if len == 2 * n && self.n == 2 * n {
+            self.add_rate_rows_all(n, sign, m, b, p0);
+            return;
+        }
         let (n32, nv32) = (n as u32, 2 * n as u32);
         // Positions r0..r1 of the rates in the support.
         let r0 = self.idx.partition_point(|&v| v < n32);
@@ -258,6 +276,36 @@ impl Series {
                 } else {
                     b[j + i * n] += sign * v;
                 }
+            }
+        }
+    }
+
+    /// [`add_rate_rows`](Self::add_rate_rows) for a series stored on all 2n variables
+    /// (positions are indices): the same entries with the same values, row by row.
+    fn add_rate_rows_all(&self, n: usize, sign: f64, m: &mut [f64], b: &mut [f64], p0: &mut [f64]) {
+        let len = 2 * n;
+        let (sg, sh) = (self.g(), self.h());
+        for (p, g) in p0.iter_mut().zip(&sg[n..len]) {
+            *p += sign * g;
+        }
+        // Rows of coordinates: ∂²f/∂q_p∂q̇_j into column p of b.
+        for p in 0..n {
+            let base = packed(len, p, p);
+            let row = &sh[base + (n - p)..base + (len - p)];
+            for (bj, v) in b[p * n..(p + 1) * n].iter_mut().zip(row) {
+                *bj += sign * v;
+            }
+        }
+        // Rows of rates: the upper triangle of m from row p, mirrored.
+        for p in n..len {
+            let i = p - n;
+            let base = packed(len, p, p);
+            m[i + i * n] += sign * (2.0 * sh[base]);
+            for q in p + 1..len {
+                let j = q - n;
+                let v = sh[base + (q - p)];
+                m[i + j * n] += sign * v;
+                m[j + i * n] += sign * v;
             }
         }
     }

@@ -377,9 +377,12 @@ impl System {
 
     /// The linearization with expansions from `expand` (fresh or recorded).
     fn linearize_by(&self, expand: &mut Expander<'_>) -> Result<LinearSystem, LagrangeError> {
-        let reference = match self.steady_coefficients(expand)? {
+        // The coefficients the time-independence attempt extracted (reference and sample
+        // times), which the general path extracts again from the same expansions.
+        let mut extracted = Vec::new();
+        let reference = match self.steady_coefficients(expand, &mut extracted)? {
             Some(raw) => raw,
-            None => self.general_coefficients(expand)?,
+            None => self.general_coefficients(expand, &mut extracted)?,
         };
         let lin = reference.into_linear(&self.registry);
         if lin.dof() > 0 {
@@ -406,7 +409,14 @@ impl System {
     /// their explicit time derivatives vanish and the single expansion is the whole answer:
     /// exactly what the general path returns once its time differences are cleaned to zero,
     /// in a fifth of its expansions.
-    fn steady_coefficients(&self, expand: &mut Expander<'_>) -> Result<Option<Raw>, LagrangeError> {
+    ///
+    /// When it returns `None`, `extracted` holds the coefficients it extracted, for
+    /// [`general_coefficients`](Self::general_coefficients).
+    fn steady_coefficients(
+        &self,
+        expand: &mut Expander<'_>,
+        extracted: &mut Vec<Raw>,
+    ) -> Result<Option<Raw>, LagrangeError> {
         if self.time_samples == 0 {
             return Ok(None);
         }
@@ -415,8 +425,11 @@ impl System {
         for t in self.sample_times() {
             let other = extract(&self.registry, &expand(t)?);
             if compare_in_time(&reference, &other, self.check_tolerance, &names).is_err() {
+                extracted.push(reference);
+                extracted.push(other);
                 return Ok(None);
             }
+            extracted.push(other);
         }
         Ok(Some(reference))
     }
@@ -424,12 +437,17 @@ impl System {
     /// The coefficients with the explicit-time terms of Lagrange's equations (Richardson time
     /// differences about the reference time), checked for time independence at the sample
     /// times when anything depends on time explicitly.
-    fn general_coefficients(&self, expand: &mut Expander<'_>) -> Result<Raw, LagrangeError> {
+    fn general_coefficients(
+        &self,
+        expand: &mut Expander<'_>,
+        extracted: &mut Vec<Raw>,
+    ) -> Result<Raw, LagrangeError> {
         let names = self.registry.names();
-        let (reference, time_dependent) = self.coefficients_at(self.reference_time, expand)?;
+        let (reference, time_dependent) =
+            self.coefficients_at(self.reference_time, expand, extracted)?;
         if time_dependent {
             for t in self.sample_times() {
-                let (other, _) = self.coefficients_at(t, expand)?;
+                let (other, _) = self.coefficients_at(t, expand, extracted)?;
                 compare_in_time(&reference, &other, self.check_tolerance, &names)?;
             }
         }
@@ -446,13 +464,23 @@ impl System {
     /// The equation coefficients at time `t`, including the explicit-time terms of
     /// d/dt ∂L/∂q̇ (Ṁ q̇ + Ḃ q + ṗ₀, see docs/lagrange.md), and whether anything depends on
     /// time explicitly (the expansions at t ± h differ).
+    ///
+    /// The coefficients extracted at `t` earlier (`extracted`, from the same expansion) are
+    /// taken instead of extracted again.
     fn coefficients_at(
         &self,
         t: f64,
         expand: &mut Expander<'_>,
+        extracted: &mut Vec<Raw>,
     ) -> Result<(Raw, bool), LagrangeError> {
         let e0 = expand(t)?;
-        let mut raw = extract(&self.registry, &e0);
+        let mut raw = match extracted
+            .iter()
+            .position(|r| r.time.to_bits() == t.to_bits())
+        {
+            Some(k) => extracted.swap_remove(k),
+            None => extract(&self.registry, &e0),
+        };
         let h = self.time_step();
         let plus = expand(t + h)?;
         let minus = expand(t - h)?;
@@ -527,9 +555,8 @@ impl System {
 /// (M, B, p₀ as an n × 1 matrix), read straight from the stored coefficients of T and U
 /// (each entry is T's minus U's, exactly the entry of the dense L = T − U).
 fn momentum_parts(t: &Contribution, n: usize) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
-    let mut m = DMatrix::zeros(n, n);
-    let mut b = DMatrix::zeros(n, n);
-    let mut p0 = DMatrix::zeros(n, 1);
+    let zeros = |r: usize, c: usize| DMatrix::from_vec(r, c, vec![0.0; r * c]);
+    let (mut m, mut b, mut p0) = (zeros(n, n), zeros(n, n), zeros(n, 1));
     for (s, sign) in [(&t.kinetic, 1.0), (&t.potential, -1.0)] {
         s.add_rate_rows(
             n,
@@ -631,24 +658,27 @@ impl Raw {
     }
 }
 
-/// Per-row scale of the equations: the largest coefficient magnitude in the row.
-fn row_scale(lin: &LinearSystem, i: usize) -> f64 {
+/// Per-row scale of the equations: the largest coefficient magnitude in row `i` of M, C
+/// (velocity) and K (displacement).
+fn row_scale(matrices: &[DMatrix<f64>; 3], i: usize) -> f64 {
     let mut s: f64 = 0.0;
-    for m in [
-        &lin.mass,
-        &lin.velocity_matrix(),
-        &lin.displacement_matrix(),
-    ] {
+    for m in matrices {
         s = s.max(m.row(i).amax());
     }
     s
 }
 
 fn residual_violations(lin: &LinearSystem, rtol: f64) -> Vec<(String, f64)> {
+    // Formed once, not per row: the sums G + D and K + H are n × n each.
+    let matrices = [
+        lin.mass.clone(),
+        lin.velocity_matrix(),
+        lin.displacement_matrix(),
+    ];
     (0..lin.dof())
         .filter(|&i| {
             let f = lin.nominal_force[i];
-            !f.is_finite() || f.abs() > rtol * row_scale(lin, i).max(f64::MIN_POSITIVE)
+            !f.is_finite() || f.abs() > rtol * row_scale(&matrices, i).max(f64::MIN_POSITIVE)
         })
         .map(|i| (lin.coordinates[i].name.clone(), lin.nominal_force[i]))
         .collect()

@@ -77,3 +77,131 @@ fn only_changed_components_are_expanded_again() {
     reusing(&ex, &mut cache);
     assert_eq!(cache.expanded() - before, instants * components);
 }
+
+/// A component whose energy is k·s for a "shape" s = (a q)² that depends on `a` only: it
+/// shares s through `Context::shared` and counts how often s is computed.
+struct Shaped {
+    q: nutate_lagrange::CoordId,
+    a: f64,
+    k: f64,
+    made: std::sync::Arc<std::sync::atomic::AtomicUsize>,
+}
+
+impl nutate_lagrange::Component for Shaped {
+    fn name(&self) -> &str {
+        "shaped"
+    }
+
+    fn contribute(
+        &self,
+        ctx: &nutate_lagrange::Context<'_>,
+        out: &mut nutate_lagrange::Contribution,
+    ) -> Result<(), nutate_lagrange::LagrangeError> {
+        let key = nutate_lagrange::CacheKey::new("shape")
+            .with(&self.q)
+            .with(&self.a);
+        let s = ctx.shared(&key, || {
+            self.made.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
+            let d = ctx.q(self.q)?.scale(self.a);
+            Ok(&d * &d)
+        })?;
+        out.add_potential(s.scale(self.k));
+        Ok(())
+    }
+
+    fn cache_key(&self) -> Option<nutate_lagrange::CacheKey> {
+        Some(
+            nutate_lagrange::CacheKey::new("Shaped")
+                .with(&self.q)
+                .with(&self.a)
+                .with(&self.k),
+        )
+    }
+}
+
+fn shaped(
+    a: f64,
+    k: f64,
+    made: &std::sync::Arc<std::sync::atomic::AtomicUsize>,
+) -> nutate_lagrange::System {
+    let mut sys = nutate_lagrange::System::new();
+    let q = sys.add_coordinate("q", "demo").unwrap();
+    sys.add(nutate_lagrange::components::CoordinateInertia::new(q, 2.0).unwrap());
+    sys.add(Shaped {
+        q,
+        a,
+        k,
+        made: std::sync::Arc::clone(made),
+    });
+    sys
+}
+
+/// A shared part is computed once per instant for a new k (a hit: same shape key), again for
+/// a new a (a miss: another key, also for zeros of either sign); every rebuild equals a fresh
+/// build bit for bit; a fresh build always computes it.
+#[test]
+fn shared_parts_hit_for_the_same_key_and_miss_for_another() {
+    use std::sync::atomic::Ordering::SeqCst;
+    let made = std::sync::Arc::default();
+    let count = |m: &std::sync::Arc<std::sync::atomic::AtomicUsize>| m.load(SeqCst);
+    let mut cache = ExpansionCache::new();
+    let first = shaped(1.0, 3.0, &made)
+        .linearize_reusing(&mut cache)
+        .unwrap();
+    let instants = count(&made);
+    assert!(instants > 0);
+    assert_eq!(first, shaped(1.0, 3.0, &made).linearize().unwrap());
+    let after_fresh = count(&made);
+    assert_eq!(
+        after_fresh,
+        2 * instants,
+        "a fresh build computes the shape"
+    );
+
+    let again = shaped(1.0, 5.0, &made)
+        .linearize_reusing(&mut cache)
+        .unwrap();
+    assert_eq!(count(&made), after_fresh, "a new k reuses the shape");
+    assert_eq!(again, shaped(1.0, 5.0, &made).linearize().unwrap());
+    assert!((again.stiffness[(0, 0)] - 10.0).abs() < 1e-12);
+
+    for a in [0.0, -0.0, 2.0] {
+        let before = count(&made);
+        let lin = shaped(a, 5.0, &made).linearize_reusing(&mut cache).unwrap();
+        assert_eq!(
+            count(&made),
+            before + instants,
+            "a = {a:?} is another shape"
+        );
+        assert_eq!(lin, shaped(a, 5.0, &made).linearize().unwrap());
+    }
+}
+
+/// The model key tells frames apart by the bits of their numbers: a fixed angle of −0 instead
+/// of 0 re-expands everything, the same model again re-expands nothing.
+#[test]
+fn the_model_key_compares_numbers_by_their_bits() {
+    use nutate_lagrange::components::RigidBody;
+    use nutate_lagrange::{Angle, Axis, FrameDef};
+    let build = |angle: f64| {
+        let mut sys = nutate_lagrange::System::new();
+        let a = sys.add_coordinate("a", "attitude").unwrap();
+        let tilt = sys
+            .add_frame(FrameDef::new("tilt", None).rotate(Axis::One, Angle::Fixed(angle)))
+            .unwrap();
+        let body = sys
+            .add_frame(FrameDef::new("body", Some(tilt)).rotate(Axis::Three, Angle::Coordinate(a)))
+            .unwrap();
+        let inertia = nalgebra::Matrix3::from_diagonal(&nalgebra::Vector3::new(1.0, 2.0, 2.5));
+        sys.add(RigidBody::new("body", body, 3.0, nalgebra::Vector3::zeros(), inertia).unwrap());
+        sys
+    };
+    let mut cache = ExpansionCache::new();
+    build(0.0).linearize_reusing(&mut cache).unwrap();
+    let expanded = cache.expanded();
+    build(0.0).linearize_reusing(&mut cache).unwrap();
+    assert_eq!(cache.expanded(), expanded, "the same model is reused");
+    let lin = build(-0.0).linearize_reusing(&mut cache).unwrap();
+    assert_eq!(cache.expanded(), 2 * expanded, "−0 is another model");
+    assert_eq!(lin, build(-0.0).linearize().unwrap());
+}
