@@ -143,13 +143,21 @@ impl Component for PendulumDamperSpring {
         "pendulum damper spring and dashpot"
     }
 
+    /// δ1² + δ2² and δ̇1² + δ̇2² depend on the angles only: a rebuild for another k_d or c_d
+    /// (every point of an R sweep or a c_d search) takes them from the previous one
+    /// ([`Context::shared`]) and only scales them.
     fn contribute(&self, ctx: &Context<'_>, out: &mut Contribution) -> Result<(), LagrangeError> {
-        let d1 = ctx.coordinate(self.delta[0])?;
-        let d2 = ctx.coordinate(self.delta[1])?;
-        let k = self.stiffness;
-        out.add_potential((&d1.value * &d1.value + &d2.value * &d2.value).scale(0.5 * k));
-        let c = self.angular_damping;
-        out.add_dissipation((&d1.rate * &d1.rate + &d2.rate * &d2.rate).scale(0.5 * c));
+        let key = CacheKey::new("pendulum damper angles squared").with(&self.delta);
+        let (angles2, rates2) = ctx.shared(&key, || {
+            let d1 = ctx.coordinate(self.delta[0])?;
+            let d2 = ctx.coordinate(self.delta[1])?;
+            Ok((
+                &d1.value * &d1.value + &d2.value * &d2.value,
+                &d1.rate * &d1.rate + &d2.rate * &d2.rate,
+            ))
+        })?;
+        out.add_potential(angles2.scale(0.5 * self.stiffness));
+        out.add_dissipation(rates2.scale(0.5 * self.angular_damping));
         Ok(())
     }
 }

@@ -55,6 +55,16 @@ impl Drop for Series {
 
 impl Clone for Series {
     fn clone(&self) -> Self {
+        if self.idx.is_empty() && self.d.is_empty() {
+            // A constant needs no storage: taking (and later returning) a pool buffer pair for
+            // it cost two pool accesses per clone (a contribution's forces are such clones).
+            return Self {
+                c: self.c,
+                n: self.n,
+                idx: Vec::new(),
+                d: Vec::new(),
+            };
+        }
         let (mut d, mut idx) = buffers(0);
         d.extend_from_slice(&self.d);
         idx.extend_from_slice(&self.idx);
