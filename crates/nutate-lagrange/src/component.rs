@@ -4,14 +4,13 @@
 //!
 //! See [`Component`] for how to write a component.
 
-use crate::cache::Shared;
 use crate::coords::{CoordId, CoordinateRegistry};
 use crate::error::LagrangeError;
 use crate::frame_state::{FrameId, FrameState};
-use crate::frames::FrameDef;
 use crate::jet::Jet;
 use crate::key::CacheKey;
 use crate::series::Series;
+use crate::shared::Shared;
 use nalgebra::Vector3;
 
 /// What a component sees while contributing: the coordinates as series, the time and the
@@ -21,8 +20,9 @@ pub struct Context<'a> {
     pub(crate) registry: &'a CoordinateRegistry,
     pub(crate) time: f64,
     pub(crate) frames: &'a [FrameState],
-    /// The frame definitions (for their names), in the order of `frames`.
-    pub(crate) frame_defs: &'a [FrameDef],
+    /// The names of the system's frames, in the order of `frames` (kept by the system, so
+    /// that a context borrows them).
+    pub(crate) frame_names: &'a [String],
     /// Values shared between rebuilds at this instant (see [`Context::shared`]); `None` for a
     /// fresh expansion.
     pub(crate) shared: Option<&'a Shared>,
@@ -155,10 +155,10 @@ impl<'a> Context<'a> {
     /// The id of the frame called `name`, if evaluated.
     #[must_use]
     pub fn find_frame(&self, name: &str) -> Option<FrameId> {
-        self.frame_defs
+        self.frame_names
             .iter()
             .take(self.frames.len())
-            .position(|d| d.name == name)
+            .position(|n| n == name)
             .map(FrameId)
     }
 }

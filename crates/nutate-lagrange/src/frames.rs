@@ -13,6 +13,7 @@ use crate::coords::CoordId;
 use crate::error::LagrangeError;
 use crate::frame_state::FrameId;
 use crate::jet::Jet;
+use crate::key::{CacheKey, KeyPart};
 use nalgebra::Vector3;
 use nutate_kinematics::{Axis, EulerSequence};
 use std::sync::Arc;
@@ -187,5 +188,45 @@ pub(crate) fn angle_jet(angle: &Angle, ctx: &Context<'_>) -> Result<Jet, Lagrang
             perturbation,
         } => ctx.spinning(*rate, *phase, *perturbation),
         Angle::Custom(f) | Angle::Described { angle: f, .. } => f(ctx),
+    }
+}
+
+// The cache keys of the frame types (`crate::key`): with the types, so that the key module
+// depends on no model module above it.
+
+impl KeyPart for Offset {
+    fn add_to(&self, key: &mut CacheKey) {
+        let Self { fixed, along } = self;
+        key.push(fixed).push(along);
+    }
+}
+
+impl KeyPart for Angle {
+    /// A [`Custom`](Angle::Custom) angle has no description: it is encoded as a marker only,
+    /// and a model that contains one is never recorded (see `System::model_key`).
+    fn add_to(&self, key: &mut CacheKey) {
+        match self {
+            Self::Fixed(a) => key.word(1).push(a),
+            Self::Coordinate(c) => key.word(2).push(c),
+            Self::Spinning {
+                rate,
+                phase,
+                perturbation,
+            } => key.word(3).push(rate).push(phase).push(perturbation),
+            Self::Custom(_) => key.word(4),
+            Self::Described { description, .. } => key.word(5).push(description),
+        };
+    }
+}
+
+impl KeyPart for FrameDef {
+    fn add_to(&self, key: &mut CacheKey) {
+        let Self {
+            name,
+            parent,
+            origin,
+            rotations,
+        } = self;
+        key.push(name).push(parent).push(origin).push(rotations);
     }
 }

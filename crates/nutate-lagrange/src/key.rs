@@ -9,7 +9,6 @@
 
 use crate::coords::{CoordId, Coordinate};
 use crate::frame_state::FrameId;
-use crate::frames::{Angle, FrameDef, Offset};
 use nalgebra::{DMatrix, Matrix3, Vector3};
 use nutate_core::{AppendageMode, ModalData, SpinIntegrals};
 use nutate_kinematics::Axis;
@@ -232,43 +231,6 @@ impl KeyPart for Coordinate {
             nominal,
         } = self;
         key.push(name).push(group).push(nominal);
-    }
-}
-
-impl KeyPart for Offset {
-    fn add_to(&self, key: &mut CacheKey) {
-        let Self { fixed, along } = self;
-        key.push(fixed).push(along);
-    }
-}
-
-impl KeyPart for Angle {
-    /// A [`Custom`](Angle::Custom) angle has no description: it is encoded as a marker only,
-    /// and a model that contains one is never recorded (see `System::model_key`).
-    fn add_to(&self, key: &mut CacheKey) {
-        match self {
-            Self::Fixed(a) => key.word(1).push(a),
-            Self::Coordinate(c) => key.word(2).push(c),
-            Self::Spinning {
-                rate,
-                phase,
-                perturbation,
-            } => key.word(3).push(rate).push(phase).push(perturbation),
-            Self::Custom(_) => key.word(4),
-            Self::Described { description, .. } => key.word(5).push(description),
-        };
-    }
-}
-
-impl KeyPart for FrameDef {
-    fn add_to(&self, key: &mut CacheKey) {
-        let Self {
-            name,
-            parent,
-            origin,
-            rotations,
-        } = self;
-        key.push(name).push(parent).push(origin).push(rotations);
     }
 }
 

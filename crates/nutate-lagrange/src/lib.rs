@@ -42,6 +42,7 @@ mod key;
 mod linear;
 pub mod listing;
 mod series;
+mod shared;
 mod system;
 
 pub use cache::ExpansionCache;

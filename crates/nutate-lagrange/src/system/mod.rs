@@ -48,6 +48,8 @@ pub struct Expansion {
 pub struct System {
     registry: CoordinateRegistry,
     frames: Vec<FrameDef>,
+    /// The frames' names, in order (what a [`Context`] looks frames up by).
+    frame_names: Vec<String>,
     components: Vec<Box<dyn Component>>,
     gravity: Option<Vector3<f64>>,
     about_mass_centre: bool,
@@ -88,6 +90,7 @@ impl System {
         Self {
             registry: CoordinateRegistry::new(),
             frames: Vec::new(),
+            frame_names: Vec::new(),
             components: Vec::new(),
             gravity: None,
             about_mass_centre: false,
@@ -154,6 +157,7 @@ impl System {
         for (id, _) in &def.origin.along {
             check(*id)?;
         }
+        self.frame_names.push(def.name.clone());
         self.frames.push(def);
         Ok(FrameId(self.frames.len() - 1))
     }
@@ -226,7 +230,7 @@ impl System {
                 registry: &self.registry,
                 time: t,
                 frames: &states,
-                frame_defs: &self.frames,
+                frame_names: &self.frame_names,
                 shared: None,
             };
             let parent = match def.parent {
@@ -266,7 +270,7 @@ impl System {
             registry: &self.registry,
             time: t,
             frames: states,
-            frame_defs: &self.frames,
+            frame_names: &self.frame_names,
             shared: None,
         }
     }
@@ -302,7 +306,7 @@ impl System {
             // Name the first singular frame if there is one: it is the cause.
             if let Some(k) = ctx.frames.iter().position(|f| !f.is_finite()) {
                 return Err(LagrangeError::SingularExpansion {
-                    component: format!("frame {}", ctx.frame_defs[k].name),
+                    component: format!("frame {}", ctx.frame_names[k]),
                     what: "orientation or velocity".into(),
                 });
             }
