@@ -1,7 +1,8 @@
 //! Eigenvalues and eigenvectors of matrices whose spectra are known in closed form.
 
 use crate::common::{
-    companion, cyclic_companion, cyclic_roots, match_distances, poly_from_real_roots, pseudo_random,
+    companion, cyclic_companion, cyclic_roots, match_distances, poly_from_real_roots,
+    pseudo_random, worst_match,
 };
 use approx::assert_relative_eq;
 use nalgebra::DMatrix;
@@ -230,14 +231,10 @@ fn graded_matrix_needs_balancing() {
     let balanced = eigenvalues(&a, &Options::default()).unwrap();
     // Symmetric T (condition 1), ‖T‖ ≈ 4: the balanced problem is within a power of two per
     // row of T, so errors of a few n ε ‖T‖ ≈ 1e-14, plus the 1e-15 of the reference.
-    let worst_b = match_distances(&balanced, &exact)
-        .into_iter()
-        .fold(0.0, f64::max);
+    let worst_b = worst_match(&balanced, &exact);
     assert!(worst_b < 1e-12, "balanced error {worst_b:e}");
     let plain = eigenvalues(&a, &Options::default().with_balancing(Balancing::None)).unwrap();
-    let worst_p = match_distances(&plain, &exact)
-        .into_iter()
-        .fold(0.0, f64::max);
+    let worst_p = worst_match(&plain, &exact);
     assert!(
         worst_p > 1e3 * worst_b,
         "unbalanced error {worst_p:e} not worse than {worst_b:e}"

@@ -54,6 +54,13 @@ pub fn match_distances(computed: &[C64], expected: &[C64]) -> Vec<f64> {
         .collect()
 }
 
+/// The largest of [`match_distances`]: the worst error of the computed values.
+pub fn worst_match(computed: &[C64], expected: &[C64]) -> f64 {
+    match_distances(computed, expected)
+        .into_iter()
+        .fold(0.0, f64::max)
+}
+
 /// A deterministic pseudo-random matrix with entries in [−1, 1) (xorshift).
 pub fn pseudo_random(n: usize, seed: u64) -> DMatrix<f64> {
     let mut s = seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1;

@@ -6,7 +6,7 @@
 //! iterations.
 
 use crate::common::{
-    condition_numbers, cyclic_companion, cyclic_roots, match_distances, pseudo_random,
+    condition_numbers, cyclic_companion, cyclic_roots, match_distances, pseudo_random, worst_match,
 };
 use nalgebra::DMatrix;
 use nutate_eigen::{
@@ -73,9 +73,7 @@ fn large_cyclic_companion_matrices() {
         let mut ws = Workspace::new();
         let got = ws.eigenvalues(&a, &Options::default()).unwrap().to_vec();
         let tol = 20.0 * n as f64 * EPS * a.norm();
-        let worst = match_distances(&got, &exact)
-            .into_iter()
-            .fold(0.0_f64, f64::max);
+        let worst = worst_match(&got, &exact);
         assert!(worst <= tol, "n = {n}: {worst:e} > {tol:e}");
         assert!(ws.last_sweeps() < 30 * n, "{} sweeps", ws.last_sweeps());
         let p = ws.eigenpairs(&a, &Options::default()).unwrap();
@@ -108,9 +106,7 @@ fn many_lightly_damped_pairs() {
     let mut ws = Workspace::new();
     let got = ws.eigenvalues(&a, &Options::default()).unwrap().to_vec();
     let tol = 20.0 * n as f64 * EPS * a.norm();
-    let worst = match_distances(&got, &exact)
-        .into_iter()
-        .fold(0.0_f64, f64::max);
+    let worst = worst_match(&got, &exact);
     assert!(worst <= tol, "{worst:e} > {tol:e}");
     let checked = ws
         .eigenpairs_checked(

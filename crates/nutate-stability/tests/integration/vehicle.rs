@@ -175,6 +175,35 @@ fn an_asymmetric_spinner_nutates_at_eulers_frequency() {
     }
 }
 
+/// A rigid spin about the intermediate axis (I = diag(100, 120, 110) kg m², Ω = 2 rad/s) has
+/// no nutation oscillation: the linearized gyrostat's c₂ = Ω²(I3 − I1)(I3 − I2)/(I1 I2) is
+/// negative, the eigen-analysis finds a real pair ±Ω√(−c₂/Ω²) (the tumbling instability), and
+/// the frequency falls back to the documented estimate |H·a3|/√(I1 I2) = I3 Ω/√(I1 I2).
+#[test]
+fn an_intermediate_axis_spin_falls_back_to_the_a3_estimate() {
+    let (i1, i2, i3, spin): (f64, f64, f64, f64) = (100.0, 120.0, 110.0, 2.0);
+    let v = Vehicle {
+        bus: Bus {
+            mass: 400.0,
+            centre: [0.0; 3],
+            inertia: diag(i1, i2, i3),
+            spin_rate: spin,
+        },
+        ..Vehicle::default()
+    };
+    approx::assert_relative_eq!(
+        v.inertial_nutation_frequency().unwrap(),
+        i3 * spin / (i1 * i2).sqrt(),
+        max_relative = 1e-12
+    );
+    let growth = spin * ((i3 - i1) * (i2 - i3) / (i1 * i2)).sqrt();
+    let top = spectrum(&v)
+        .iter()
+        .map(|z| z.re)
+        .fold(f64::NEG_INFINITY, f64::max);
+    approx::assert_relative_eq!(top, growth, max_relative = 1e-9);
+}
+
 /// The paper's satellite as a vehicle with its fuel locked in the rotor: the locked fuel
 /// spins with the rotor, so its axial inertia is in the rotor's momentum and the frequency
 /// is the paper's ω_N = R ω_s (Eq. 3) as with active fuel.
