@@ -27,15 +27,24 @@ fn check_shift(shift: C64) -> Result<(), EigenError> {
 
 /// LU factors P(M) = L U of a complex square matrix M, column-major, with the row
 /// interchanges as a sequence (row k swapped with `swaps[k]`, LAPACK `ipiv` style).
+///
+/// The factors are stored split, real parts and imaginary parts in two arrays, so that the
+/// inner loops of the elimination (one column updated by a multiple of another) run over
+/// contiguous `f64`s, which the compiler vectorizes. Every entry is computed by the same
+/// operations, in the same order, as with interleaved complex numbers: the layout changes no
+/// rounding.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct ComplexLu {
     n: usize,
-    lu: Vec<C64>,
+    /// Real parts of the factors (column-major).
+    re: Vec<f64>,
+    /// Imaginary parts of the factors (column-major).
+    im: Vec<f64>,
     swaps: Vec<usize>,
     perturbed: usize,
-    /// The complex copy of the real matrix of the last [`Self::factor_shifted`], for
+    /// The real matrix of the last [`Self::factor_shifted`], for
     /// [`Self::refactor_shifted`] (empty after [`Self::factor`]).
-    base: Vec<C64>,
+    base: Vec<f64>,
     /// max |a_ij| of that matrix.
     base_max: f64,
 }
@@ -72,9 +81,8 @@ impl ComplexLu {
         self.resize(n);
         self.base.clear();
         // Through the contiguous storage (nalgebra's strided element iterator costs several
-        // times the conversion itself at these orders).
-        self.base
-            .extend(a.as_slice().iter().map(|&x| C64::new(x, 0.0)));
+        // times the copy itself at these orders).
+        self.base.extend_from_slice(a.as_slice());
         // Exact (max returns one of its operands), so the scale is that of the fold over
         // |shift| and every |a_ij| in any order.
         self.base_max = a.as_slice().iter().fold(0.0_f64, |m, x| m.max(x.abs()));
@@ -107,9 +115,13 @@ impl ComplexLu {
     /// The factors of `base − shift·𝟙` (`base` and `base_max` set, buffers sized).
     fn shift_and_eliminate(&mut self, shift: C64) {
         let n = self.n;
-        self.lu.copy_from_slice(&self.base);
+        self.re.copy_from_slice(&self.base);
+        self.im.fill(0.0);
+        // (a + 0i) − shift, part by part: the imaginary part is 0 − Im shift (not −Im shift,
+        // which differs for a zero shift in the sign of the zero).
         for i in 0..n {
-            self.lu[i + i * n] -= shift;
+            self.re[i + i * n] -= shift.re;
+            self.im[i + i * n] = 0.0 - shift.im;
         }
         let scale = shift.norm().max(self.base_max);
         self.eliminate(scale);
@@ -140,7 +152,10 @@ impl ComplexLu {
         let n = m.nrows();
         self.resize(n);
         self.base.clear();
-        self.lu.copy_from_slice(m.as_slice());
+        for (k, z) in m.as_slice().iter().enumerate() {
+            self.re[k] = z.re;
+            self.im[k] = z.im;
+        }
         let scale = m.iter().fold(0.0_f64, |s, z| s.max(z.norm()));
         self.eliminate(scale);
         Ok(())
@@ -148,7 +163,8 @@ impl ComplexLu {
 
     fn resize(&mut self, n: usize) {
         self.n = n;
-        self.lu.resize(n * n, C64::new(0.0, 0.0));
+        self.re.resize(n * n, 0.0);
+        self.im.resize(n * n, 0.0);
         self.swaps.resize(n, 0);
         self.perturbed = 0;
     }
@@ -158,42 +174,58 @@ impl ComplexLu {
         let n = self.n;
         let floor = (f64::EPSILON * 1e-3 * scale).max(f64::MIN_POSITIVE);
         for k in 0..n {
-            let colk = &self.lu[k * n..k * n + n];
-            let mut p = k;
-            let mut best = colk[k].norm_sqr();
-            for (i, z) in colk.iter().enumerate().skip(k + 1) {
-                if z.norm_sqr() > best {
-                    best = z.norm_sqr();
-                    p = i;
-                }
-            }
+            let p = pivot_row(&self.re[k * n..k * n + n], &self.im[k * n..k * n + n], k);
             self.swaps[k] = p;
             if p != k {
-                for col in self.lu.chunks_exact_mut(n) {
-                    col.swap(k, p);
+                for j in 0..n {
+                    self.re.swap(j * n + k, j * n + p);
+                    self.im.swap(j * n + k, j * n + p);
                 }
             }
-            let (left, right) = self.lu.split_at_mut((k + 1) * n);
-            let colk = &mut left[k * n..];
-            if colk[k].norm() < floor {
-                colk[k] = C64::new(floor, 0.0);
+            let (left_re, right_re) = self.re.split_at_mut((k + 1) * n);
+            let (left_im, right_im) = self.im.split_at_mut((k + 1) * n);
+            let (col_re, col_im) = (&mut left_re[k * n..], &mut left_im[k * n..]);
+            // |pivot| < floor needs the norm only when both parts are below the floor (the
+            // norm is at least the larger part): the same decision without a hypot per column.
+            let (pr, pi) = (col_re[k], col_im[k]);
+            if pr.abs() < floor && pi.abs() < floor && C64::new(pr, pi).norm() < floor {
+                col_re[k] = floor;
+                col_im[k] = 0.0;
                 self.perturbed += 1;
             }
-            let inv = cdiv(C64::new(1.0, 0.0), colk[k]);
-            for z in &mut colk[k + 1..] {
-                *z *= inv;
+            let inv = cdiv(C64::new(1.0, 0.0), C64::new(col_re[k], col_im[k]));
+            // z *= inv as num-complex's `MulAssign` rounds it.
+            for (r, i) in col_re[k + 1..].iter_mut().zip(&mut col_im[k + 1..]) {
+                let (a, b) = (*r, *i);
+                *r = a * inv.re - b * inv.im;
+                *i = b * inv.re + a * inv.im;
             }
-            let l = &colk[k + 1..];
-            for col in right.chunks_exact_mut(n) {
-                let u = col[k];
-                if u.re == 0.0 && u.im == 0.0 {
+            let (l_re, l_im) = (&col_re[k + 1..], &col_im[k + 1..]);
+            for (c_re, c_im) in right_re
+                .chunks_exact_mut(n)
+                .zip(right_im.chunks_exact_mut(n))
+            {
+                let (u_re, u_im) = (c_re[k], c_im[k]);
+                if u_re == 0.0 && u_im == 0.0 {
                     continue;
                 }
-                for (c, &li) in col[k + 1..].iter_mut().zip(l) {
-                    *c -= li * u;
-                }
+                sub_product(
+                    &mut c_re[k + 1..],
+                    &mut c_im[k + 1..],
+                    l_re,
+                    l_im,
+                    u_re,
+                    u_im,
+                );
             }
         }
+    }
+
+    /// Column `k` of the factors, split parts.
+    #[inline]
+    fn column(&self, k: usize) -> (&[f64], &[f64]) {
+        let n = self.n;
+        (&self.re[k * n..k * n + n], &self.im[k * n..k * n + n])
     }
 
     /// Order of the factorized matrix.
@@ -233,18 +265,22 @@ impl ComplexLu {
         // L y = P b (unit lower), column-oriented.
         for k in 0..n {
             let yk = b[k];
-            let col = &self.lu[k * n..k * n + n];
-            for (bi, &l) in b[k + 1..].iter_mut().zip(&col[k + 1..]) {
-                *bi -= l * yk;
+            let (col_re, col_im) = self.column(k);
+            for ((bi, &lr), &li) in b[k + 1..]
+                .iter_mut()
+                .zip(&col_re[k + 1..])
+                .zip(&col_im[k + 1..])
+            {
+                *bi -= C64::new(lr, li) * yk;
             }
         }
         // U x = y, column-oriented.
         for k in (0..n).rev() {
-            let col = &self.lu[k * n..k * n + n];
-            b[k] = cdiv(b[k], col[k]);
+            let (col_re, col_im) = self.column(k);
+            b[k] = cdiv(b[k], C64::new(col_re[k], col_im[k]));
             let xk = b[k];
-            for (bi, &u) in b[..k].iter_mut().zip(&col[..k]) {
-                *bi -= u * xk;
+            for ((bi, &ur), &ui) in b[..k].iter_mut().zip(col_re).zip(col_im) {
+                *bi -= C64::new(ur, ui) * xk;
             }
         }
         Ok(())
@@ -258,24 +294,63 @@ impl ComplexLu {
         self.check_len(b)?;
         let n = self.n;
         for i in 0..n {
-            let col = &self.lu[i * n..i * n + n];
-            let s: C64 = col[..i]
+            let (col_re, col_im) = self.column(i);
+            let s: C64 = col_re[..i]
                 .iter()
+                .zip(&col_im[..i])
                 .zip(&b[..i])
-                .fold(b[i], |s, (u, z)| s - u.conj() * z);
-            b[i] = cdiv(s, col[i].conj());
+                .fold(b[i], |s, ((&ur, &ui), z)| s - C64::new(ur, ui).conj() * z);
+            b[i] = cdiv(s, C64::new(col_re[i], col_im[i]).conj());
         }
         for i in (0..n).rev() {
-            let col = &self.lu[i * n..i * n + n];
-            let s: C64 = col[i + 1..]
+            let (col_re, col_im) = self.column(i);
+            let s: C64 = col_re[i + 1..]
                 .iter()
+                .zip(&col_im[i + 1..])
                 .zip(&b[i + 1..])
-                .fold(b[i], |s, (l, w)| s - l.conj() * w);
+                .fold(b[i], |s, ((&lr, &li), w)| s - C64::new(lr, li).conj() * w);
             b[i] = s;
         }
         for (k, &p) in self.swaps.iter().enumerate().rev() {
             b.swap(k, p);
         }
         Ok(())
+    }
+}
+
+/// The row of the largest |z|² in `col[k..]` (split parts), the first one on ties: partial
+/// pivoting.
+fn pivot_row(re: &[f64], im: &[f64], k: usize) -> usize {
+    let norm_sqr = |i: usize| re[i] * re[i] + im[i] * im[i];
+    let mut p = k;
+    let mut best = norm_sqr(k);
+    for i in k + 1..re.len() {
+        let v = norm_sqr(i);
+        if v > best {
+            best = v;
+            p = i;
+        }
+    }
+    p
+}
+
+/// `c −= l·u` entry by entry on split parts, rounded as num-complex's `c -= l * u`:
+/// `l·u = (l_re u_re − l_im u_im) + (l_re u_im + l_im u_re) i`.
+#[inline]
+fn sub_product(
+    c_re: &mut [f64],
+    c_im: &mut [f64],
+    l_re: &[f64],
+    l_im: &[f64],
+    u_re: f64,
+    u_im: f64,
+) {
+    // One length for all four, so that the loop runs without bounds checks (and vectorizes).
+    let m = c_re.len().min(c_im.len()).min(l_re.len()).min(l_im.len());
+    let (c_re, c_im, l_re, l_im) = (&mut c_re[..m], &mut c_im[..m], &l_re[..m], &l_im[..m]);
+    for i in 0..m {
+        let (a, b) = (l_re[i], l_im[i]);
+        c_re[i] -= a * u_re - b * u_im;
+        c_im[i] -= a * u_im + b * u_re;
     }
 }

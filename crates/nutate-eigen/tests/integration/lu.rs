@@ -147,3 +147,133 @@ fn refactoring_needs_a_real_matrix_and_a_finite_shift() {
     lu.solve(&mut x).unwrap();
     assert!((x[0].re - 1.0 / 0.75).abs() < 1e-15 && x[0].im == 0.0);
 }
+
+/// The textbook interleaved-complex elimination and solves (Golub & Van Loan Alg. 3.4.1,
+/// num-complex arithmetic throughout): the oracle of the split-storage [`ComplexLu`]. The
+/// pivot floor is left out; the matrices below are comfortably non-singular.
+struct Interleaved {
+    n: usize,
+    lu: Vec<C64>,
+    swaps: Vec<usize>,
+}
+
+impl Interleaved {
+    fn new(m: &DMatrix<C64>) -> Self {
+        let n = m.nrows();
+        let mut lu = m.as_slice().to_vec();
+        let mut swaps = vec![0; n];
+        for k in 0..n {
+            let mut p = k;
+            for i in k + 1..n {
+                if lu[k * n + i].norm_sqr() > lu[k * n + p].norm_sqr() {
+                    p = i;
+                }
+            }
+            swaps[k] = p;
+            for j in 0..n {
+                lu.swap(j * n + k, j * n + p);
+            }
+            let inv = smith(C64::new(1.0, 0.0), lu[k * n + k]);
+            for i in k + 1..n {
+                lu[k * n + i] *= inv;
+            }
+            for j in k + 1..n {
+                let u = lu[j * n + k];
+                if u.re == 0.0 && u.im == 0.0 {
+                    continue;
+                }
+                for i in k + 1..n {
+                    let l = lu[k * n + i];
+                    lu[j * n + i] -= l * u;
+                }
+            }
+        }
+        Self { n, lu, swaps }
+    }
+
+    fn solve(&self, b: &mut [C64]) {
+        let (n, lu) = (self.n, &self.lu);
+        for (k, &p) in self.swaps.iter().enumerate() {
+            b.swap(k, p);
+        }
+        for k in 0..n {
+            for i in k + 1..n {
+                b[i] = b[i] - lu[k * n + i] * b[k];
+            }
+        }
+        for k in (0..n).rev() {
+            b[k] = smith(b[k], lu[k * n + k]);
+            for i in 0..k {
+                b[i] = b[i] - lu[k * n + i] * b[k];
+            }
+        }
+    }
+
+    fn solve_adjoint(&self, b: &mut [C64]) {
+        let (n, lu) = (self.n, &self.lu);
+        for i in 0..n {
+            let mut s = b[i];
+            for j in 0..i {
+                s = s - lu[i * n + j].conj() * b[j];
+            }
+            b[i] = smith(s, lu[i * n + i].conj());
+        }
+        for i in (0..n).rev() {
+            let mut s = b[i];
+            for j in i + 1..n {
+                s = s - lu[i * n + j].conj() * b[j];
+            }
+            b[i] = s;
+        }
+        for (k, &p) in self.swaps.iter().enumerate().rev() {
+            b.swap(k, p);
+        }
+    }
+}
+
+/// x / d by Smith's algorithm, as the crate divides (written out again here: the oracle
+/// shares no code with what it checks).
+fn smith(x: C64, d: C64) -> C64 {
+    if d.re.abs() >= d.im.abs() {
+        let r = d.im / d.re;
+        let den = d.re + d.im * r;
+        C64::new((x.re + x.im * r) / den, (x.im - x.re * r) / den)
+    } else {
+        let r = d.re / d.im;
+        let den = d.re * r + d.im;
+        C64::new((x.re * r + x.im) / den, (x.im * r - x.re) / den)
+    }
+}
+
+proptest! {
+    /// The split real/imaginary storage changes no rounding: factors and solves equal, bit for
+    /// bit, the textbook elimination in interleaved complex arithmetic, for shifted real
+    /// matrices (the tracking loop's) and for complex ones.
+    #[test]
+    fn split_storage_rounds_as_interleaved_complex_arithmetic(
+        n in 1usize..16, seed in 0u64..1000, s in (-2.0..2.0f64, -2.0..2.0f64), complex in any::<bool>(),
+    ) {
+        let a = pseudo_random(n, seed);
+        let s = C64::new(s.0, s.1);
+        let (m, lu) = if complex {
+            let m = DMatrix::from_fn(n, n, |i, j| C64::new(a[(i, j)], 0.3 * a[(j, i)]));
+            let mut lu = ComplexLu::new();
+            lu.factor(&m).unwrap();
+            (m, lu)
+        } else {
+            (shifted(&a, s), ComplexLu::shifted(&a, s).unwrap())
+        };
+        prop_assume!(lu.perturbed_pivots() == 0);
+        let oracle = Interleaved::new(&m);
+        let b: Vec<C64> = (0..n).map(|i| C64::new(0.7 - 0.3 * i as f64, 0.2 * i as f64 - 1.0)).collect();
+        let bits = |v: &[C64]| v.iter().map(|z| (z.re.to_bits(), z.im.to_bits())).collect::<Vec<_>>();
+        let (mut x1, mut x2) = (b.clone(), b.clone());
+        lu.solve(&mut x1).unwrap();
+        oracle.solve(&mut x2);
+        prop_assert_eq!(bits(&x1), bits(&x2));
+        let (mut y1, mut y2) = (b.clone(), b);
+        lu.solve_adjoint(&mut y1).unwrap();
+        oracle.solve_adjoint(&mut y2);
+        prop_assert_eq!(bits(&y1), bits(&y2));
+    }
+}
