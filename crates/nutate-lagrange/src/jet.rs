@@ -83,7 +83,12 @@ impl Sub<&Jet> for &Jet {
 impl Mul for Jet {
     type Output = Self;
     fn mul(self, o: Self) -> Self {
-        self.mul_ref(&o)
+        // mul_ref's products and sum, with self's storage reused where o's value is constant.
+        let cross = &self.value * &o.rate;
+        let value = self.value.mul_owned(&o.value);
+        let mut rate = self.rate.mul_owned(&o.value);
+        rate += cross;
+        Self::new(value, rate)
     }
 }
 impl Mul<&Jet> for &Jet {
@@ -95,7 +100,7 @@ impl Mul<&Jet> for &Jet {
 impl Mul<f64> for Jet {
     type Output = Self;
     fn mul(self, k: f64) -> Self {
-        self.scale(k)
+        Self::new(self.value.into_scaled(k), self.rate.into_scaled(k))
     }
 }
 impl Div for Jet {
@@ -133,7 +138,7 @@ impl SubAssign for Jet {
 }
 impl MulAssign for Jet {
     fn mul_assign(&mut self, o: Self) {
-        *self = self.mul_ref(&o);
+        *self = core::mem::take(self) * o;
     }
 }
 impl Zero for Jet {

@@ -26,7 +26,8 @@ use nalgebra::{DMatrix, DVector};
 use num_traits::{One, Zero};
 use nutate_kinematics::Real;
 use storage::{
-    buffers, outer, outer_same, packed, recycle, scatter, storage_len, union_into, with_positions,
+    STACK_POSITIONS, buffers, outer, outer_same, packed, recycle, scatter, storage_len, union_into,
+    union_into_slice, with_positions,
 };
 
 /// A second-order truncated Taylor polynomial in a fixed number of variables (see the module
@@ -403,10 +404,17 @@ impl Series {
         if inside(a) && inside(b) {
             return;
         }
-        let (_, mut ab) = buffers(0);
-        union_into(a, b, &mut ab);
-        let grown = Self::on_union(self.n, &self.idx, &ab);
-        recycle(Vec::new(), ab);
+        // The union of the two new supports on the stack: a pool buffer for it cost two pool
+        // accesses per growth.
+        let mut stack = [0u32; 2 * STACK_POSITIONS];
+        let grown = if a.len() + b.len() <= stack.len() {
+            let len = union_into_slice(a, b, &mut stack);
+            Self::on_union(self.n, &self.idx, &stack[..len])
+        } else {
+            let mut ab = Vec::new();
+            union_into(a, b, &mut ab);
+            Self::on_union(self.n, &self.idx, &ab)
+        };
         *self = self.spread_onto(grown);
     }
 
@@ -445,6 +453,42 @@ impl Series {
         let mut s = self.clone();
         s.scale_in_place(k);
         s
+    }
+
+    /// [`scale`](Self::scale) of an owned series: the same coefficients, rescaled in its own
+    /// storage instead of a copy.
+    #[must_use]
+    pub(crate) fn into_scaled(mut self, k: f64) -> Self {
+        if k == 0.0 {
+            return Self::constant(0.0);
+        }
+        self.scale_in_place(k);
+        self
+    }
+
+    /// `self · other` for an owned `self`: bit for bit `&self * other`, rescaling `self` in
+    /// place when `other` is a constant.
+    #[must_use]
+    pub(crate) fn mul_owned(self, other: &Self) -> Self {
+        if other.m() == 0 {
+            return self.into_scaled(other.c);
+        }
+        self.mul_ref(other)
+    }
+
+    /// `self + k·other` for owned operands: bit for bit [`add_scaled`](Self::add_scaled), taking
+    /// `other`'s storage when `self` has none instead of copying it.
+    #[must_use]
+    pub(crate) fn add_owned(mut self, other: Self, k: f64) -> Self {
+        if self.m() == 0 && other.m() > 0 && k != 0.0 {
+            // add_scaled's branch for a storage-less self: k·other with the summed constant.
+            let c = self.c + k * other.c;
+            let mut out = other.into_scaled(k);
+            out.c = c;
+            return out;
+        }
+        self.add_scaled(&other, k);
+        self
     }
 
     fn scale_in_place(&mut self, k: f64) {

@@ -11,9 +11,8 @@ impl From<f64> for Series {
 
 impl Add for Series {
     type Output = Self;
-    fn add(mut self, rhs: Self) -> Self {
-        self.add_scaled(&rhs, 1.0);
-        self
+    fn add(self, rhs: Self) -> Self {
+        self.add_owned(rhs, 1.0)
     }
 }
 impl Add<&Series> for &Series {
@@ -33,9 +32,8 @@ impl Add<f64> for Series {
 }
 impl Sub for Series {
     type Output = Self;
-    fn sub(mut self, rhs: Self) -> Self {
-        self.add_scaled(&rhs, -1.0);
-        self
+    fn sub(self, rhs: Self) -> Self {
+        self.add_owned(rhs, -1.0)
     }
 }
 impl Sub<&Series> for &Series {
@@ -56,7 +54,12 @@ impl Sub<f64> for Series {
 impl Mul for Series {
     type Output = Self;
     fn mul(self, rhs: Self) -> Self {
-        self.mul_ref(&rhs)
+        // mul_ref's order of cases: a constant right factor first.
+        if rhs.m() == 0 || self.m() > 0 {
+            self.mul_owned(&rhs)
+        } else {
+            rhs.mul_owned(&self)
+        }
     }
 }
 impl Mul<&Series> for &Series {
@@ -108,7 +111,7 @@ impl Neg for &Series {
 }
 impl AddAssign for Series {
     fn add_assign(&mut self, rhs: Self) {
-        self.add_scaled(&rhs, 1.0);
+        *self = core::mem::take(self).add_owned(rhs, 1.0);
     }
 }
 impl AddAssign<&Series> for Series {
@@ -118,7 +121,7 @@ impl AddAssign<&Series> for Series {
 }
 impl SubAssign for Series {
     fn sub_assign(&mut self, rhs: Self) {
-        self.add_scaled(&rhs, -1.0);
+        *self = core::mem::take(self).add_owned(rhs, -1.0);
     }
 }
 impl SubAssign<&Series> for Series {
@@ -128,6 +131,6 @@ impl SubAssign<&Series> for Series {
 }
 impl MulAssign for Series {
     fn mul_assign(&mut self, rhs: Self) {
-        *self = self.mul_ref(&rhs);
+        *self = core::mem::take(self) * rhs;
     }
 }

@@ -21,7 +21,7 @@ thread_local! {
 const POOL_LIMIT: usize = 512;
 
 /// Supports up to this size map their positions on the stack.
-const STACK_POSITIONS: usize = 64;
+pub(super) const STACK_POSITIONS: usize = 64;
 
 /// Number of stored coefficients (gradient and packed Hessian) on a support of size `m`.
 #[inline]
@@ -86,6 +86,37 @@ pub(super) fn union_into(a: &[u32], b: &[u32], out: &mut Vec<u32>) {
     }
     out.extend_from_slice(&a[i..]);
     out.extend_from_slice(&b[j..]);
+}
+
+/// The sorted union of two sorted supports written into the front of `out` (at least
+/// `a.len() + b.len()` long); returns its length.
+pub(super) fn union_into_slice(a: &[u32], b: &[u32], out: &mut [u32]) -> usize {
+    let (mut i, mut j, mut k) = (0, 0, 0);
+    while i < a.len() || j < b.len() {
+        let v = match (a.get(i), b.get(j)) {
+            (Some(&x), Some(&y)) if x == y => {
+                i += 1;
+                j += 1;
+                x
+            }
+            (Some(&x), Some(&y)) if x < y => {
+                i += 1;
+                x
+            }
+            (Some(&x), None) => {
+                i += 1;
+                x
+            }
+            (_, Some(&y)) => {
+                j += 1;
+                y
+            }
+            (None, None) => break,
+        };
+        out[k] = v;
+        k += 1;
+    }
+    k
 }
 
 /// Writes the position in `sup` of every entry of `sub` into `out`; false if some entry of
@@ -200,6 +231,28 @@ fn outer_dense(h: &mut [f64], m: usize, a: &[f64], b: &[f64], k: f64) {
         let row = &mut h[base + 1..base + (m - i)];
         for ((hv, aj), bj) in row.iter_mut().zip(&a[i + 1..]).zip(&b[i + 1..]) {
             *hv += ai * bj + bi * aj;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{union_into, union_into_slice};
+    use proptest::prelude::*;
+
+    proptest! {
+        /// The stack union is the heap union: same entries, same order.
+        #[test]
+        fn the_slice_union_is_the_vector_union(
+            a in prop::collection::btree_set(0u32..40, 0..20),
+            b in prop::collection::btree_set(0u32..40, 0..20),
+        ) {
+            let (a, b): (Vec<u32>, Vec<u32>) = (a.into_iter().collect(), b.into_iter().collect());
+            let mut heap = Vec::new();
+            union_into(&a, &b, &mut heap);
+            let mut stack = [0u32; 40];
+            let len = union_into_slice(&a, &b, &mut stack);
+            prop_assert_eq!(&stack[..len], &heap[..]);
         }
     }
 }

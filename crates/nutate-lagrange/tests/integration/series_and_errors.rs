@@ -9,8 +9,8 @@ use nutate_lagrange::components::{
     RigidBody,
 };
 use nutate_lagrange::{
-    Angle, Axis, Component, Context, Contribution, EulerSequence, FrameDef, LagrangeError, Series,
-    System,
+    Angle, Axis, Component, Context, Contribution, EulerSequence, FrameDef, Jet, LagrangeError,
+    Series, System,
 };
 use proptest::prelude::*;
 
@@ -251,4 +251,74 @@ fn expansions_about_singular_points_are_errors() {
         sys.linearize(),
         Err(LagrangeError::Unsupported { .. })
     ));
+}
+
+/// Every coefficient of `s` over `n` variables by its bits (with the variable count): the
+/// comparison that tells −0 from 0.
+fn bits(s: &Series, n: usize) -> Vec<u64> {
+    let mut v = vec![s.nvars() as u64, s.constant_term().to_bits()];
+    for i in 0..n {
+        v.push(s.gradient(i).to_bits());
+        for j in i..n {
+            v.push(s.hessian(i, j).to_bits());
+        }
+    }
+    v
+}
+
+/// A series in 4 variables on a support chosen by `mask` (constant for mask 0), or a signed
+/// zero constant: the operand kinds whose combinations the owned-operand paths treat apart.
+fn operand(mask: u8, c: f64, k: f64) -> Series {
+    if mask == 0 {
+        return Series::constant(c);
+    }
+    let mut s = Series::constant(c);
+    for i in 0..4 {
+        if mask & (1 << i) != 0 {
+            let x = Series::variable(4, i, 0.1 * i as f64);
+            s = &s + &(&x * &x.scale(k + i as f64));
+        }
+    }
+    s
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(256))]
+
+    /// The operators on owned series (which reuse an operand's storage) give the coefficients
+    /// of the same operators on borrowed series bit for bit, for constants, signed zeros and
+    /// series on overlapping or disjoint supports, and so do the jets built on them.
+    #[test]
+    fn owned_operands_round_as_borrowed_ones(
+        ma in 0u8..16, mb in 0u8..16,
+        ca in prop_oneof![Just(0.0), Just(-0.0), -2.0..2.0f64],
+        cb in prop_oneof![Just(0.0), Just(-0.0), -2.0..2.0f64],
+        k in prop_oneof![Just(0.0), Just(-0.0), Just(1.0), Just(-1.0), -3.0..3.0f64],
+    ) {
+        let (a, b) = (operand(ma, ca, 0.7), operand(mb, cb, -1.3));
+        prop_assert_eq!(bits(&(a.clone() * b.clone()), 4), bits(&(&a * &b), 4));
+        prop_assert_eq!(bits(&(a.clone() + b.clone()), 4), bits(&(&a + &b), 4));
+        prop_assert_eq!(bits(&(a.clone() - b.clone()), 4), bits(&(&a - &b), 4));
+        let mut m = a.clone();
+        m *= b.clone();
+        prop_assert_eq!(bits(&m, 4), bits(&(&a * &b), 4));
+        let mut s = a.clone();
+        s += b.clone();
+        let mut s_ref = a.clone();
+        s_ref += &b;
+        prop_assert_eq!(bits(&s, 4), bits(&s_ref, 4));
+        s -= b.clone();
+        s_ref -= &b;
+        prop_assert_eq!(bits(&s, 4), bits(&s_ref, 4));
+        let (x, y) = (Jet::new(a.clone(), b.clone()), Jet::new(b.scale(k), a.clone()));
+        let (owned, borrowed) = (x.clone() * y.clone(), &x * &y);
+        prop_assert_eq!(bits(&owned.value, 4), bits(&borrowed.value, 4));
+        prop_assert_eq!(bits(&owned.rate, 4), bits(&borrowed.rate, 4));
+        let (owned, borrowed) = (x.clone() * k, x.scale(k));
+        prop_assert_eq!(bits(&owned.value, 4), bits(&borrowed.value, 4));
+        prop_assert_eq!(bits(&owned.rate, 4), bits(&borrowed.rate, 4));
+        let mut z = x.clone();
+        z *= y.clone();
+        prop_assert_eq!(bits(&z.rate, 4), bits(&(&x * &y).rate, 4));
+    }
 }
