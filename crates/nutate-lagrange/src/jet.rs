@@ -83,12 +83,11 @@ impl Sub<&Jet> for &Jet {
 impl Mul for Jet {
     type Output = Self;
     fn mul(self, o: Self) -> Self {
-        // mul_ref's products and sum, with self's storage reused where o's value is constant.
-        let cross = &self.value * &o.rate;
-        let value = self.value.mul_owned(&o.value);
+        // mul_ref's products and sum, each factor consumed at its last use, so that a product
+        // with a constant factor rescales the other one's storage instead of copying it.
         let mut rate = self.rate.mul_owned(&o.value);
-        rate += cross;
-        Self::new(value, rate)
+        rate += self.value.mul_into(o.rate);
+        Self::new(self.value * o.value, rate)
     }
 }
 impl Mul<&Jet> for &Jet {

@@ -476,6 +476,16 @@ impl Series {
         self.mul_ref(other)
     }
 
+    /// `self · other` for an owned `other`: bit for bit `self * &other`, rescaling `other` in
+    /// place when `self` is a constant.
+    #[must_use]
+    pub(crate) fn mul_into(&self, other: Self) -> Self {
+        if other.m() > 0 && self.m() == 0 {
+            return other.into_scaled(self.c);
+        }
+        self.mul_ref(&other)
+    }
+
     /// `self + k·other` for owned operands: bit for bit [`add_scaled`](Self::add_scaled), taking
     /// `other`'s storage when `self` has none instead of copying it.
     #[must_use]

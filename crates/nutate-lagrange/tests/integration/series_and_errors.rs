@@ -320,5 +320,20 @@ proptest! {
         let mut z = x.clone();
         z *= y.clone();
         prop_assert_eq!(bits(&z.rate, 4), bits(&(&x * &y).rate, 4));
+        // Constant jets and jets with a constant part on either side (nalgebra's products
+        // multiply by the constant one and zero).
+        let kinds = [
+            Jet::constant(ca),
+            Jet::new(Series::constant(cb), a.clone()),
+            Jet::new(b.clone(), Series::constant(0.0)),
+            x.clone(),
+        ];
+        for p in &kinds {
+            for q in &kinds {
+                let (owned, borrowed) = (p.clone() * q.clone(), p * q);
+                prop_assert_eq!(bits(&owned.value, 4), bits(&borrowed.value, 4));
+                prop_assert_eq!(bits(&owned.rate, 4), bits(&borrowed.rate, 4));
+            }
+        }
     }
 }
