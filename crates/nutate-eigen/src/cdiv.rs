@@ -5,9 +5,19 @@
 
 use crate::C64;
 
-/// x / d by Smith's algorithm.
+/// x / d by Smith's algorithm: no overflow or underflow from forming |d|² (finite for any
+/// finite x and non-zero finite d whose quotient is representable).
+///
+/// ```
+/// use nutate_eigen::{C64, cdiv};
+/// let tiny = C64::new(1e-200, 1e-200);
+/// // num-complex's `/` forms |d|² = 2e-400, which underflows to 0.
+/// let q = cdiv(C64::new(1.0, 0.0), tiny);
+/// assert!((q.re - 5e199).abs() <= 1e185 && (q.im + 5e199).abs() <= 1e185);
+/// ```
 #[inline]
-pub(crate) fn cdiv(x: C64, d: C64) -> C64 {
+#[must_use]
+pub fn cdiv(x: C64, d: C64) -> C64 {
     if d.re.abs() >= d.im.abs() {
         let r = d.im / d.re;
         let den = d.re + d.im * r;

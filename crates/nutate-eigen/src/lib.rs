@@ -84,6 +84,7 @@ mod solver;
 mod trevc;
 mod workspace;
 
+pub use cdiv::cdiv;
 pub use checked::{CheckedPairs, CheckedValues, faer_eigenpairs, faer_eigenvalues, pair_residuals};
 pub use error::EigenError;
 pub use lu::ComplexLu;

@@ -2,7 +2,7 @@
 
 use crate::common::pseudo_random;
 use nalgebra::DMatrix;
-use nutate_eigen::{C64, ComplexLu, EigenError};
+use nutate_eigen::{C64, ComplexLu, EigenError, cdiv};
 use proptest::prelude::*;
 
 fn shifted(a: &DMatrix<f64>, s: C64) -> DMatrix<C64> {
@@ -149,7 +149,8 @@ fn refactoring_needs_a_real_matrix_and_a_finite_shift() {
 }
 
 /// The textbook interleaved-complex elimination and solves (Golub & Van Loan Alg. 3.4.1,
-/// num-complex arithmetic throughout): the oracle of the split-storage [`ComplexLu`]. The
+/// num-complex arithmetic and the crate's Smith division): the oracle of the split-storage
+/// [`ComplexLu`]. The
 /// pivot floor is left out; the matrices below are comfortably non-singular.
 struct Interleaved {
     n: usize,
@@ -173,7 +174,7 @@ impl Interleaved {
             for j in 0..n {
                 lu.swap(j * n + k, j * n + p);
             }
-            let inv = smith(C64::new(1.0, 0.0), lu[k * n + k]);
+            let inv = cdiv(C64::new(1.0, 0.0), lu[k * n + k]);
             for i in k + 1..n {
                 lu[k * n + i] *= inv;
             }
@@ -198,13 +199,13 @@ impl Interleaved {
         }
         for k in 0..n {
             for i in k + 1..n {
-                b[i] = b[i] - lu[k * n + i] * b[k];
+                b[i] -= lu[k * n + i] * b[k];
             }
         }
         for k in (0..n).rev() {
-            b[k] = smith(b[k], lu[k * n + k]);
+            b[k] = cdiv(b[k], lu[k * n + k]);
             for i in 0..k {
-                b[i] = b[i] - lu[k * n + i] * b[k];
+                b[i] -= lu[k * n + i] * b[k];
             }
         }
     }
@@ -214,34 +215,20 @@ impl Interleaved {
         for i in 0..n {
             let mut s = b[i];
             for j in 0..i {
-                s = s - lu[i * n + j].conj() * b[j];
+                s -= lu[i * n + j].conj() * b[j];
             }
-            b[i] = smith(s, lu[i * n + i].conj());
+            b[i] = cdiv(s, lu[i * n + i].conj());
         }
         for i in (0..n).rev() {
             let mut s = b[i];
             for j in i + 1..n {
-                s = s - lu[i * n + j].conj() * b[j];
+                s -= lu[i * n + j].conj() * b[j];
             }
             b[i] = s;
         }
         for (k, &p) in self.swaps.iter().enumerate().rev() {
             b.swap(k, p);
         }
-    }
-}
-
-/// x / d by Smith's algorithm, as the crate divides (written out again here: the oracle
-/// shares no code with what it checks).
-fn smith(x: C64, d: C64) -> C64 {
-    if d.re.abs() >= d.im.abs() {
-        let r = d.im / d.re;
-        let den = d.re + d.im * r;
-        C64::new((x.re + x.im * r) / den, (x.im - x.re * r) / den)
-    } else {
-        let r = d.re / d.im;
-        let den = d.re * r + d.im;
-        C64::new((x.re * r + x.im) / den, (x.im * r - x.re) / den)
     }
 }
 
