@@ -3,6 +3,7 @@
 //! checked on any configuration.
 
 use crate::linear::{LinearSystem, MatrixKind};
+use nutate_core::LinearModel;
 use serde::{Deserialize, Serialize};
 
 /// One off-group matrix entry.
@@ -29,7 +30,7 @@ pub struct GroupLink {
     pub entries: Vec<CouplingEntry>,
 }
 
-/// Result of [`LinearSystem::coupling`].
+/// Result of [`LinearSystem::coupling`] and [`CouplingReport::of`].
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct CouplingReport {
     /// Groups in order of first appearance.
@@ -65,11 +66,20 @@ impl CouplingReport {
 }
 
 impl LinearSystem {
-    /// Which coordinate groups couple, through which entries of M, G, D, K, H.
+    /// Which coordinate groups couple, through which entries of M, G, D, K, H
+    /// ([`CouplingReport::of`] its model).
     #[must_use]
     pub fn coupling(&self, relative_tolerance: f64) -> CouplingReport {
+        CouplingReport::of(&self.model, relative_tolerance)
+    }
+}
+
+impl CouplingReport {
+    /// Which coordinate groups of `model` couple, through which entries of M, G, D, K, H.
+    #[must_use]
+    pub fn of(model: &LinearModel, relative_tolerance: f64) -> Self {
         let mut groups: Vec<String> = Vec::new();
-        for c in &self.coordinates {
+        for c in &model.coordinates {
             if !groups.contains(&c.group) {
                 groups.push(c.group.clone());
             }
@@ -77,16 +87,16 @@ impl LinearSystem {
         let gi = |i: usize| {
             groups
                 .iter()
-                .position(|g| *g == self.coordinates[i].group)
+                .position(|g| *g == model.coordinates[i].group)
                 .unwrap_or(0)
         };
         let ng = groups.len();
         let mut links: Vec<Vec<Vec<CouplingEntry>>> = vec![vec![Vec::new(); ng]; ng];
-        let n = self.dof();
+        let n = model.dof();
         // Group of each coordinate, looked up once (not per matrix entry).
         let group_of: Vec<usize> = (0..n).map(gi).collect();
         for kind in MatrixKind::ALL {
-            let m = self.matrix(kind);
+            let m = model.matrix(kind);
             let floor = relative_tolerance * m.amax();
             for i in 0..n {
                 for j in 0..n {
@@ -100,8 +110,8 @@ impl LinearSystem {
                         };
                         links[a][b].push(CouplingEntry {
                             matrix: kind,
-                            row: self.coordinates[row].name.clone(),
-                            col: self.coordinates[col].name.clone(),
+                            row: model.coordinates[row].name.clone(),
+                            col: model.coordinates[col].name.clone(),
                             value: m[(row, col)],
                         });
                     }

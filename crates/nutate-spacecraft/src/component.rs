@@ -341,7 +341,17 @@ fn transform_form(b: &DMatrix<f64>, f: &QuadraticForm) -> QuadraticForm {
 /// # Errors
 /// [`SpacecraftError::InvalidSetting`] if a per-wing coordinate is missing from `lin`.
 pub fn combine(lin: &LinearSystem, wings: &FlexibleWings) -> Result<LinearSystem, SpacecraftError> {
-    let combos = combinations(wings);
+    let (t, coordinates) = combination_basis(&lin.model, &combinations(wings))?;
+    let model = lin.model.transformed(&t, coordinates)?;
+    Ok(combined_forms(lin, &t, model))
+}
+
+/// T of q_old = T q_new for the combinations `combos` (every other coordinate kept in place,
+/// the combinations at the end) and the new coordinates, for [`combine`].
+fn combination_basis(
+    lin: &LinearModel,
+    combos: &[Combination],
+) -> Result<(DMatrix<f64>, Vec<Coordinate>), SpacecraftError> {
     let n = lin.dof();
     let missing = |what: String| SpacecraftError::InvalidSetting {
         field: "flexible wings".into(),
@@ -353,7 +363,7 @@ pub fn combine(lin: &LinearSystem, wings: &FlexibleWings) -> Result<LinearSystem
     };
     let mut per_wing = vec![false; n];
     let mut cols = Vec::with_capacity(combos.len());
-    for c in &combos {
+    for c in combos {
         let (a, b) = (find(&c.wing_coordinates[0])?, find(&c.wing_coordinates[1])?);
         per_wing[a] = true;
         per_wing[b] = true;
@@ -376,9 +386,6 @@ pub fn combine(lin: &LinearSystem, wings: &FlexibleWings) -> Result<LinearSystem
         t[(rows[0], col)] = c.weights[0];
         t[(rows[1], col)] = c.weights[1];
     }
-    let mut b = DMatrix::zeros(2 * n, 2 * n);
-    b.view_mut((0, 0), (n, n)).copy_from(&t);
-    b.view_mut((n, n), (n, n)).copy_from(&t);
     let coordinates = kept
         .iter()
         .map(|&i| lin.coordinates[i].clone())
@@ -388,14 +395,24 @@ pub fn combine(lin: &LinearSystem, wings: &FlexibleWings) -> Result<LinearSystem
                 .map(|c| Coordinate::new(&c.name, groups::APPENDAGE)),
         )
         .collect();
-    Ok(LinearSystem {
-        model: lin.model.transformed(&t, coordinates)?,
+    Ok((t, coordinates))
+}
+
+/// The linear system `lin` in the coordinates q_old = T q_new: `model` (already transformed),
+/// the nominal force by Tᵀ and the energies' Hessians by congruence with diag(T, T).
+fn combined_forms(lin: &LinearSystem, t: &DMatrix<f64>, model: LinearModel) -> LinearSystem {
+    let n = t.nrows();
+    let mut b = DMatrix::zeros(2 * n, 2 * n);
+    b.view_mut((0, 0), (n, n)).copy_from(t);
+    b.view_mut((n, n), (n, n)).copy_from(t);
+    LinearSystem {
+        model,
         nominal_force: t.transpose() * &lin.nominal_force,
         kinetic: transform_form(&b, &lin.kinetic),
         potential: transform_form(&b, &lin.potential),
         dissipation: transform_form(&b, &lin.dissipation),
         time: lin.time,
-    })
+    }
 }
 
 /// The entry of largest magnitude (signed) among M, G, D, K, H at (`row`, `col`) or
@@ -469,7 +486,9 @@ pub fn transverse(sat: &Satellite) -> Result<Transverse, SpacecraftError> {
 /// [`transverse`] with the expansions of the components that did not change since an earlier
 /// call with the same `cache` taken from it (nutate-lagrange's
 /// [`System::linearize_reusing`]): the same model bit for bit, for the price of the changed
-/// components. Sweeps and boundary searches keep one cache per thread.
+/// components, without the full system ([`Transverse::full`] is `None`: carrying its
+/// energies into combination coordinates took a tenth of a flexible rebuild). Sweeps and
+/// boundary searches keep one cache per thread.
 ///
 /// # Errors
 /// As [`transverse`].
@@ -485,19 +504,28 @@ fn transverse_of(
     cache: Option<&mut ExpansionCache>,
 ) -> Result<Transverse, SpacecraftError> {
     let sys = build_system(sat)?;
-    let lin = linearize(&sys, cache)?;
-    let mut full = match &sat.flexible {
-        Some(w) => combine(&lin, w)?,
-        None => lin,
+    // A recorded build is a point of a sweep or a boundary, which reads the transverse model
+    // only: the full system's energies are not carried into combination coordinates there.
+    let keep_full = cache.is_none();
+    let mut lin = linearize(&sys, cache)?;
+    let combos = sat.flexible.as_ref().map(combinations);
+    let basis = match &combos {
+        Some(c) => Some(combination_basis(&lin.model, c)?),
+        None => None,
     };
-    let mut coupling = full.coupling(1e-12);
+    let mut full = match &basis {
+        Some((t, coordinates)) => lin.model.transformed(t, coordinates.clone())?,
+        // Moved out (the rest of `lin` is the full system's, if kept).
+        None => core::mem::replace(&mut lin.model, LinearModel::zeros(Vec::new())),
+    };
+    let mut coupling = CouplingReport::of(&full, 1e-12);
     check_rigid_decoupling(&coupling)?;
     let mut picked: Vec<usize> = TRANSVERSE
         .iter()
         .filter_map(|(n, _)| full.index(n))
         .collect();
     let mut modal_decoupling = None;
-    if let Some(wings) = &sat.flexible {
+    if let Some(combos) = &combos {
         let in_groups = |gs: &[&str]| -> Vec<usize> {
             (0..full.dof())
                 .filter(|&i| gs.contains(&full.coordinates[i].group.as_str()))
@@ -505,7 +533,7 @@ fn transverse_of(
         };
         let spin = in_groups(&groups::SPIN_GROUPS);
         let rigid = picked.clone();
-        let modal: Vec<usize> = combinations(wings)
+        let modal: Vec<usize> = combos
             .iter()
             .map(|c| {
                 full.index(&c.name)
@@ -525,16 +553,20 @@ fn transverse_of(
                 full.coordinates[i].group = groups::SPIN_APPENDAGE.into();
             }
         }
-        coupling = full.coupling(1e-12);
+        coupling = CouplingReport::of(&full, 1e-12);
         modal_decoupling = Some(split);
     }
     let model = full.select(&picked)?;
+    let full = keep_full.then(|| match &basis {
+        Some((t, _)) => combined_forms(&lin, t, full),
+        None => LinearSystem { model: full, ..lin },
+    });
     Ok(Transverse {
         model,
         modes: Vec::new(),
         modal_decoupling,
         builder_coupling: Some(coupling),
-        full: Some(full),
+        full,
         assembly: AssemblyKind::Lagrange,
     })
 }

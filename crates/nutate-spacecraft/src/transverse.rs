@@ -47,7 +47,9 @@ pub struct Transverse {
     pub modal_decoupling: Option<ModalDecoupling>,
     /// The builder's group-coupling analysis of the full system (component path).
     pub builder_coupling: Option<CouplingReport>,
-    /// The full linear system, spin and transverse variables (component path).
+    /// The full linear system, spin and transverse variables (component path; `None` when
+    /// built through an [`ExpansionCache`](nutate_lagrange::ExpansionCache), the path of
+    /// sweeps and boundaries, which read the transverse model only).
     #[serde(skip)]
     pub full: Option<LinearSystem>,
     /// Which assembly produced it.

@@ -262,3 +262,38 @@ fn wing_modes_of_another_array_are_refused() {
     let modes = c.wing_modes().unwrap();
     assert!(rigid.resolve_with(modes).is_err());
 }
+
+/// A recorded rebuild (`transverse_reusing`, the path of sweeps and boundaries) gives the
+/// fresh assembly's transverse model, coupling report and modal split bit for bit, without
+/// the full system; the fresh one keeps the full system, whose energies' Hessians are in the
+/// same (combination) coordinates as its matrices and whose mass matrix is their kinetic
+/// energy's rate block.
+#[test]
+fn a_recorded_rebuild_is_the_fresh_one_without_the_full_system() {
+    for (name, desc) in [
+        ("rigid", Spacecraft::default()),
+        ("(2,2,1)", flexible(Preset::Low, (2, 2, 1), 0.0)),
+    ] {
+        let sat = desc.resolve().unwrap();
+        let fresh = nutate_spacecraft::component::transverse(&sat).unwrap();
+        let mut cache = nutate_lagrange::ExpansionCache::new();
+        for _ in 0..2 {
+            let recorded =
+                nutate_spacecraft::component::transverse_reusing(&sat, &mut cache).unwrap();
+            assert_eq!(recorded.model, fresh.model, "{name}");
+            assert_eq!(recorded.builder_coupling, fresh.builder_coupling, "{name}");
+            assert_eq!(recorded.modal_decoupling, fresh.modal_decoupling, "{name}");
+            assert!(recorded.full.is_none(), "{name}");
+        }
+        let full = fresh
+            .full
+            .expect("the fresh assembly keeps the full system");
+        let n = full.dof();
+        assert_eq!(full.kinetic.hessian.nrows(), 2 * n, "{name}");
+        // T = ½ q̇ᵀ M q̇ + …: the rate block of T's Hessian is M (to rounding of the
+        // congruences, which are applied to both separately).
+        let m_t = full.kinetic.hessian.view((n, n), (n, n)).into_owned();
+        let scale = full.mass.amax();
+        assert!((&m_t - &full.mass).amax() <= 1e-12 * scale, "{name}");
+    }
+}
