@@ -172,6 +172,22 @@ impl Vehicle {
                 });
             }
         }
+        for (i, d) in self.dampers.iter().enumerate() {
+            // A moving pendulum on a rotor turns with it relative to the bus, whose attitude
+            // the equations are written in: its coupling to the attitude is periodic in the
+            // relative spin angle, and the linear analysis needs constant coefficients.
+            if rotor(&d.on) && d.pendulum.mode == nutate_damping::BodyMode::Active {
+                out.push(SpacecraftError::InvalidSetting {
+                    field: format!("vehicle.dampers[{i}].on"),
+                    constraint: format!(
+                        "an active pendulum damper on rotor {:?} turns with it relative to the \
+                         bus, which makes the linear equations periodic in time (Floquet \
+                         analysis is not offered): mount it on the bus",
+                        d.on
+                    ),
+                });
+            }
+        }
         for (i, f) in self.fuel.iter().enumerate() {
             if !rotor(&f.rotor) {
                 out.push(SpacecraftError::InvalidSetting {

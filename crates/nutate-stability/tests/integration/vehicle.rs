@@ -393,6 +393,21 @@ fn bad_descriptions_name_their_field() {
         "{}",
         problems(&v)
     );
+    // An active pendulum damper on a rotor would turn relative to the bus: refused by name
+    // (the builder would only find periodic coefficients); locked, it is a point mass there.
+    let mut w = gyrostat();
+    w.dampers.push(PendulumDamper {
+        on: "rotor".into(),
+        ..sink(nutate_damping::BodyMode::Active)
+    });
+    assert!(
+        problems(&w).contains("vehicle.dampers[0].on") && problems(&w).contains("periodic"),
+        "{}",
+        problems(&w)
+    );
+    w.dampers[0].pendulum.mode = nutate_damping::BodyMode::Locked;
+    assert!(problems(&w).is_empty(), "{}", problems(&w));
+    assert!(w.linearize().is_ok());
     // And the builder is never reached with them: the first problem is the error.
     assert!(
         v.linearize()
