@@ -173,16 +173,18 @@ impl Vehicle {
             }
         }
         for (i, d) in self.dampers.iter().enumerate() {
-            // A moving pendulum on a rotor turns with it relative to the bus, whose attitude
-            // the equations are written in: its coupling to the attitude is periodic in the
-            // relative spin angle, and the linear analysis needs constant coefficients.
+            // A moving pendulum on a rotor has its angles measured in the rotor, which turns
+            // relative to the bus whose attitude the equations are written in: their coupling
+            // is periodic in the relative spin angle, and the linear analysis needs constant
+            // coefficients. (A damper on the spin axis could be written in despun angles, as
+            // the fuel slug is; that is not implemented.)
             if rotor(&d.on) && d.pendulum.mode == nutate_damping::BodyMode::Active {
                 out.push(SpacecraftError::InvalidSetting {
                     field: format!("vehicle.dampers[{i}].on"),
                     constraint: format!(
-                        "an active pendulum damper on rotor {:?} turns with it relative to the \
-                         bus, which makes the linear equations periodic in time (Floquet \
-                         analysis is not offered): mount it on the bus",
+                        "an active pendulum damper on rotor {:?} has its angles measured in the \
+                         rotor, which turns relative to the bus: the linear equations would be \
+                         periodic in time (Floquet analysis is not offered): mount it on the bus",
                         d.on
                     ),
                 });

@@ -521,7 +521,8 @@ pub struct PendulumDamper {
     /// Unique name (coordinates `<name>.delta1`, `<name>.delta2`).
     pub name: String,
     /// Carrier: `"bus"`, or a rotor's name for a locked or absent damper (an active one on a
-    /// rotor turns relative to the bus and would make the equations periodic: refused).
+    /// rotor has its angles measured in the rotor, which turns relative to the bus, and would
+    /// make the equations periodic: refused).
     #[serde(default = "bus")]
     pub on: String,
     /// The damper: hinge position and arm direction in the carrier's axes, mass, arm length,
