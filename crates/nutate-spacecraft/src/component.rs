@@ -509,14 +509,18 @@ fn transverse_of(
     let keep_full = cache.is_none();
     let mut lin = linearize(&sys, cache)?;
     let combos = sat.flexible.as_ref().map(combinations);
-    let basis = match &combos {
-        Some(c) => Some(combination_basis(&lin.model, c)?),
-        None => None,
-    };
-    let mut full = match &basis {
-        Some((t, coordinates)) => lin.model.transformed(t, coordinates.clone())?,
+    // T of the combination coordinates, if any, and the full model in them.
+    let (basis, mut full) = match &combos {
+        Some(c) => {
+            let (t, coordinates) = combination_basis(&lin.model, c)?;
+            let full = lin.model.transformed(&t, coordinates)?;
+            (Some(t), full)
+        }
         // Moved out (the rest of `lin` is the full system's, if kept).
-        None => core::mem::replace(&mut lin.model, LinearModel::zeros(Vec::new())),
+        None => (
+            None,
+            core::mem::replace(&mut lin.model, LinearModel::zeros(Vec::new())),
+        ),
     };
     let mut coupling = CouplingReport::of(&full, 1e-12);
     check_rigid_decoupling(&coupling)?;
@@ -558,7 +562,7 @@ fn transverse_of(
     }
     let model = full.select(&picked)?;
     let full = keep_full.then(|| match &basis {
-        Some((t, _)) => combined_forms(&lin, t, full),
+        Some(t) => combined_forms(&lin, t, full),
         None => LinearSystem { model: full, ..lin },
     });
     Ok(Transverse {

@@ -94,16 +94,9 @@ fn gyrostat_nutation(j: &Matrix3<f64>, big_h: &Vector3<f64>, omega: f64) -> Opti
 fn sense_about_a3(a: &Matrix3<f64>, nu: f64) -> f64 {
     let m = a.map(|x| Complex::new(x, 0.0)) - Matrix3::identity() * Complex::new(0.0, nu);
     let row = |k: usize| Vector3::new(m[(k, 0)], m[(k, 1)], m[(k, 2)]);
-    let cross = |u: Vector3<Complex<f64>>, w: Vector3<Complex<f64>>| {
-        Vector3::new(
-            u.y * w.z - u.z * w.y,
-            u.z * w.x - u.x * w.z,
-            u.x * w.y - u.y * w.x,
-        )
-    };
     let v = [(0, 1), (0, 2), (1, 2)]
         .into_iter()
-        .map(|(p, q)| cross(row(p), row(q)))
+        .map(|(p, q)| row(p).cross(&row(q)))
         .max_by(|x, y| x.norm_squared().total_cmp(&y.norm_squared()))
         .unwrap_or_else(Vector3::zeros);
     let (p, q) = (v.map(|c| c.re), v.map(|c| c.im));

@@ -39,6 +39,20 @@ fn diag(a: f64, b: f64, c: f64) -> [[f64; 3]; 3] {
     [[a, 0.0, 0.0], [0.0, b, 0.0], [0.0, 0.0, c]]
 }
 
+/// A rigid single spinner: a 400 kg bus with inertia `inertia` (kg m², about its mass centre
+/// at the origin) spinning at `spin` (rad/s) about a3, nothing else.
+fn spinner(inertia: [[f64; 3]; 3], spin: f64) -> Vehicle {
+    Vehicle {
+        bus: Bus {
+            mass: 400.0,
+            centre: [0.0; 3],
+            inertia,
+            spin_rate: spin,
+        },
+        ..Vehicle::default()
+    }
+}
+
 /// The paper's satellite as a `Vehicle` (whole model: transverse and spin subsystems
 /// together) has every eigenvalue of its transverse model, rigid and flexible. Tolerance: the
 /// two assemblies' matrices agree to ~1e-13 (different energy bookkeeping, same Lagrangian);
@@ -155,15 +169,7 @@ fn a_tilted_wheel_nutates_at_the_gyrostat_frequency() {
 fn an_asymmetric_spinner_nutates_at_eulers_frequency() {
     for (i3, sense) in [(150.0, 1.0), (80.0, -1.0)] {
         let (i1, i2, spin): (f64, f64, f64) = (100.0, 120.0, 2.0);
-        let v = Vehicle {
-            bus: Bus {
-                mass: 400.0,
-                centre: [0.0; 3],
-                inertia: diag(i1, i2, i3),
-                spin_rate: spin,
-            },
-            ..Vehicle::default()
-        };
+        let v = spinner(diag(i1, i2, i3), spin);
         let nu = spin * ((i3 - i1) * (i3 - i2) / (i1 * i2)).sqrt();
         let rep = analyze_vehicle(&v, &VehicleOptions::default()).unwrap();
         approx::assert_relative_eq!(rep.nutation().frequency, nu, max_relative = 1e-12);
@@ -182,15 +188,7 @@ fn an_asymmetric_spinner_nutates_at_eulers_frequency() {
 #[test]
 fn an_intermediate_axis_spin_falls_back_to_the_a3_estimate() {
     let (i1, i2, i3, spin): (f64, f64, f64, f64) = (100.0, 120.0, 110.0, 2.0);
-    let v = Vehicle {
-        bus: Bus {
-            mass: 400.0,
-            centre: [0.0; 3],
-            inertia: diag(i1, i2, i3),
-            spin_rate: spin,
-        },
-        ..Vehicle::default()
-    };
+    let v = spinner(diag(i1, i2, i3), spin);
     approx::assert_relative_eq!(
         v.inertial_nutation_frequency().unwrap(),
         i3 * spin / (i1 * i2).sqrt(),
@@ -245,14 +243,8 @@ fn sink(mode: nutate_damping::BodyMode) -> PendulumDamper {
 #[test]
 fn a_single_spinner_obeys_the_major_axis_rule() {
     let spinner = |i3: f64, mode: nutate_damping::BodyMode| Vehicle {
-        bus: Bus {
-            mass: 400.0,
-            centre: [0.0; 3],
-            inertia: diag(100.0, 100.0, i3),
-            spin_rate: 3.0,
-        },
         dampers: vec![sink(mode)],
-        ..Vehicle::default()
+        ..spinner(diag(100.0, 100.0, i3), 3.0)
     };
     use nutate_damping::BodyMode::{Active, Locked};
     let opts = VehicleOptions::default();
