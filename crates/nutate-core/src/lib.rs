@@ -13,6 +13,7 @@
 //! * [`Assembler`] and [`GrowthRate`] — the traits through which a spacecraft description
 //!   becomes a linear model and a stability boundary becomes a root-finding problem.
 //! * [`serde_rows`] — matrices as nested row-major lists in JSON and TOML.
+//! * [`max_abs`] — the largest magnitude of a slice, as nalgebra's `amax`, vectorized.
 //!
 //! ```
 //! use nutate_core::{Coordinate, LinearModel};
@@ -33,6 +34,7 @@
 
 mod error;
 mod linear;
+mod max_abs;
 mod modal;
 pub mod ode;
 pub mod serde_rows;
@@ -41,6 +43,7 @@ mod traits;
 
 pub use error::CoreError;
 pub use linear::{Coordinate, LinearModel, MatrixKind};
+pub use max_abs::max_abs;
 pub use modal::{AppendageMode, ModalData, SpinIntegrals};
 pub use ode::{OdeState, OdeSystem, VectorState};
 pub use state::StateSpace;

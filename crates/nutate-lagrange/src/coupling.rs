@@ -95,14 +95,20 @@ impl CouplingReport {
         let n = model.dof();
         // Group of each coordinate, looked up once (not per matrix entry).
         let group_of: Vec<usize> = (0..n).map(gi).collect();
+        // The coordinates of the groups after each group, ascending: the only columns a row
+        // of that group is checked against.
+        let later: Vec<Vec<usize>> = (0..ng)
+            .map(|a| (0..n).filter(|&j| group_of[j] > a).collect())
+            .collect();
         for kind in MatrixKind::ALL {
             let m = model.matrix(kind);
-            let floor = relative_tolerance * m.amax();
+            let floor = relative_tolerance * nutate_core::max_abs(m.as_slice());
             for i in 0..n {
-                for j in 0..n {
-                    let (a, b) = (group_of[i], group_of[j]);
+                let a = group_of[i];
+                for &j in &later[a] {
+                    let b = group_of[j];
                     // Each unordered group pair once, row in the earlier group.
-                    if a < b && (m[(i, j)].abs() > floor || m[(j, i)].abs() > floor) {
+                    if m[(i, j)].abs() > floor || m[(j, i)].abs() > floor {
                         let (row, col) = if m[(i, j)].abs() > floor {
                             (i, j)
                         } else {

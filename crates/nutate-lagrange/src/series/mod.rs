@@ -48,6 +48,30 @@ pub struct Series {
     d: Vec<f64>,
 }
 
+/// A [`Series`] stored on every variable of its system, read by variable index: the same
+/// numbers as [`Series::gradient`] and [`Series::hessian`], without the support look-ups.
+pub(crate) struct OnAll<'a> {
+    m: usize,
+    g: &'a [f64],
+    h: &'a [f64],
+}
+
+impl OnAll<'_> {
+    /// ∂f/∂xᵢ.
+    #[inline]
+    pub(crate) fn gradient(&self, i: usize) -> f64 {
+        self.g[i]
+    }
+
+    /// ∂²f/∂xᵢ∂xⱼ: twice the stored coefficient on the diagonal.
+    #[inline]
+    pub(crate) fn hessian(&self, i: usize, j: usize) -> f64 {
+        let (a, b) = if i <= j { (i, j) } else { (j, i) };
+        let v = self.h[packed(self.m, a, b)];
+        if a == b { 2.0 * v } else { v }
+    }
+}
+
 impl Drop for Series {
     fn drop(&mut self) {
         recycle(core::mem::take(&mut self.d), core::mem::take(&mut self.idx));
@@ -245,10 +269,21 @@ impl Series {
         (g, hess)
     }
 
+    /// The series read by variable index, if it is stored on every one of the `nv`
+    /// variables of its system (as the system's totals are); `None` otherwise.
+    pub(crate) fn on_all(&self, nv: usize) -> Option<OnAll<'_>> {
+        (self.m() == nv && self.n == nv).then(|| OnAll {
+            m: nv,
+            g: self.g(),
+            h: self.h(),
+        })
+    }
+
     /// Adds `sign` times the rate rows of the gradient and the Hessian (variables n..2n of a
     /// system of n coordinates) to column-major n × n blocks: `m += sign·∂²f/∂q̇∂q̇`,
     /// `b += sign·∂²f/∂q̇∂q` and `p0 += sign·∂f/∂q̇` (each entry once, the diagonal of `m` with
-    /// the factor 2 of [`hessian`](Self::hessian)).
+    /// the factor 2 of [`hessian`](Self::hessian)). Only the lower triangle of `m` is
+    /// written: the caller mirrors it once all terms are in.
     pub(crate) fn add_rate_rows(
         &self,
         n: usize,
@@ -281,7 +316,6 @@ impl Series {
                     if p == q {
                         m[i + i * n] += sign * (2.0 * v);
                     } else {
-                        m[i + j * n] += sign * v;
                         m[j + i * n] += sign * v;
                     }
                 } else {
@@ -307,16 +341,14 @@ impl Series {
                 *bj += sign * v;
             }
         }
-        // Rows of rates: the upper triangle of m from row p, mirrored.
+        // Rows of rates: row p of the packed upper triangle is column i of m's lower one.
         for p in n..len {
             let i = p - n;
             let base = packed(len, p, p);
             m[i + i * n] += sign * (2.0 * sh[base]);
-            for q in p + 1..len {
-                let j = q - n;
-                let v = sh[base + (q - p)];
-                m[i + j * n] += sign * v;
-                m[j + i * n] += sign * v;
+            let row = &sh[base + 1..base + (len - p)];
+            for (mj, v) in m[i * n + i + 1..(i + 1) * n].iter_mut().zip(row) {
+                *mj += sign * v;
             }
         }
     }

@@ -2,20 +2,25 @@
 //! into [`LinearSystem`]s.
 
 use crate::component::{Component, Context, Contribution};
-use crate::coords::{CoordId, CoordinateRegistry};
+use crate::coords::{CoordId, Coordinate, CoordinateRegistry};
 use crate::error::LagrangeError;
 use crate::frame_state::{FrameId, FrameState};
 use crate::frames::{Angle, FrameDef, angle_jet};
 use crate::jet::Jet;
-use crate::linear::{LinearSystem, QuadraticForm};
+use crate::linear::LinearSystem;
 use crate::series::Series;
-use nalgebra::{DMatrix, DVector, Vector3};
-use nutate_core::LinearModel;
+use nalgebra::{DMatrix, Vector3};
+use nutate_core::max_abs;
+use std::rc::Rc;
 
+mod extract;
 mod reuse;
 
+use extract::{MomentumParts, Raw, extract};
+
 /// A source of expansions by time: fresh ([`System::expand`]) or partly recorded.
-type Expander<'a> = dyn FnMut(f64) -> Result<Expansion, LagrangeError> + 'a;
+/// Shared, so that an instant visited twice is not copied.
+type Expander<'a> = dyn FnMut(f64) -> Result<Rc<Expansion>, LagrangeError> + 'a;
 
 /// Relative tolerance of the checks on the extracted matrices (residual f0, time
 /// independence). Coefficients are sums of products of O(1)-conditioned terms, so rounding is
@@ -320,18 +325,24 @@ impl System {
 
     /// The expansion from the summed contributions: the mass-centre correction and gravity.
     fn close(&self, t: f64, mut total: Contribution) -> Expansion {
-        if self.about_mass_centre && total.mass > 0.0 {
-            let k = -0.5 / total.mass;
+        // Disjoint fields: the momenta are read in place while T and U are updated.
+        let Contribution {
+            kinetic,
+            potential,
+            mass,
+            mass_moment,
+            ..
+        } = &mut total;
+        if self.about_mass_centre && *mass > 0.0 {
+            let k = -0.5 / *mass;
             for j in 0..3 {
-                let p = total.mass_moment[j].rate.clone();
-                total.kinetic.add_product(&p, &p, k);
+                let p = &mass_moment[j].rate;
+                kinetic.add_product(p, p, k);
             }
         }
         if let Some(g) = self.gravity {
             for k in 0..3 {
-                total
-                    .potential
-                    .add_scaled(&total.mass_moment[k].value.clone(), -g[k]);
+                potential.add_scaled(&mass_moment[k].value, -g[k]);
             }
         }
         Expansion { time: t, total }
@@ -364,16 +375,16 @@ impl System {
     fn once<'a>(
         &'a self,
         mut expand: impl FnMut(f64) -> Result<Expansion, LagrangeError> + 'a,
-    ) -> impl FnMut(f64) -> Result<Expansion, LagrangeError> + 'a {
-        let mut seen: Vec<(u64, Expansion)> = Vec::new();
+    ) -> impl FnMut(f64) -> Result<Rc<Expansion>, LagrangeError> + 'a {
+        let mut seen: Vec<(u64, Rc<Expansion>)> = Vec::new();
         move |t| {
             let bits = t.to_bits();
             if let Some((_, e)) = seen.iter().find(|(b, _)| *b == bits) {
-                return Ok(e.clone());
+                return Ok(Rc::clone(e));
             }
-            let e = expand(t)?;
+            let e = Rc::new(expand(t)?);
             if seen.len() <= self.time_samples {
-                seen.push((bits, e.clone()));
+                seen.push((bits, Rc::clone(&e)));
             }
             Ok(e)
         }
@@ -388,7 +399,9 @@ impl System {
             Some(raw) => raw,
             None => self.general_coefficients(expand, &mut extracted)?,
         };
-        let lin = reference.into_linear(&self.registry);
+        // The energies of the reference instant, from its (memoized) expansion.
+        let energies = extract::energies(&self.registry, &*expand(self.reference_time)?);
+        let lin = reference.into_linear(&self.registry, energies);
         if lin.dof() > 0 {
             check_mass(&lin)?;
         }
@@ -424,11 +437,17 @@ impl System {
         if self.time_samples == 0 {
             return Ok(None);
         }
-        let names = self.registry.names();
-        let reference = extract(&self.registry, &expand(self.reference_time)?);
+        let reference = extract(&self.registry, &*expand(self.reference_time)?);
         for t in self.sample_times() {
-            let other = extract(&self.registry, &expand(t)?);
-            if compare_in_time(&reference, &other, self.check_tolerance, &names).is_err() {
+            let other = extract(&self.registry, &*expand(t)?);
+            if compare_in_time(
+                &reference,
+                &other,
+                self.check_tolerance,
+                self.registry.coordinates(),
+            )
+            .is_err()
+            {
                 extracted.push(reference);
                 extracted.push(other);
                 return Ok(None);
@@ -446,13 +465,17 @@ impl System {
         expand: &mut Expander<'_>,
         extracted: &mut Vec<Raw>,
     ) -> Result<Raw, LagrangeError> {
-        let names = self.registry.names();
         let (reference, time_dependent) =
             self.coefficients_at(self.reference_time, expand, extracted)?;
         if time_dependent {
             for t in self.sample_times() {
                 let (other, _) = self.coefficients_at(t, expand, extracted)?;
-                compare_in_time(&reference, &other, self.check_tolerance, &names)?;
+                compare_in_time(
+                    &reference,
+                    &other,
+                    self.check_tolerance,
+                    self.registry.coordinates(),
+                )?;
             }
         }
         Ok(reference)
@@ -494,36 +517,26 @@ impl System {
         let half_plus = expand(t + 0.5 * h)?;
         let half_minus = expand(t - 0.5 * h)?;
         let n = self.registry.len();
-        let parts = |e: &Expansion| momentum_parts(&e.total, n);
-        let (p1, m1, p2, m2) = (
-            parts(&plus),
-            parts(&minus),
-            parts(&half_plus),
-            parts(&half_minus),
-        );
-        // Richardson: (4·D(h/2) − D(h))/3 with central differences D.
-        let rich = |a1: &DMatrix<f64>, b1: &DMatrix<f64>, a2: &DMatrix<f64>, b2: &DMatrix<f64>| {
-            ((a2 - b2) * (4.0 / h) - (a1 - b1) * (1.0 / (2.0 * h))) / 3.0
-        };
+        // Richardson: (4·D(h/2) − D(h))/3 with central differences D, formed entry by entry
+        // in three reused buffers.
+        let (s_half, s_full) = (4.0 / h, 1.0 / (2.0 * h));
+        let mut rate = MomentumParts::of(&half_plus.total, n);
+        let mut other = MomentumParts::of(&half_minus.total, n);
+        rate.combine(&other, |a, b| (a - b) * s_half);
+        let mut full = MomentumParts::of(&plus.total, n);
+        other.refill(&minus.total);
+        full.combine(&other, |a, b| (a - b) * s_full);
+        rate.combine(&full, |a, b| (a - b) / 3.0);
         // Rounding in the coefficients (~1e2 ε of their scale) divided by h is the resolution
         // of these differences; anything below 1e3 ε·scale/h is noise and is set to zero so
         // that time-independent systems get exactly time-independent equations.
-        let p0 = parts(&e0);
-        let scale = p0.0.amax().max(p0.1.amax()).max(p0.2.amax());
-        let floor = 1e3 * f64::EPSILON * scale / h;
-        let clean = |mut d: DMatrix<f64>| {
-            d.iter_mut()
-                .filter(|v| v.abs() <= floor)
-                .for_each(|v| *v = 0.0);
-            d
-        };
-        let m_dot = clean(rich(&p1.0, &m1.0, &p2.0, &m2.0));
-        let b_dot = clean(rich(&p1.1, &m1.1, &p2.1, &m2.1));
-        let p_dot = clean(rich(&p1.2, &m1.2, &p2.2, &m2.2));
-        raw.c += m_dot;
-        raw.k += b_dot;
+        other.refill(&e0.total);
+        let floor = 1e3 * f64::EPSILON * other.amax() / h;
+        rate.clean(floor);
+        raw.c += &rate.m;
+        raw.k += &rate.b;
         for i in 0..n {
-            raw.f0[i] -= p_dot[(i, 0)];
+            raw.f0[i] -= rate.p0[i];
         }
         Ok((raw, true))
     }
@@ -555,113 +568,6 @@ impl System {
     }
 }
 
-/// The parts of ∂L/∂q̇ = p₀ + B q + M q̇ whose explicit time derivative enters the equations:
-/// (M, B, p₀ as an n × 1 matrix), read straight from the stored coefficients of T and U
-/// (each entry is T's minus U's, exactly the entry of the dense L = T − U).
-fn momentum_parts(t: &Contribution, n: usize) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
-    let zeros = |r: usize, c: usize| DMatrix::from_vec(r, c, vec![0.0; r * c]);
-    let (mut m, mut b, mut p0) = (zeros(n, n), zeros(n, n), zeros(n, 1));
-    for (s, sign) in [(&t.kinetic, 1.0), (&t.potential, -1.0)] {
-        s.add_rate_rows(
-            n,
-            sign,
-            m.as_mut_slice(),
-            b.as_mut_slice(),
-            p0.as_mut_slice(),
-        );
-    }
-    (m, b, p0)
-}
-
-/// Raw coefficients before splitting: M, C (velocity), Kt (displacement), f0, and the nominal
-/// generalized momenta p0 = ∂L/∂q̇ (compared in time as well).
-struct Raw {
-    time: f64,
-    m: DMatrix<f64>,
-    c: DMatrix<f64>,
-    k: DMatrix<f64>,
-    f0: DVector<f64>,
-    p0: DVector<f64>,
-    kinetic: QuadraticForm,
-    potential: QuadraticForm,
-    dissipation: QuadraticForm,
-}
-
-fn quadratic(s: &Series, nv: usize) -> QuadraticForm {
-    let (gradient, hessian) = s.dense(nv);
-    QuadraticForm {
-        constant: s.constant_term(),
-        gradient,
-        hessian,
-    }
-}
-
-/// Lagrange's equations (Eq. 4) for a second-order Lagrangian L = T − U, dissipation R and
-/// forces Q (see docs/lagrange.md): with x = (q, q̇),
-/// `M = L_q̇q̇`, `C = L_q̇q − (L_q̇q)ᵀ + R_q̇q̇ − Q_q̇`, `Kt = −L_qq + R_q̇q − Q_q`,
-/// `f0 = L_q + Q(0) − R_q̇(0)`.
-fn extract(registry: &CoordinateRegistry, e: &Expansion) -> Raw {
-    let n = registry.len();
-    let nv = 2 * n;
-    let t = &e.total;
-    let kinetic = quadratic(&t.kinetic, nv);
-    let potential = quadratic(&t.potential, nv);
-    let dissipation = quadratic(&t.dissipation, nv);
-    // L = T − U entry by entry: the same numbers as the dense form of the series T − U.
-    let lg = &kinetic.gradient - &potential.gradient;
-    let lh = &kinetic.hessian - &potential.hessian;
-    let (rg, rh) = (&dissipation.gradient, &dissipation.hessian);
-    let m = lh.view((n, n), (n, n)).into_owned();
-    let b = lh.view((n, 0), (n, n)).into_owned();
-    let mut c = &b - b.transpose() + rh.view((n, n), (n, n));
-    let mut k = -lh.view((0, 0), (n, n)) + rh.view((n, 0), (n, n));
-    let mut f0 = DVector::from_fn(n, |i, _| lg[i] - rg[n + i]);
-    for (i, q) in t.forces.iter().enumerate() {
-        f0[i] += q.constant_term();
-        for j in q.support() {
-            let d = q.gradient(j);
-            if j < n {
-                k[(i, j)] -= d;
-            } else if j < nv {
-                c[(i, j - n)] -= d;
-            }
-        }
-    }
-    Raw {
-        time: e.time,
-        m,
-        c,
-        k,
-        f0,
-        p0: lg.rows(n, n).into_owned(),
-        kinetic,
-        potential,
-        dissipation,
-    }
-}
-
-impl Raw {
-    fn into_linear(self, registry: &CoordinateRegistry) -> LinearSystem {
-        let sym = |a: &DMatrix<f64>| (a + a.transpose()) * 0.5;
-        let skew = |a: &DMatrix<f64>| (a - a.transpose()) * 0.5;
-        LinearSystem {
-            model: LinearModel {
-                coordinates: registry.coordinates().to_vec(),
-                mass: sym(&self.m),
-                gyroscopic: skew(&self.c),
-                damping: sym(&self.c),
-                stiffness: sym(&self.k),
-                circulatory: skew(&self.k),
-            },
-            nominal_force: self.f0,
-            kinetic: self.kinetic,
-            potential: self.potential,
-            dissipation: self.dissipation,
-            time: self.time,
-        }
-    }
-}
-
 /// Per-row scale of the equations: the largest coefficient magnitude in row `i` of M, C
 /// (velocity) and K (displacement).
 fn row_scale(matrices: &[DMatrix<f64>; 3], i: usize) -> f64 {
@@ -688,23 +594,33 @@ fn residual_violations(lin: &LinearSystem, rtol: f64) -> Vec<(String, f64)> {
         .collect()
 }
 
-fn compare_in_time(a: &Raw, b: &Raw, rtol: f64, names: &[String]) -> Result<(), LagrangeError> {
-    let scale =
-        a.m.amax()
-            .max(a.c.amax())
-            .max(a.k.amax())
-            .max(a.f0.amax())
-            .max(a.p0.amax())
-            .max(f64::MIN_POSITIVE);
+fn compare_in_time(
+    a: &Raw,
+    b: &Raw,
+    rtol: f64,
+    coordinates: &[Coordinate],
+) -> Result<(), LagrangeError> {
+    let scale = max_abs(a.m.as_slice())
+        .max(max_abs(a.c.as_slice()))
+        .max(max_abs(a.k.as_slice()))
+        .max(max_abs(a.f0.as_slice()))
+        .max(max_abs(a.p0.as_slice()))
+        .max(f64::MIN_POSITIVE);
     let tol = rtol * scale;
+    let differ = |x: &f64, y: &f64| (x - y).abs() > tol;
     let pairs: [(&'static str, &DMatrix<f64>, &DMatrix<f64>); 3] =
         [("M", &a.m, &b.m), ("C", &a.c, &b.c), ("K", &a.k, &b.k)];
     let n = a.m.nrows();
-    let name = |i: usize| names.get(i).cloned().unwrap_or_default();
+    let name = |i: usize| {
+        coordinates
+            .get(i)
+            .map(|c| c.name.clone())
+            .unwrap_or_default()
+    };
     for (q, x, y) in pairs {
         for i in 0..n {
             for j in 0..n {
-                if (x[(i, j)] - y[(i, j)]).abs() > tol {
+                if differ(&x[(i, j)], &y[(i, j)]) {
                     return Err(time_error(q, name(i), name(j), x[(i, j)], y[(i, j)], a, b));
                 }
             }
@@ -712,7 +628,7 @@ fn compare_in_time(a: &Raw, b: &Raw, rtol: f64, names: &[String]) -> Result<(), 
     }
     for (q, x, y) in [("f0", &a.f0, &b.f0), ("p0", &a.p0, &b.p0)] {
         for i in 0..n {
-            if (x[i] - y[i]).abs() > tol {
+            if differ(&x[i], &y[i]) {
                 return Err(time_error(q, name(i), String::new(), x[i], y[i], a, b));
             }
         }
