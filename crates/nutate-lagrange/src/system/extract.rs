@@ -246,6 +246,9 @@ mod tests {
 
     /// A series stored on every one of `nv` variables with the given quadratic and linear
     /// terms (as the system's totals are).
+    /// Quadratic terms k·x_a·x_b and linear terms g·x_i.
+    type Terms = (Vec<(usize, usize, f64)>, Vec<(usize, f64)>);
+
     fn total(nv: usize, terms: &[(usize, usize, f64)], linear: &[(usize, f64)]) -> Series {
         let mut s = Series::zero_on_all(nv);
         let x = |i: usize| Series::variable(nv, i % nv, 0.0);
@@ -258,7 +261,7 @@ mod tests {
         s
     }
 
-    fn terms() -> impl Strategy<Value = (Vec<(usize, usize, f64)>, Vec<(usize, f64)>)> {
+    fn terms() -> impl Strategy<Value = Terms> {
         (
             proptest::collection::vec((0..10usize, 0..10usize, coefficient()), 0..30),
             proptest::collection::vec((0..10usize, coefficient()), 0..10),
