@@ -2,6 +2,7 @@
 
 use crate::error::CoreError;
 use crate::linear::{Coordinate, LinearModel};
+use crate::max_abs;
 use nalgebra::DMatrix;
 use serde::Serialize;
 
@@ -68,17 +69,14 @@ impl LinearModel {
         cyclic: impl Fn(&Coordinate) -> bool,
     ) -> Result<StateSpace, CoreError> {
         let n = self.dof();
-        let scale = self
-            .stiffness
-            .abs()
-            .max()
-            .max(self.circulatory.abs().max())
+        let scale = max_abs(self.stiffness.as_slice())
+            .max(max_abs(self.circulatory.as_slice()))
             .max(1e-300);
         let mut retained = Vec::with_capacity(n);
         for j in 0..n {
             if cyclic(&self.coordinates[j]) {
                 for (mat, label) in [(&self.stiffness, "K"), (&self.circulatory, "H")] {
-                    let col = mat.column(j).abs().max();
+                    let col = max_abs(&mat.as_slice()[j * n..(j + 1) * n]);
                     if col > CYCLIC_TOLERANCE * scale {
                         return Err(CoreError::NotCyclic {
                             coordinate: self.coordinates[j].name.clone(),

@@ -108,7 +108,14 @@ pub fn participation(sys: &StateSpace, v: &[C64]) -> BTreeMap<String, f64> {
     let mut total = 0.0;
     for i in 0..sys.dof {
         let e = sys.mass_diagonal[i] * v[i].norm_sqr();
-        *p.entry(sys.coordinates[i].group.clone()).or_insert(0.0) += e;
+        let group = &sys.coordinates[i].group;
+        // The group's name is copied only the first time it is met.
+        match p.get_mut(group) {
+            Some(x) => *x += e,
+            None => {
+                p.insert(group.clone(), 0.0 + e);
+            }
+        }
         total += e;
     }
     if total > 0.0 {
