@@ -78,6 +78,41 @@ impl CouplingReport {
     /// Which coordinate groups of `model` couple, through which entries of M, G, D, K, H.
     #[must_use]
     pub fn of(model: &LinearModel, relative_tolerance: f64) -> Self {
+        Self::restricted(model, relative_tolerance, |_, _| true)
+    }
+
+    /// [`of`](Self::of) restricted to the links between the group pairs `pairs` (either
+    /// order): their entries are those of the whole report, in the same order, and no other
+    /// link is looked for (so `blocks` joins only the groups these links join). For a check
+    /// of a few pairs, at a fraction of the whole report's cost.
+    ///
+    /// ```
+    /// use nutate_core::{Coordinate, LinearModel};
+    /// use nutate_lagrange::CouplingReport;
+    /// let coords = ["x", "y", "z"].map(|n| Coordinate::new(n, n)).to_vec();
+    /// let mut m = LinearModel::zeros(coords);
+    /// m.mass = nalgebra::DMatrix::identity(3, 3);
+    /// m.stiffness[(0, 1)] = 1.0; // x–y
+    /// m.stiffness[(1, 2)] = 1.0; // y–z
+    /// let some = CouplingReport::between(&m, 1e-12, &[("z", "y")]);
+    /// assert_eq!(some.entries("y", "z"), CouplingReport::of(&m, 1e-12).entries("y", "z"));
+    /// assert!(some.decoupled("x", "y")); // not looked for
+    /// ```
+    #[must_use]
+    pub fn between(model: &LinearModel, relative_tolerance: f64, pairs: &[(&str, &str)]) -> Self {
+        Self::restricted(model, relative_tolerance, |a, b| {
+            pairs
+                .iter()
+                .any(|&(x, y)| (x == a && y == b) || (x == b && y == a))
+        })
+    }
+
+    /// The report of the links between the groups (named) that `wanted` accepts.
+    fn restricted(
+        model: &LinearModel,
+        relative_tolerance: f64,
+        wanted: impl Fn(&str, &str) -> bool,
+    ) -> Self {
         let mut groups: Vec<String> = Vec::new();
         for c in &model.coordinates {
             if !groups.contains(&c.group) {
@@ -95,10 +130,15 @@ impl CouplingReport {
         let n = model.dof();
         // Group of each coordinate, looked up once (not per matrix entry).
         let group_of: Vec<usize> = (0..n).map(gi).collect();
-        // The coordinates of the groups after each group, ascending: the only columns a row
-        // of that group is checked against.
+        // The coordinates of the wanted groups after each group, ascending: the only columns
+        // a row of that group is checked against.
         let later: Vec<Vec<usize>> = (0..ng)
-            .map(|a| (0..n).filter(|&j| group_of[j] > a).collect())
+            .map(|a| {
+                let wanted: Vec<bool> = groups.iter().map(|b| wanted(&groups[a], b)).collect();
+                (0..n)
+                    .filter(|&j| group_of[j] > a && wanted[group_of[j]])
+                    .collect()
+            })
             .collect();
         for kind in MatrixKind::ALL {
             let m = model.matrix(kind);

@@ -267,19 +267,23 @@ fn linearize(
 
 /// [`SpacecraftError::NotDecoupled`] for the largest entry linking the spin groups to the
 /// rigid transverse groups.
-fn check_rigid_decoupling(coupling: &CouplingReport) -> Result<(), SpacecraftError> {
-    for spin in groups::SPIN_GROUPS {
-        for other in [groups::NUTATION, groups::FUEL, groups::DAMPER] {
-            if let Some(e) = coupling
-                .entries(spin, other)
-                .into_iter()
-                .max_by(|a, b| a.value.abs().total_cmp(&b.value.abs()))
-            {
-                return Err(SpacecraftError::NotDecoupled {
-                    term: format!("{}[{},{}]", e.matrix.symbol(), e.row, e.col),
-                    value: e.value,
-                });
-            }
+fn check_rigid_decoupling(model: &LinearModel) -> Result<(), SpacecraftError> {
+    let others = [groups::NUTATION, groups::FUEL, groups::DAMPER];
+    let pairs: Vec<(&str, &str)> = groups::SPIN_GROUPS
+        .iter()
+        .flat_map(|&spin| others.map(|o| (spin, o)))
+        .collect();
+    let coupling = CouplingReport::between(model, 1e-12, &pairs);
+    for (spin, other) in pairs {
+        if let Some(e) = coupling
+            .entries(spin, other)
+            .into_iter()
+            .max_by(|a, b| a.value.abs().total_cmp(&b.value.abs()))
+        {
+            return Err(SpacecraftError::NotDecoupled {
+                term: format!("{}[{},{}]", e.matrix.symbol(), e.row, e.col),
+                value: e.value,
+            });
         }
     }
     Ok(())
@@ -522,8 +526,7 @@ fn transverse_of(
             core::mem::replace(&mut lin.model, LinearModel::zeros(Vec::new())),
         ),
     };
-    let mut coupling = CouplingReport::of(&full, 1e-12);
-    check_rigid_decoupling(&coupling)?;
+    check_rigid_decoupling(&full)?;
     let mut picked: Vec<usize> = TRANSVERSE
         .iter()
         .filter_map(|(n, _)| full.index(n))
@@ -557,9 +560,9 @@ fn transverse_of(
                 full.coordinates[i].group = groups::SPIN_APPENDAGE.into();
             }
         }
-        coupling = CouplingReport::of(&full, 1e-12);
         modal_decoupling = Some(split);
     }
+    let coupling = CouplingReport::of(&full, 1e-12);
     let model = full.select(&picked)?;
     let full = keep_full.then(|| match &basis {
         Some(t) => combined_forms(&lin, t, full),

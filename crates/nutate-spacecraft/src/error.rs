@@ -105,6 +105,27 @@ pub enum SpacecraftError {
         /// Modes available (in the data, or computed).
         available: usize,
     },
+    /// The equations of motion depend on time because a part mounted on a rotor turns with
+    /// it relative to the bus, in whose axes the equations are written, and is not symmetric
+    /// about the spin axis.
+    #[error(
+        "{field}: {part:?} turns with rotor {rotor:?} relative to the bus and is not symmetric \
+         about its spin axis, so the linear equations are periodic in time (Floquet analysis \
+         is not offered): mount it on the bus, or make it axisymmetric on the spin axis \
+         ({source})"
+    )]
+    Periodic {
+        /// The mount's field (`vehicle.appendages[i].on`, `vehicle.dampers[i].on`).
+        field: String,
+        /// The part's name.
+        part: String,
+        /// The rotor it is mounted on.
+        rotor: String,
+        /// The builder's finding: the first coefficient that changes in time (boxed: the
+        /// error stays small).
+        #[source]
+        source: Box<nutate_lagrange::LagrangeError>,
+    },
     /// A modal file of an appendage could not be read or fails its checks.
     #[error("{field}")]
     ModalFile {

@@ -442,7 +442,35 @@ impl Vehicle {
                         .into(),
                 })
             }
+            Err(e @ nutate_lagrange::LagrangeError::TimeDependent { .. }) => {
+                Err(self.periodic_because(e))
+            }
             Err(e) => Err(e.into()),
+        }
+    }
+
+    /// A time-dependence finding `e` explained by the first part mounted on a rotor, if
+    /// there is one (its equations turn with the rotor); the finding as it is otherwise.
+    fn periodic_because(&self, e: nutate_lagrange::LagrangeError) -> SpacecraftError {
+        let on_rotor = |on: &str| self.rotors.iter().any(|r| r.name == on);
+        let appendages = self
+            .appendages
+            .iter()
+            .enumerate()
+            .map(|(i, a)| (format!("vehicle.appendages[{i}].on"), &a.name, &a.on));
+        let dampers = self
+            .dampers
+            .iter()
+            .enumerate()
+            .map(|(i, d)| (format!("vehicle.dampers[{i}].on"), &d.name, &d.on));
+        match appendages.chain(dampers).find(|(_, _, on)| on_rotor(on)) {
+            Some((field, part, rotor)) => SpacecraftError::Periodic {
+                field,
+                part: part.clone(),
+                rotor: rotor.clone(),
+                source: Box::new(e),
+            },
+            None => e.into(),
         }
     }
 }

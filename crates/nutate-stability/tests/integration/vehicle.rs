@@ -9,7 +9,8 @@ use nutate_spacecraft::vehicle::{
     Appendage, AppendageModel, Body, Bus, Orientation, PendulumDamper, Rotor,
 };
 use nutate_spacecraft::{
-    ComponentAssembly, FlexibleConfig, ModeCounts, ReferenceAssembly, Spacecraft, Vehicle,
+    ComponentAssembly, FlexibleConfig, ModeCounts, ReferenceAssembly, Spacecraft, SpacecraftError,
+    Vehicle,
 };
 use nutate_stability::analysis::state_space;
 use nutate_stability::eigen::eigenvalues;
@@ -325,6 +326,50 @@ fn a_rigid_appendage_equals_the_same_mass_as_a_body() {
 /// Bad input is refused naming the field: a bus inertia that is not positive definite, a
 /// rotor axis of zero length, an appendage on an unknown carrier, a repeated name, a
 /// non-orthonormal DCM.
+/// A part on a rotor turns with it relative to the bus: off the spin axis its equations are
+/// periodic, and the refusal names its mount and says why, with the builder's finding as the
+/// source. The same part on the axis, axisymmetric about it, linearizes.
+#[test]
+fn a_part_turning_with_a_rotor_off_its_axis_is_refused_as_periodic() {
+    let with_box = |centre: [f64; 3]| {
+        let mut v = gyrostat();
+        v.appendages.push(Appendage {
+            name: "box".into(),
+            on: "rotor".into(),
+            position: [0.0; 3],
+            orientation: Orientation::default(),
+            damping_ratios: Vec::new(),
+            retained_modes: None,
+            residual_flexibility: false,
+            model: AppendageModel::Rigid {
+                mass: 5.0,
+                centre,
+                inertia: diag(0.1, 0.1, 0.2),
+            },
+        });
+        v
+    };
+    let err = with_box([0.5, 0.0, 0.0]).linearize().unwrap_err();
+    match &err {
+        SpacecraftError::Periodic {
+            field,
+            part,
+            rotor,
+            source,
+        } => {
+            assert_eq!(field, "vehicle.appendages[0].on");
+            assert_eq!((part.as_str(), rotor.as_str()), ("box", "rotor"));
+            assert!(
+                matches!(**source, nutate_lagrange::LagrangeError::TimeDependent { .. }),
+                "{source}"
+            );
+        }
+        other => panic!("expected a periodic-equations refusal, got {other}"),
+    }
+    assert!(err.to_string().contains("periodic in time"), "{err}");
+    with_box([0.0, 0.0, 0.3]).linearize().unwrap();
+}
+
 #[test]
 fn bad_descriptions_name_their_field() {
     let problems = |v: &Vehicle| {
