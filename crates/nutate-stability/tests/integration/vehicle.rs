@@ -89,6 +89,20 @@ fn the_paper_preset_has_the_transverse_spectrum() {
 /// A gyrostat (despun bus, rotor along a3, nothing else): the undamped nutation frequency is
 /// h/√(I1 I2) exactly (Eq. 3 with the rotor's momentum h = I_a ω_s; I1, I2 about the mass
 /// centre include the rotor's transverse inertia).
+/// An appendage `name` of `model` mounted at the origin of `on`, unrotated, undamped.
+fn mounted(name: &str, on: &str, model: AppendageModel) -> Appendage {
+    Appendage {
+        name: name.into(),
+        on: on.into(),
+        position: [0.0; 3],
+        orientation: Orientation::default(),
+        damping_ratios: Vec::new(),
+        retained_modes: None,
+        residual_flexibility: false,
+        model,
+    }
+}
+
 fn gyrostat() -> Vehicle {
     Vehicle {
         bus: Bus {
@@ -333,20 +347,15 @@ fn a_rigid_appendage_equals_the_same_mass_as_a_body() {
 fn a_part_turning_with_a_rotor_off_its_axis_is_refused_as_periodic() {
     let with_box = |centre: [f64; 3]| {
         let mut v = gyrostat();
-        v.appendages.push(Appendage {
-            name: "box".into(),
-            on: "rotor".into(),
-            position: [0.0; 3],
-            orientation: Orientation::default(),
-            damping_ratios: Vec::new(),
-            retained_modes: None,
-            residual_flexibility: false,
-            model: AppendageModel::Rigid {
+        v.appendages.push(mounted(
+            "box",
+            "rotor",
+            AppendageModel::Rigid {
                 mass: 5.0,
                 centre,
                 inertia: diag(0.1, 0.1, 0.2),
             },
-        });
+        ));
         v
     };
     let err = with_box([0.5, 0.0, 0.0]).linearize().unwrap_err();
@@ -360,7 +369,10 @@ fn a_part_turning_with_a_rotor_off_its_axis_is_refused_as_periodic() {
             assert_eq!(field, "vehicle.appendages[0].on");
             assert_eq!((part.as_str(), rotor.as_str()), ("box", "rotor"));
             assert!(
-                matches!(**source, nutate_lagrange::LagrangeError::TimeDependent { .. }),
+                matches!(
+                    **source,
+                    nutate_lagrange::LagrangeError::TimeDependent { .. }
+                ),
                 "{source}"
             );
         }
@@ -399,16 +411,7 @@ fn bad_descriptions_name_their_field() {
         centre: [1.0, 0.0, 0.0],
         inertia: diag(0.0, 0.1, 0.1),
     };
-    v.appendages.push(Appendage {
-        name: "mast".into(),
-        on: "arm".into(),
-        position: [0.0; 3],
-        orientation: Orientation::default(),
-        damping_ratios: Vec::new(),
-        retained_modes: None,
-        residual_flexibility: false,
-        model: rigid.clone(),
-    });
+    v.appendages.push(mounted("mast", "arm", rigid.clone()));
     assert!(
         problems(&v).contains("vehicle.appendages[0].on"),
         "{}",
