@@ -25,7 +25,7 @@ fn eigen_221(c: &mut Criterion) {
     let desc = flexible_221();
     let sat = desc.resolve().expect("satellite");
     c.bench_function("flexible_modes_221", |b| {
-        b.iter(|| black_box(Wing::new(black_box(&desc.array), [2, 2, 1]).expect("modes")))
+        b.iter(|| black_box(Wing::compute(black_box(&desc.array), [2, 2, 1]).expect("modes")))
     });
     c.bench_function("flexible_build_and_eigen_221", |b| {
         b.iter(|| {

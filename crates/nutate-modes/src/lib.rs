@@ -31,6 +31,7 @@ mod error;
 pub mod fe;
 pub mod field;
 pub mod frequencies;
+mod memo;
 mod quadrature;
 pub mod roots;
 pub mod shapes;

@@ -4,6 +4,7 @@
 
 use crate::config::ArrayConfig;
 use crate::error::ModesError;
+use crate::memo::Memo;
 
 impl ArrayConfig {
     /// Every problem of the section, each naming field, value and constraint: non-positive or
@@ -11,6 +12,14 @@ impl ArrayConfig {
     /// modes; tension at or above the critical tension of any class.
     #[must_use]
     pub fn validate(&self) -> Vec<ModesError> {
+        // Asked again for the same array by every validation of a sweep's points: the
+        // critical-tension search is the expensive part (crate::memo).
+        static KEPT: Memo<Vec<ModesError>> = Memo::new();
+        KEPT.get_or(self.bits(), || self.validate_afresh())
+    }
+
+    /// [`validate`](Self::validate) computed afresh, without the record of earlier answers.
+    pub(crate) fn validate_afresh(&self) -> Vec<ModesError> {
         let mut out = self.parameter_problems();
         if out.is_empty()
             && let Err(e) = crate::critical::check_below_critical(self)

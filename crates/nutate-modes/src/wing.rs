@@ -5,6 +5,7 @@
 
 use crate::config::{ArrayConfig, ModeClass};
 use crate::error::ModesError;
+use crate::memo::Memo;
 use crate::wing_mode::WingMode;
 use nalgebra::{Matrix3, Vector3};
 use nutate_core::ModalData;
@@ -82,13 +83,30 @@ impl Wing {
     /// An invalid array (every problem of [`ArrayConfig::validate`] for the classes asked
     /// for) or a mode-shape failure.
     pub fn new(array: &ArrayConfig, counts: [usize; 3]) -> Result<Self, ModesError> {
+        // Asked again for the same array by every point of a sweep that leaves it unchanged
+        // (crate::memo).
+        static KEPT: Memo<Result<Wing, ModesError>> = Memo::new();
+        let mut key = array.bits();
+        key.extend(counts.map(|n| n as u64));
+        KEPT.get_or(key, || Self::compute(array, counts))
+    }
+
+    /// [`new`](Self::new) computed afresh, the array's validation included, without the
+    /// record of earlier answers that `new` keeps: the same wing, at the full cost (what a
+    /// benchmark of the mode computation measures).
+    ///
+    /// # Errors
+    /// As [`new`](Self::new).
+    pub fn compute(array: &ArrayConfig, counts: [usize; 3]) -> Result<Self, ModesError> {
         // The array's own count fields must only pass its validation (≥ 1), also for a class
         // left out here.
         let mut probe = array.clone();
         probe.bending_modes = counts[0].max(1);
         probe.twisting_modes = counts[1].max(1);
         probe.lateral_modes = counts[2].max(1);
-        probe.check()?;
+        if let Some(e) = probe.validate_afresh().into_iter().next() {
+            return Err(e);
+        }
         let mut modes = Vec::new();
         for (class, n) in ModeClass::ALL.into_iter().zip(counts) {
             if n > 0 {
