@@ -234,6 +234,18 @@ pub enum ConfigError {
     },
 }
 
+/// The default configuration as a tree, serialised once (every reading of a configuration
+/// checks its types against it, and a sweep reads one per point).
+fn default_tree() -> Result<&'static Value, ConfigError> {
+    static TREE: std::sync::OnceLock<Result<Value, String>> = std::sync::OnceLock::new();
+    TREE.get_or_init(|| serde_json::to_value(NutateConfig::default()).map_err(|e| e.to_string()))
+        .as_ref()
+        .map_err(|message| ConfigError::Parse {
+            origin: "default".into(),
+            message: message.clone(),
+        })
+}
+
 impl NutateConfig {
     /// Every problem of the configuration, one line each naming the dotted key, the value (in
     /// scientific notation) and the constraint: each section's parameter windows, then, once
@@ -365,11 +377,7 @@ impl NutateConfig {
             ));
         }
         tree::convert_units(&mut tree, "", origin)?;
-        let default = serde_json::to_value(Self::default()).map_err(|e| ConfigError::Parse {
-            origin: "default".into(),
-            message: e.to_string(),
-        })?;
-        tree::check_types(&tree, &default, "", origin)?;
+        tree::check_types(&tree, default_tree()?, "", origin)?;
         // serde's own messages name no key: the path it was at is added.
         let cfg: Self = serde_path_to_error::deserialize(&tree).map_err(|e| {
             let key = e.path().to_string();

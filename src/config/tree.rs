@@ -15,6 +15,30 @@ fn join(path: &str, part: &str) -> String {
     }
 }
 
+/// Runs `f` with `path` extended by `.key` (`key` at the top), then restores it: a walk of a
+/// tree builds its keys in one buffer instead of a string per node.
+fn under_key<R>(path: &mut String, key: &str, f: impl FnOnce(&mut String) -> R) -> R {
+    let len = path.len();
+    if len > 0 {
+        path.push('.');
+    }
+    path.push_str(key);
+    let r = f(path);
+    path.truncate(len);
+    r
+}
+
+/// [`under_key`] for the list entry `[i]`.
+fn under_index<R>(path: &mut String, i: usize, f: impl FnOnce(&mut String) -> R) -> R {
+    use core::fmt::Write;
+    let len = path.len();
+    // Writing to a String cannot fail.
+    let _ = write!(path, "[{i}]");
+    let r = f(path);
+    path.truncate(len);
+    r
+}
+
 /// A [`ConfigError::Value`].
 pub(crate) fn value_error(origin: &str, key: &str, reason: impl Into<String>) -> ConfigError {
     ConfigError::Value {
@@ -68,15 +92,19 @@ pub(crate) fn toml_tree(text: &str, origin: &str) -> Result<Value, ConfigError> 
 /// # Errors
 /// [`ConfigError::Value`] naming the key for an unreadable quantity or a wrong dimension.
 pub(crate) fn convert_units(tree: &mut Value, path: &str, origin: &str) -> Result<(), ConfigError> {
+    convert_units_at(tree, &mut path.to_string(), origin)
+}
+
+fn convert_units_at(tree: &mut Value, path: &mut String, origin: &str) -> Result<(), ConfigError> {
     match tree {
         Value::Object(map) => {
             for (k, v) in map.iter_mut() {
-                convert_units(v, &join(path, k), origin)?;
+                under_key(path, k, |p| convert_units_at(v, p, origin))?;
             }
         }
         Value::Array(items) => {
             for (i, v) in items.iter_mut().enumerate() {
-                convert_units(v, &format!("{path}[{i}]"), origin)?;
+                under_index(path, i, |p| convert_units_at(v, p, origin))?;
             }
         }
         Value::String(text) => {
@@ -120,6 +148,15 @@ pub(crate) fn check_types(
     path: &str,
     origin: &str,
 ) -> Result<(), ConfigError> {
+    check_types_at(input, default, &mut path.to_string(), origin)
+}
+
+fn check_types_at(
+    input: &Value,
+    default: &Value,
+    path: &mut String,
+    origin: &str,
+) -> Result<(), ConfigError> {
     let wrong = |expected: &str| {
         let hint = match (input, super::units::unit_of(path)) {
             (Value::String(_), Some(u)) => format!(" (or a quantity with a unit, SI unit {u})"),
@@ -140,7 +177,7 @@ pub(crate) fn check_types(
         (Value::Object(d), Value::Object(i)) => {
             for (k, v) in i {
                 if let Some(dv) = d.get(k) {
-                    check_types(v, dv, &join(path, k), origin)?;
+                    under_key(path, k, |p| check_types_at(v, dv, p, origin))?;
                 }
             }
             Ok(())
@@ -161,7 +198,7 @@ pub(crate) fn check_types(
             }
             if let Some(dv) = d.first() {
                 for (n, v) in i.iter().enumerate() {
-                    check_types(v, dv, &format!("{path}[{n}]"), origin)?;
+                    under_index(path, n, |p| check_types_at(v, dv, p, origin))?;
                 }
             }
             Ok(())
@@ -182,6 +219,15 @@ pub(crate) fn check_shape(
     path: &str,
     origin: &str,
 ) -> Result<(), ConfigError> {
+    check_shape_at(input, parsed, &mut path.to_string(), origin)
+}
+
+fn check_shape_at(
+    input: &Value,
+    parsed: &Value,
+    path: &mut String,
+    origin: &str,
+) -> Result<(), ConfigError> {
     match (input, parsed) {
         (Value::Array(_), Value::Object(_)) => Err(value_error(
             origin,
@@ -197,14 +243,14 @@ pub(crate) fn check_shape(
                 ));
             }
             for (n, (a, b)) in i.iter().zip(p).enumerate() {
-                check_shape(a, b, &format!("{path}[{n}]"), origin)?;
+                under_index(path, n, |q| check_shape_at(a, b, q, origin))?;
             }
             Ok(())
         }
         (Value::Object(i), Value::Object(p)) => {
             for (k, v) in i {
                 if let Some(pv) = p.get(k) {
-                    check_shape(v, pv, &join(path, k), origin)?;
+                    under_key(path, k, |q| check_shape_at(v, pv, q, origin))?;
                 }
             }
             Ok(())
