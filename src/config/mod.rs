@@ -376,8 +376,8 @@ impl NutateConfig {
                 format!("{tag} is not {}", crate::schema::schema("config")),
             ));
         }
-        tree::convert_units(&mut tree, "", origin)?;
-        tree::check_types(&tree, default_tree()?, "", origin)?;
+        tree::convert_units(&mut tree, &mut String::new(), origin)?;
+        tree::check_types(&tree, default_tree()?, &mut String::new(), origin)?;
         // serde's own messages name no key: the path it was at is added.
         let cfg: Self = serde_path_to_error::deserialize(&tree).map_err(|e| {
             let key = e.path().to_string();
@@ -399,7 +399,7 @@ impl NutateConfig {
             origin: origin.to_string(),
             message: e.to_string(),
         })?;
-        tree::check_shape(&tree, &parsed, "", origin)?;
+        tree::check_shape(&tree, &parsed, &mut String::new(), origin)?;
         Ok(cfg)
     }
 

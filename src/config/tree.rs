@@ -91,20 +91,20 @@ pub(crate) fn toml_tree(text: &str, origin: &str) -> Result<Value, ConfigError> 
 ///
 /// # Errors
 /// [`ConfigError::Value`] naming the key for an unreadable quantity or a wrong dimension.
-pub(crate) fn convert_units(tree: &mut Value, path: &str, origin: &str) -> Result<(), ConfigError> {
-    convert_units_at(tree, &mut path.to_string(), origin)
-}
-
-fn convert_units_at(tree: &mut Value, path: &mut String, origin: &str) -> Result<(), ConfigError> {
+pub(crate) fn convert_units(
+    tree: &mut Value,
+    path: &mut String,
+    origin: &str,
+) -> Result<(), ConfigError> {
     match tree {
         Value::Object(map) => {
             for (k, v) in map.iter_mut() {
-                under_key(path, k, |p| convert_units_at(v, p, origin))?;
+                under_key(path, k, |p| convert_units(v, p, origin))?;
             }
         }
         Value::Array(items) => {
             for (i, v) in items.iter_mut().enumerate() {
-                under_index(path, i, |p| convert_units_at(v, p, origin))?;
+                under_index(path, i, |p| convert_units(v, p, origin))?;
             }
         }
         Value::String(text) => {
@@ -145,15 +145,6 @@ fn kind(v: &Value) -> &'static str {
 pub(crate) fn check_types(
     input: &Value,
     default: &Value,
-    path: &str,
-    origin: &str,
-) -> Result<(), ConfigError> {
-    check_types_at(input, default, &mut path.to_string(), origin)
-}
-
-fn check_types_at(
-    input: &Value,
-    default: &Value,
     path: &mut String,
     origin: &str,
 ) -> Result<(), ConfigError> {
@@ -177,7 +168,7 @@ fn check_types_at(
         (Value::Object(d), Value::Object(i)) => {
             for (k, v) in i {
                 if let Some(dv) = d.get(k) {
-                    under_key(path, k, |p| check_types_at(v, dv, p, origin))?;
+                    under_key(path, k, |p| check_types(v, dv, p, origin))?;
                 }
             }
             Ok(())
@@ -198,7 +189,7 @@ fn check_types_at(
             }
             if let Some(dv) = d.first() {
                 for (n, v) in i.iter().enumerate() {
-                    under_index(path, n, |p| check_types_at(v, dv, p, origin))?;
+                    under_index(path, n, |p| check_types(v, dv, p, origin))?;
                 }
             }
             Ok(())
@@ -214,15 +205,6 @@ fn check_types_at(
 /// # Errors
 /// [`ConfigError::Value`] for the first such key.
 pub(crate) fn check_shape(
-    input: &Value,
-    parsed: &Value,
-    path: &str,
-    origin: &str,
-) -> Result<(), ConfigError> {
-    check_shape_at(input, parsed, &mut path.to_string(), origin)
-}
-
-fn check_shape_at(
     input: &Value,
     parsed: &Value,
     path: &mut String,
@@ -243,14 +225,14 @@ fn check_shape_at(
                 ));
             }
             for (n, (a, b)) in i.iter().zip(p).enumerate() {
-                under_index(path, n, |q| check_shape_at(a, b, q, origin))?;
+                under_index(path, n, |q| check_shape(a, b, q, origin))?;
             }
             Ok(())
         }
         (Value::Object(i), Value::Object(p)) => {
             for (k, v) in i {
                 if let Some(pv) = p.get(k) {
-                    under_key(path, k, |q| check_shape_at(v, pv, q, origin))?;
+                    under_key(path, k, |q| check_shape(v, pv, q, origin))?;
                 }
             }
             Ok(())

@@ -360,12 +360,9 @@ impl ArrayConfig {
             + self.tip_roll_inertia
     }
 
-    /// Problems with the geometry, densities, stiffnesses and mode counts (not the tension
-    /// against its critical value, which needs these to be valid first). Each parameter must
-    /// lie in its [`PARAMETER_RANGES`] window, checked before anything is allocated or solved.
-    pub(crate) fn parameter_problems(&self) -> Vec<ModesError> {
-        let mut out = Vec::new();
-        let values = [
+    /// The real-valued parameters, in declaration order (that of [`PARAMETER_RANGES`]).
+    pub(crate) fn real_parameters(&self) -> [f64; 10] {
+        [
             self.length,
             self.width,
             self.boom_line_density,
@@ -376,8 +373,15 @@ impl ArrayConfig {
             self.tip_mass,
             self.tip_roll_inertia,
             self.tip_pitch_inertia,
-        ];
-        for (range, v) in PARAMETER_RANGES.iter().zip(values) {
+        ]
+    }
+
+    /// Problems with the geometry, densities, stiffnesses and mode counts (not the tension
+    /// against its critical value, which needs these to be valid first). Each parameter must
+    /// lie in its [`PARAMETER_RANGES`] window, checked before anything is allocated or solved.
+    pub(crate) fn parameter_problems(&self) -> Vec<ModesError> {
+        let mut out = Vec::new();
+        for (range, v) in PARAMETER_RANGES.iter().zip(self.real_parameters()) {
             if let Err(e) = range.check(v) {
                 out.push(e);
             }

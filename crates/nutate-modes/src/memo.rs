@@ -45,43 +45,15 @@ impl<V: Clone> Memo<V> {
 }
 
 impl ArrayConfig {
-    /// Every field's exact bits (the destructuring names each field, so that a field added
-    /// to the configuration cannot be left out of the key).
+    /// Every field's exact bits, in declaration order (`every_field_changes_the_key` fails
+    /// when a field of the configuration is missing here).
     pub(crate) fn bits(&self) -> Vec<u64> {
-        let Self {
-            length,
-            width,
-            boom_line_density,
-            boom_bending_stiffness,
-            blanket_areal_density,
-            tension_per_width,
-            blanket_shear_stiffness,
-            tip_mass,
-            tip_roll_inertia,
-            tip_pitch_inertia,
-            tip_connection,
-            bending_modes,
-            twisting_modes,
-            lateral_modes,
-        } = self;
-        let reals = [
-            length,
-            width,
-            boom_line_density,
-            boom_bending_stiffness,
-            blanket_areal_density,
-            tension_per_width,
-            blanket_shear_stiffness,
-            tip_mass,
-            tip_roll_inertia,
-            tip_pitch_inertia,
-        ];
-        let counts = [bending_modes, twisting_modes, lateral_modes];
-        reals
+        let counts = [self.bending_modes, self.twisting_modes, self.lateral_modes];
+        self.real_parameters()
             .into_iter()
-            .map(|x| x.to_bits())
-            .chain([*tip_connection as u64])
-            .chain(counts.into_iter().map(|&n| n as u64))
+            .map(f64::to_bits)
+            .chain([self.tip_connection as u64])
+            .chain(counts.into_iter().map(|n| n as u64))
             .collect()
     }
 }
@@ -160,5 +132,8 @@ mod tests {
         variants.sort();
         variants.dedup();
         assert_eq!(variants.len(), 14);
+        // A field added to the configuration must be added to the key (and above).
+        let fields = serde_json::to_value(&a).unwrap().as_object().unwrap().len();
+        assert_eq!((fields, a.bits().len()), (14, 14));
     }
 }
