@@ -66,10 +66,17 @@ impl OnAll<'_> {
     /// ∂²f/∂xᵢ∂xⱼ: twice the stored coefficient on the diagonal.
     #[inline]
     pub(crate) fn hessian(&self, i: usize, j: usize) -> f64 {
-        let (a, b) = if i <= j { (i, j) } else { (j, i) };
-        let v = self.h[packed(self.m, a, b)];
-        if a == b { 2.0 * v } else { v }
+        hessian_entry(self.h, self.m, i, j)
     }
+}
+
+/// ∂²f/∂x_p∂x_q from the packed upper triangle `h` over `m` support positions p, q (either
+/// order): twice the stored coefficient on the diagonal.
+#[inline]
+fn hessian_entry(h: &[f64], m: usize, p: usize, q: usize) -> f64 {
+    let (a, b) = if p <= q { (p, q) } else { (q, p) };
+    let v = h[packed(m, a, b)];
+    if a == b { 2.0 * v } else { v }
 }
 
 impl Drop for Series {
@@ -222,9 +229,7 @@ impl Series {
         let (Some(p), Some(q)) = (self.position(i), self.position(j)) else {
             return 0.0;
         };
-        let (a, b) = if p <= q { (p, q) } else { (q, p) };
-        let v = self.h()[packed(self.m(), a, b)];
-        if a == b { 2.0 * v } else { v }
+        hessian_entry(self.h(), self.m(), p, q)
     }
 
     /// The gradient and Hessian as dense arrays over the first `nv` variables (the support
