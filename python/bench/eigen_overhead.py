@@ -20,6 +20,10 @@ What it does, to be robust on a shared machine:
   medians taken minutes apart at most, so slow drifts of the machine's load cancel;
 * reports medians and minimums of the per-iteration sample means, the median of the
   per-round differences and their spread;
+* in each round also times the same Rust work run inside the extension with no Python in
+  the loop (the hook ``nutate._nutate._eigen_work(n)``, timed inside Rust), which splits the
+  difference into the cost of running the same code from a ``dlopen``ed library and the
+  Python boundary proper;
 * times the boundary alone with the hook ``nutate._nutate._eigen_boundary(repeat)``: one
   analysis, then ``repeat`` times the GIL release and the result (``EigenResult``), as
   ``eigen()`` does them; ``(t(k + 1) - t(1)) / k`` is that work per call without the Rust
@@ -142,6 +146,14 @@ def python_samples(seconds, per_call):
     return [t / number for t in timeit.repeat(nutate.eigen, number=number, repeat=20)]
 
 
+def extension_samples(seconds, per_call):
+    """Per-call times (s) of the same Rust work run inside the extension, no Python in the
+    loop (the hook ``_nutate._eigen_work``, timed inside Rust): 20 samples filling about
+    `seconds`."""
+    number = max(1, round(seconds / 20 / per_call))
+    return [_nutate._eigen_work(number) for _ in range(20)]
+
+
 def boundary(k, repeats, convert, timer):
     """Per-call time (s) of the boundary work alone by `timer`, one estimate per repeat
     (`convert`: the hook's)."""
@@ -191,16 +203,20 @@ def main():
     print(f"load average (1, 5, 15 min) at start: {load}")
     print(f"profile {a.profile}, cpu {a.cpu}, {a.rounds} rounds of {a.seconds} s per side")
     per_call = min(timeit.repeat(nutate.eigen, number=20, repeat=3)) / 20  # also warms up
-    rust_all, py_all, diffs = [], [], []
-    print("round   Rust median   Python median   difference")
+    rust_all, py_all, ext_all, diffs, lib_diffs = [], [], [], [], []
+    print("round   Rust median   Python median   difference   in the extension")
     for r in range(a.rounds):
         rs = rust_samples(exe, a.seconds)
         ps = python_samples(a.seconds, per_call)
+        es = extension_samples(a.seconds, per_call)
         rust_all += rs
         py_all += ps
+        ext_all += es
         d = statistics.median(ps) - statistics.median(rs)
         diffs.append(d)
-        print(f"{r:5d} {us(statistics.median(rs))} {us(statistics.median(ps))}   {us(d)}")
+        lib_diffs.append(statistics.median(es) - statistics.median(rs))
+        print(f"{r:5d} {us(statistics.median(rs))} {us(statistics.median(ps))}   {us(d)}"
+              f"   {us(statistics.median(es))}")
     load = ", ".join(f"{x:.2f}" for x in os.getloadavg())
     print(f"load average (1, 5, 15 min) at end: {load}")
     rm, pm = statistics.median(rust_all), statistics.median(py_all)
@@ -213,6 +229,12 @@ def main():
     q = statistics.quantiles(diffs, n=4) if len(diffs) >= 2 else [diffs[0]] * 3
     print(f"per-round differences: median {us(statistics.median(diffs))}, "
           f"quartiles [{us(q[0])}, {us(q[2])}], range [{us(min(diffs))}, {us(max(diffs))}]")
+    em = statistics.median(ext_all)
+    print(f"the Rust work inside the extension (n = {len(ext_all)}): median {us(em)}, "
+          f"minimum {us(min(ext_all))}")
+    print(f"  extension − executable: of the medians {us(em - rm)}, per-round median "
+          f"{us(statistics.median(lib_diffs))}")
+    print(f"  eigen() − extension (the boundary, same library): of the medians {us(pm - em)}")
     est = boundaries(2000, 7)
     print("boundary alone (k = 2000, 7 estimates each, interleaved): median [range]")
     names = {"result": "GIL release + result (eigen())",

@@ -69,6 +69,7 @@ fn _nutate(m: &Bound<'_, PyModule>) -> PyResult<()> {
         .call_method1("register", (py.get_type::<result::EigenResult>(),))?;
     m.add_function(wrap_pyfunction!(stability::eigen, m)?)?;
     m.add_function(wrap_pyfunction!(stability::_eigen_boundary, m)?)?;
+    m.add_function(wrap_pyfunction!(stability::_eigen_work, m)?)?;
     m.add_function(wrap_pyfunction!(stability::boundary_cd, m)?)?;
     m.add_function(wrap_pyfunction!(stability::boundary_ratio, m)?)?;
     m.add_function(wrap_pyfunction!(stability::sweep, m)?)?;

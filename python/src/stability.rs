@@ -180,6 +180,29 @@ pub(crate) fn _eigen_boundary<'py>(
     Ok(r)
 }
 
+/// Not API: the benchmark hook of python/bench/eigen_overhead.py. The Rust work of
+/// ``eigen()`` on the default configuration (the configuration loaded and checked, the
+/// analysis) ``repeat`` times inside the extension, with the GIL released and no result
+/// made; returns the seconds per repetition, timed inside the loop. Set beside the same loop
+/// in an executable (``examples/eigen_like_python.rs``), it separates the cost of running the
+/// same code from a ``dlopen``ed library from the cost of the Python boundary.
+#[pyfunction]
+pub(crate) fn _eigen_work(py: Python<'_>, repeat: usize) -> PyResult<f64> {
+    let options = AnalysisOptions {
+        assembly: AssemblyKind::Lagrange,
+        solver: Solver::Auto,
+    };
+    py.detach(|| {
+        let start = std::time::Instant::now();
+        for _ in 0..repeat {
+            let cfg = nutate::api::load_checked(None, &[]).map_err(|e| to_py_err(&e))?;
+            let desc = cfg.spacecraft();
+            std::hint::black_box(analyze(&desc, &options).map_err(|e| to_py_err(&e))?);
+        }
+        Ok(start.elapsed().as_secs_f64() / repeat.max(1) as f64)
+    })
+}
+
 /// The band [c_d1, c_d2] of stabilizing damper coefficients (``nutate boundary cd``).
 ///
 /// ``ratio``: inertia ratio R (default: the configuration's); ``spin``: spin rate [rad/s].

@@ -1,6 +1,7 @@
 """numpy arrays in and out, the state-space form, pickling, and threads."""
 
 import collections.abc
+import math
 import pathlib
 import pickle
 import threading
@@ -102,6 +103,14 @@ def test_the_benchmark_hook_returns_what_eigen_returns():
         assert {k: v for k, v in got.items() if k != "eigenvalues"} == {
             k: v for k, v in want.items() if k != "eigenvalues"
         }
+
+
+def test_the_work_hook_times_the_analysis():
+    # python/bench/eigen_overhead.py times the Rust work inside the extension with this hook:
+    # seconds per repetition, positive and finite.
+    for repeat in (1, 3):
+        t = nutate._nutate._eigen_work(repeat)
+        assert isinstance(t, float) and math.isfinite(t) and t > 0.0
 
 
 def test_eigen_result_reads_as_a_dict():

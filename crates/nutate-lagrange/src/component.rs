@@ -136,7 +136,7 @@ impl<'a> Context<'a> {
     ///
     /// # Errors
     /// Those of `make`.
-    pub fn shared<T: Clone + Send + 'static>(
+    pub fn shared<T: Clone + 'static>(
         &self,
         key: &CacheKey,
         make: impl FnOnce() -> Result<T, LagrangeError>,

@@ -9,7 +9,7 @@ use core::cell::RefCell;
 
 /// Values recorded by [`Context::shared`](crate::Context::shared) at one instant, by key.
 #[derive(Default)]
-pub(crate) struct Shared(RefCell<Vec<(CacheKey, Box<dyn Any + Send>)>>);
+pub(crate) struct Shared(RefCell<Vec<(CacheKey, Box<dyn Any>)>>);
 
 /// Shared values kept per instant: a model has a few components that share parts; beyond
 /// that (keys that change with every point) the oldest go.
@@ -24,7 +24,7 @@ impl Shared {
     }
 
     /// Records `value` under `key` (replacing a value of another type under the same key).
-    pub(crate) fn put<T: Send + 'static>(&self, key: CacheKey, value: T) {
+    pub(crate) fn put<T: 'static>(&self, key: CacheKey, value: T) {
         let mut values = self.0.borrow_mut();
         values.retain(|(k, _)| *k != key);
         if values.len() >= SHARED_KEPT {

@@ -6,10 +6,12 @@
 use crate::analysis::{EigenReport, analyze_model, state_space};
 use crate::eigen::Solver;
 use crate::error::StabilityError;
+use core::cell::RefCell;
 use nutate_lagrange::ExpansionCache;
 use nutate_modes::Wing;
 use nutate_spacecraft::{AssemblyKind, Satellite, Spacecraft, Transverse};
 use serde::{Deserialize, Serialize};
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::{Arc, Mutex};
 
 /// A scalar parameter of the satellite.
@@ -58,11 +60,35 @@ impl PartialEq for Family {
     }
 }
 
-/// Expansion records for the members' component assemblies: a cache is taken out for one
-/// assembly and put back, so threads never share one. Beside them, the rotor radii solved for
-/// target inertia ratios ([`Radii`]).
-#[derive(Debug, Default)]
-struct Records(Mutex<Vec<ExpansionCache>>, Radii);
+/// Expansion records for the members' component assemblies, and beside them the rotor radii
+/// solved for target inertia ratios ([`Radii`]).
+///
+/// The records are kept by each thread for itself ([`CACHES`]), under the family's `id`: an
+/// expansion's series return their storage to the buffer pool of the thread that made them
+/// (nutate-lagrange), so a cache never moves to another thread.
+#[derive(Debug)]
+struct Records {
+    id: u64,
+    radii: Radii,
+}
+
+impl Default for Records {
+    fn default() -> Self {
+        static NEXT: AtomicU64 = AtomicU64::new(0);
+        Self {
+            id: NEXT.fetch_add(1, Ordering::Relaxed),
+            radii: Radii::default(),
+        }
+    }
+}
+
+/// Families whose records one thread keeps at most (the most recently used).
+const CACHES_PER_THREAD: usize = 4;
+
+thread_local! {
+    /// This thread's expansion records, by family id, the most recently used last.
+    static CACHES: RefCell<Vec<(u64, ExpansionCache)>> = const { RefCell::new(Vec::new()) };
+}
 
 /// Rotor radii solved for target inertia ratios, keyed by the description with its spin rate
 /// and damper coefficient cleared: the radius solve (a root search over mass properties,
@@ -102,19 +128,24 @@ impl Radii {
 }
 
 impl Records {
-    /// Runs `f` with a cache of the pool (a fresh one if all are in use).
+    /// Runs `f` with this thread's cache of the family (a fresh one the first time). The cache
+    /// is taken out while `f` runs, so a nested call gets a fresh one instead of a borrow
+    /// error.
     fn with<R>(&self, f: impl FnOnce(&mut ExpansionCache) -> R) -> R {
-        // A poisoned lock (a panic elsewhere while holding it) only costs the records.
-        let mut cache = self
-            .0
-            .lock()
-            .ok()
-            .and_then(|mut pool| pool.pop())
-            .unwrap_or_default();
+        let taken = CACHES.try_with(|c| {
+            let mut c = c.borrow_mut();
+            let at = c.iter().position(|(id, _)| *id == self.id)?;
+            Some(c.remove(at).1)
+        });
+        let mut cache = taken.ok().flatten().unwrap_or_default();
         let result = f(&mut cache);
-        if let Ok(mut pool) = self.0.lock() {
-            pool.push(cache);
-        }
+        let _ = CACHES.try_with(|c| {
+            let mut c = c.borrow_mut();
+            if c.len() >= CACHES_PER_THREAD {
+                c.remove(0);
+            }
+            c.push((self.id, cache));
+        });
         result
     }
 }
@@ -226,7 +257,7 @@ impl Family {
         if desc.satellite.rotor.inertia_ratio.is_none() {
             return Ok(desc.resolve_with(self.wing.clone())?);
         }
-        let radii = &self.records.1;
+        let radii = &self.records.radii;
         let key = Radii::key(desc);
         if let Some(radius) = radii.get(&key) {
             let mut at_radius = desc.clone();

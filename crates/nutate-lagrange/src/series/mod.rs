@@ -25,9 +25,10 @@ mod storage;
 use nalgebra::{DMatrix, DVector};
 use num_traits::{One, Zero};
 use nutate_kinematics::Real;
+use std::rc::Rc;
 use storage::{
-    STACK_POSITIONS, buffers, outer, outer_same, packed, recycle, scatter, storage_len, union_into,
-    union_into_slice, with_positions,
+    Pool, STACK_POSITIONS, buffers, outer, outer_same, packed, pool_or_thread, recycle, scatter,
+    storage_len, union_into, union_into_slice, with_positions,
 };
 
 /// A second-order truncated Taylor polynomial in a fixed number of variables (see the module
@@ -46,6 +47,9 @@ pub struct Series {
     /// Gradient over the support followed by the packed upper triangle of the Hessian over the
     /// support (see `storage`).
     d: Vec<f64>,
+    /// The pool the storage returns to when dropped (`None` for a constant); series computed
+    /// from this one take their storage from it.
+    pool: Option<Rc<Pool>>,
 }
 
 /// A [`Series`] stored on every variable of its system, read by variable index: the same
@@ -81,7 +85,13 @@ fn hessian_entry(h: &[f64], m: usize, p: usize, q: usize) -> f64 {
 
 impl Drop for Series {
     fn drop(&mut self) {
-        recycle(core::mem::take(&mut self.d), core::mem::take(&mut self.idx));
+        if let Some(pool) = self.pool.take() {
+            recycle(
+                &pool,
+                core::mem::take(&mut self.d),
+                core::mem::take(&mut self.idx),
+            );
+        }
     }
 }
 
@@ -95,9 +105,11 @@ impl Clone for Series {
                 n: self.n,
                 idx: Vec::new(),
                 d: Vec::new(),
+                pool: None,
             };
         }
-        let (mut d, mut idx) = buffers(0);
+        let pool = pool_or_thread(self.pool.as_ref());
+        let (mut d, mut idx) = buffers(pool.as_ref(), 0);
         d.extend_from_slice(&self.d);
         idx.extend_from_slice(&self.idx);
         Self {
@@ -105,6 +117,7 @@ impl Clone for Series {
             n: self.n,
             idx,
             d,
+            pool,
         }
     }
 }
@@ -118,6 +131,7 @@ impl Series {
             n: 0,
             idx: Vec::new(),
             d: Vec::new(),
+            pool: None,
         }
     }
 
@@ -133,7 +147,8 @@ impl Series {
         if index >= nvars {
             return Self::constant(value);
         }
-        let (mut d, mut idx) = buffers(2);
+        let pool = pool_or_thread(None);
+        let (mut d, mut idx) = buffers(pool.as_ref(), 2);
         idx.push(i);
         d[0] = 1.0;
         Self {
@@ -141,18 +156,22 @@ impl Series {
             n: nvars,
             idx,
             d,
+            pool,
         }
     }
 
-    /// The zero series of `nvars` variables stored on the support `support` (sorted).
-    fn on_support(nvars: usize, support: &[u32]) -> Self {
-        let (d, mut idx) = buffers(storage_len(support.len()));
+    /// The zero series of `nvars` variables stored on the support `support` (sorted), with
+    /// storage from `pool` (or the thread's).
+    fn on_support(nvars: usize, support: &[u32], pool: Option<&Rc<Pool>>) -> Self {
+        let pool = pool_or_thread(pool);
+        let (d, mut idx) = buffers(pool.as_ref(), storage_len(support.len()));
         idx.extend_from_slice(support);
         Self {
             c: 0.0,
             n: nvars,
             idx,
             d,
+            pool,
         }
     }
 
@@ -160,12 +179,14 @@ impl Series {
     /// the system adds into without re-storing.
     pub(crate) fn zero_on_all(nvars: usize) -> Self {
         let all: Vec<u32> = (0..nvars).filter_map(|i| u32::try_from(i).ok()).collect();
-        Self::on_support(nvars, &all)
+        Self::on_support(nvars, &all, None)
     }
 
-    /// The zero series of `nvars` variables stored on the union of two supports.
-    fn on_union(nvars: usize, a: &[u32], b: &[u32]) -> Self {
-        let (mut d, mut idx) = buffers(0);
+    /// The zero series of `nvars` variables stored on the union of two supports, with
+    /// storage from `pool` (or the thread's).
+    fn on_union(nvars: usize, a: &[u32], b: &[u32], pool: Option<&Rc<Pool>>) -> Self {
+        let pool = pool_or_thread(pool);
+        let (mut d, mut idx) = buffers(pool.as_ref(), 0);
         union_into(a, b, &mut idx);
         d.resize(storage_len(idx.len()), 0.0);
         Self {
@@ -173,6 +194,7 @@ impl Series {
             n: nvars,
             idx,
             d,
+            pool,
         }
     }
 
@@ -399,7 +421,7 @@ impl Series {
             return Self::constant(0.0);
         };
         let m = self.m();
-        let mut d = Self::on_support(self.n, &self.idx);
+        let mut d = Self::on_support(self.n, &self.idx, self.pool.as_ref());
         d.c = self.d[p];
         let h = self.h();
         for q in 0..m {
@@ -432,8 +454,9 @@ impl Series {
         out
     }
 
-    /// Makes the support contain `a`'s and `b`'s (re-storing the coefficients if it grows).
-    fn cover(&mut self, a: &[u32], b: &[u32]) {
+    /// Makes the support contain `a`'s and `b`'s (re-storing the coefficients if it grows, in
+    /// storage from `pool`, the pool of the series `a` belongs to).
+    fn cover(&mut self, a: &[u32], b: &[u32], pool: Option<&Rc<Pool>>) {
         if within_all(&self.idx, self.n, a) && within_all(&self.idx, self.n, b) {
             return;
         }
@@ -446,11 +469,11 @@ impl Series {
         let mut stack = [0u32; 2 * STACK_POSITIONS];
         let grown = if a.len() + b.len() <= stack.len() {
             let len = union_into_slice(a, b, &mut stack);
-            Self::on_union(self.n, &self.idx, &stack[..len])
+            Self::on_union(self.n, &self.idx, &stack[..len], pool)
         } else {
             let mut ab = Vec::new();
             union_into(a, b, &mut ab);
-            Self::on_union(self.n, &self.idx, &ab)
+            Self::on_union(self.n, &self.idx, &ab, pool)
         };
         *self = self.spread_onto(grown);
     }
@@ -557,7 +580,7 @@ impl Series {
             self.n = self.n.max(other.n);
             return;
         }
-        self.cover(&other.idx, &[]);
+        self.cover(&other.idx, &[], other.pool.as_ref());
         if self.idx == other.idx {
             for (a, b) in self.d.iter_mut().zip(&other.d) {
                 *a += k * b;
@@ -582,7 +605,7 @@ impl Series {
         self.n = self.n.max(a.n).max(b.n);
         let (ka0, kb0) = (k * a.c, k * b.c);
         self.c += ka0 * b.c;
-        self.cover(&a.idx, &b.idx);
+        self.cover(&a.idx, &b.idx, a.pool.as_ref());
         if a.idx == b.idx && self.idx == a.idx {
             let m = a.m();
             for ((s, x), y) in self.d.iter_mut().zip(&a.d).zip(&b.d) {
@@ -606,7 +629,8 @@ impl Series {
         let n = self.n.max(other.n);
         if self.idx == other.idx {
             let m = self.m();
-            let (mut d, mut idx) = buffers(0);
+            let pool = pool_or_thread(self.pool.as_ref());
+            let (mut d, mut idx) = buffers(pool.as_ref(), 0);
             d.extend(self.d.iter().zip(&other.d).map(|(a, b)| a0 * b + b0 * a));
             idx.extend_from_slice(&self.idx);
             let mut out = Self {
@@ -614,12 +638,13 @@ impl Series {
                 n,
                 idx,
                 d,
+                pool,
             };
             let (_, h) = out.d.split_at_mut(m);
             outer_same(h, m, self.g(), other.g(), 1.0);
             return out;
         }
-        let mut out = Self::on_union(n, &self.idx, &other.idx);
+        let mut out = Self::on_union(n, &self.idx, &other.idx, self.pool.as_ref());
         out.c = a0 * b0;
         out.add_product_parts(self, other, 1.0);
         out
@@ -667,8 +692,9 @@ impl PartialEq for Series {
         if self.idx == other.idx {
             return self.d == other.d;
         }
-        let a = self.spread_onto(Self::on_union(self.n, &self.idx, &other.idx));
-        let b = other.spread_onto(Self::on_union(self.n, &self.idx, &other.idx));
+        let pool = self.pool.as_ref().or(other.pool.as_ref());
+        let a = self.spread_onto(Self::on_union(self.n, &self.idx, &other.idx, pool));
+        let b = other.spread_onto(Self::on_union(self.n, &self.idx, &other.idx, pool));
         a.d == b.d
     }
 }

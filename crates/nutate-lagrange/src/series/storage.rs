@@ -9,15 +9,33 @@
 //! products that dominate an expansion cost O(m²) in the support size m, not in 2·dof.
 
 use core::cell::RefCell;
+use std::rc::Rc;
 
-thread_local! {
-    /// Recycled (coefficients, support) buffer pairs: a 36-variable series needs 5.6 kB, above
-    /// glibc's thread-cache size, so recycling them here instead of in malloc halves an
-    /// expansion. Pairs, so that a series costs one pool access to create and one to drop.
-    static POOL: RefCell<Vec<(Vec<f64>, Vec<u32>)>> = const { RefCell::new(Vec::new()) };
+/// Recycled (coefficients, support) buffer pairs of one thread: a 36-variable series needs
+/// 5.6 kB, above glibc's thread-cache size, so recycling them here instead of in malloc halves
+/// an expansion. Pairs, so that a series costs one pool access to create and one to drop.
+///
+/// Every series with storage holds a handle to the pool its buffers came from, and a series
+/// computed from others takes its buffers from an operand's pool: only a new variable (and a
+/// new accumulator) looks the thread's pool up. A thread-local look-up inside a `dlopen`ed
+/// library (the Python extension) is a call to `__tls_get_addr`; one per series made and one
+/// per series dropped were 1.7 % of a Python `eigen()` (docs/python.md).
+#[derive(Default)]
+pub(super) struct Pool(RefCell<Vec<(Vec<f64>, Vec<u32>)>>);
+
+impl core::fmt::Debug for Pool {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        let n = self.0.try_borrow().map_or(0, |v| v.len());
+        write!(f, "Pool({n} buffer pairs)")
+    }
 }
 
-/// Most buffer pairs kept per thread.
+thread_local! {
+    /// The pool of this thread, handed to new variables and accumulators.
+    static POOL: Rc<Pool> = Rc::new(Pool::default());
+}
+
+/// Most buffer pairs kept per pool.
 const POOL_LIMIT: usize = 512;
 
 /// Supports up to this size map their positions on the stack.
@@ -36,10 +54,19 @@ pub(super) fn packed(m: usize, i: usize, j: usize) -> usize {
     i * (2 * m - i + 1) / 2 + (j - i)
 }
 
-/// A zeroed coefficient buffer of `len` entries and an empty support buffer, recycled if
-/// possible.
-pub(super) fn buffers(len: usize) -> (Vec<f64>, Vec<u32>) {
-    match POOL.with(|p| p.borrow_mut().pop()) {
+/// The pool of `from` (the pool of an operand), or this thread's pool if there is none;
+/// `None` only during thread teardown (the buffers are then allocated and freed).
+pub(super) fn pool_or_thread(from: Option<&Rc<Pool>>) -> Option<Rc<Pool>> {
+    match from {
+        Some(p) => Some(Rc::clone(p)),
+        None => POOL.try_with(Rc::clone).ok(),
+    }
+}
+
+/// A zeroed coefficient buffer of `len` entries and an empty support buffer, recycled from
+/// `pool` if it has one.
+pub(super) fn buffers(pool: Option<&Rc<Pool>>, len: usize) -> (Vec<f64>, Vec<u32>) {
+    match pool.and_then(|p| p.0.borrow_mut().pop()) {
         Some((mut d, mut idx)) => {
             d.clear();
             d.resize(len, 0.0);
@@ -50,15 +77,13 @@ pub(super) fn buffers(len: usize) -> (Vec<f64>, Vec<u32>) {
     }
 }
 
-/// Returns buffers to the pool (`try_with`: during thread teardown the pool may be gone).
-pub(super) fn recycle(d: Vec<f64>, idx: Vec<u32>) {
+/// Returns buffers to `pool` (while it holds fewer than its limit).
+pub(super) fn recycle(pool: &Pool, d: Vec<f64>, idx: Vec<u32>) {
     if d.capacity() > 0 || idx.capacity() > 0 {
-        let _ = POOL.try_with(|p| {
-            let mut p = p.borrow_mut();
-            if p.len() < POOL_LIMIT {
-                p.push((d, idx));
-            }
-        });
+        let mut p = pool.0.borrow_mut();
+        if p.len() < POOL_LIMIT {
+            p.push((d, idx));
+        }
     }
 }
 
@@ -237,8 +262,34 @@ fn outer_dense(h: &mut [f64], m: usize, a: &[f64], b: &[f64], k: f64) {
 
 #[cfg(test)]
 mod tests {
+    use super::super::Series;
     use super::{union_into, union_into_slice};
     use proptest::prelude::*;
+    use std::rc::Rc;
+
+    /// A series computed from others takes its storage from their pool and returns it there
+    /// when dropped, so that only new variables look the thread's pool up.
+    #[test]
+    fn storage_comes_from_and_returns_to_the_operands_pool() {
+        let x = Series::variable(4, 1, 0.5);
+        let y = Series::variable(4, 2, 0.25);
+        let pool = Rc::clone(x.pool.as_ref().expect("a variable has storage"));
+        assert!(Rc::ptr_eq(&pool, y.pool.as_ref().expect("storage")));
+        pool.0.borrow_mut().clear();
+        let product = &x * &y;
+        assert!(Rc::ptr_eq(&pool, product.pool.as_ref().expect("storage")));
+        drop(product);
+        assert_eq!(pool.0.borrow().len(), 1, "the product's buffers went back");
+        let scaled = &x * 2.0;
+        assert_eq!(pool.0.borrow().len(), 0, "the scaled copy reused them");
+        assert!(Rc::ptr_eq(&pool, scaled.pool.as_ref().expect("storage")));
+        // A sum that grows its support re-stores its copy of `x` on the union: the copy's
+        // buffers go back to the pool.
+        let sum = &x + &y;
+        assert_eq!(pool.0.borrow().len(), 1);
+        assert!(Rc::ptr_eq(&pool, sum.pool.as_ref().expect("storage")));
+        assert!(Series::constant(2.0).pool.is_none());
+    }
 
     proptest! {
         /// The stack union is the heap union: same entries, same order.
