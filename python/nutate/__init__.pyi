@@ -85,7 +85,8 @@ def linearize(
 
 class EigenResult(Mapping[str, Any]):
     """What eigen() returns: a read-only mapping that reads as the dict of the command's
-    --json (decoupling and builder_coupling converted on first access); pickles as a dict."""
+    --json (modes, decoupling and builder_coupling converted on first access, and last in
+    iteration); pickles as a dict."""
 
     def __getitem__(self, key: str) -> Any: ...
     def __iter__(self) -> Iterator[str]: ...

@@ -1,7 +1,7 @@
 //! `EigenResult`, what `eigen` returns: a read-only mapping with the keys and values of the
-//! dict it returned before, of which the rarely used coupling reports of the paper's satellite
-//! (`decoupling`, `builder_coupling`: a third of the objects, ~35 % of the conversion) become
-//! Python objects only when first asked for, and then once.
+//! dict it returned before, of which the mode list (`modes`: a dict per mode, most of the
+//! objects) and the rarely used coupling reports of the paper's satellite (`decoupling`,
+//! `builder_coupling`) become Python objects only when first asked for, and then once.
 //!
 //! Everything else is converted when `eigen` returns, into an ordinary dict held inside. The
 //! mapping answers what a dict answers for reading (`r[key]`, `get`, `in`, `len`, iteration,
@@ -10,19 +10,32 @@
 //! converted; it pickles as that dict.
 
 use crate::pyser::to_python_with;
+use crate::spectrum::modes_list;
 use crate::strings::Strings;
 use nutate::lagrange::CouplingReport;
 use nutate::spacecraft::DecouplingReport;
+use nutate::stability::Mode;
 use pyo3::exceptions::{PyKeyError, PyTypeError};
 use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
 use pyo3::types::{PyDict, PyList, PyString, PyTuple};
 use std::sync::Arc;
 
-/// The keys converted on first access, in their order after the others.
-const LAZY: [&str; 2] = ["decoupling", "builder_coupling"];
+/// The keys converted on first access, in their order after the others: the mode list, then
+/// (the paper's satellite only) the coupling reports.
+const LAZY: [&str; 3] = ["modes", "decoupling", "builder_coupling"];
 
-/// The coupling reports of the paper satellite's analysis, kept in Rust until asked for.
+/// The parts of a result kept in Rust until asked for.
+pub(crate) struct Lazy {
+    /// Every mode (`modes`).
+    pub(crate) modes: Vec<Mode>,
+    /// The verdict's ε [1/s]: a mode with |Re λ| ≤ ε has the decay time `inf`.
+    pub(crate) epsilon: f64,
+    /// The coupling reports (`None`: a vehicle's report has none).
+    pub(crate) coupling: Option<Coupling>,
+}
+
+/// The coupling reports of the paper satellite's analysis.
 pub(crate) struct Coupling {
     /// The rigid decoupling terms (`decoupling`).
     pub(crate) decoupling: DecouplingReport,
@@ -33,23 +46,23 @@ pub(crate) struct Coupling {
 /// The result of ``eigen()``: a read-only mapping with the keys its docstring lists.
 ///
 /// Reads as a dict does (``r["decay_time"]``, ``r.get(k)``, ``k in r``, ``len(r)``,
-/// iteration, ``keys()``, ``values()``, ``items()``, ``==``); ``decoupling`` and
-/// ``builder_coupling`` are converted on first access. ``to_dict()`` (or ``dict(r)``) gives a
+/// iteration, ``keys()``, ``values()``, ``items()``, ``==``); ``modes``, ``decoupling`` and
+/// ``builder_coupling`` are converted on first access (and come last in iteration). ``to_dict()`` (or ``dict(r)``) gives a
 /// plain, mutable dict of every key; a result pickles as that dict.
 #[pyclass(module = "nutate._nutate", frozen, mapping)]
 pub(crate) struct EigenResult {
     /// Every key but the lazy ones, converted.
     eager: Py<PyDict>,
-    /// The lazy parts (`None`: there are none, a vehicle's report); shared, so that the
-    /// benchmark hook can make many results of one report without copying them.
-    lazy: Option<Arc<Coupling>>,
+    /// The lazy parts; shared, so that the benchmark hook can make many results of one
+    /// report without copying them.
+    lazy: Arc<Lazy>,
     /// The lazy parts, converted on first access.
     converted: PyOnceLock<Py<PyDict>>,
 }
 
 impl EigenResult {
     /// The result of the converted keys `eager` and the `lazy` parts.
-    pub(crate) fn new(eager: Bound<'_, PyDict>, lazy: Option<Arc<Coupling>>) -> Self {
+    pub(crate) fn new(eager: Bound<'_, PyDict>, lazy: Arc<Lazy>) -> Self {
         Self {
             eager: eager.unbind(),
             lazy,
@@ -57,14 +70,25 @@ impl EigenResult {
         }
     }
 
-    /// The lazy keys, each converted once (an empty dict when there are none).
+    /// The lazy keys of this result, in order.
+    fn lazy_keys(&self) -> &'static [&'static str] {
+        if self.lazy.coupling.is_some() {
+            &LAZY
+        } else {
+            &LAZY[..1]
+        }
+    }
+
+    /// The lazy keys, each converted once.
     fn lazy_items<'py>(&self, py: Python<'py>) -> PyResult<&Bound<'py, PyDict>> {
         let d = self.converted.get_or_try_init(py, || {
             let d = PyDict::new(py);
-            if let Some(c) = &self.lazy {
-                let s = Strings::new(py);
-                d.set_item(LAZY[0], to_python_with(&s, &c.decoupling)?)?;
-                d.set_item(LAZY[1], to_python_with(&s, &c.builder_coupling)?)?;
+            let s = Strings::new(py);
+            let lazy = &*self.lazy;
+            d.set_item(LAZY[0], modes_list(&s, &lazy.modes, lazy.epsilon)?)?;
+            if let Some(c) = &lazy.coupling {
+                d.set_item(LAZY[1], to_python_with(&s, &c.decoupling)?)?;
+                d.set_item(LAZY[2], to_python_with(&s, &c.builder_coupling)?)?;
             }
             Ok::<_, PyErr>(d.unbind())
         })?;
@@ -73,19 +97,17 @@ impl EigenResult {
 
     /// Whether `key` is one of the lazy keys of this result.
     fn is_lazy(&self, key: &Bound<'_, PyAny>) -> bool {
-        self.lazy.is_some()
-            && key
-                .cast::<PyString>()
-                .is_ok_and(|k| k.to_cow().is_ok_and(|k| LAZY.contains(&k.as_ref())))
+        key.cast::<PyString>().is_ok_and(|k| {
+            k.to_cow()
+                .is_ok_and(|k| self.lazy_keys().contains(&k.as_ref()))
+        })
     }
 
     /// Every key, in order: the converted ones, then the lazy ones.
     fn key_list<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
         let keys = self.eager.bind(py).keys();
-        if self.lazy.is_some() {
-            for k in LAZY {
-                keys.append(k)?;
-            }
+        for k in self.lazy_keys() {
+            keys.append(k)?;
         }
         Ok(keys)
     }
@@ -106,7 +128,7 @@ impl EigenResult {
     }
 
     fn __len__(&self, py: Python<'_>) -> usize {
-        self.eager.bind(py).len() + if self.lazy.is_some() { LAZY.len() } else { 0 }
+        self.eager.bind(py).len() + self.lazy_keys().len()
     }
 
     fn __contains__(&self, py: Python<'_>, key: &Bound<'_, PyAny>) -> PyResult<bool> {
@@ -155,9 +177,7 @@ impl EigenResult {
     /// A plain dict of every key (a new one at each call, its values shared with this result).
     pub(crate) fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let d = self.eager.bind(py).copy()?;
-        if self.lazy.is_some() {
-            d.update(self.lazy_items(py)?.as_mapping())?;
-        }
+        d.update(self.lazy_items(py)?.as_mapping())?;
         Ok(d)
     }
 

@@ -39,8 +39,9 @@ fn group<'py>(s: &Strings<'py>, name: &str) -> Bound<'py, PyString> {
     known.clone()
 }
 
-/// Sets `eigenvalues` (complex numpy array), `labels`, `modes` (list of dicts), `nutation_mode`,
-/// `nutation`, `decay_time`, `stable` and `verdict` of `d`.
+/// Sets `eigenvalues` (complex numpy array), `labels`, `nutation_mode`, `nutation`,
+/// `decay_time`, `stable` and `verdict` of `d`; `modes` waits for [`modes_list`] (the
+/// result converts it on first access: it is most of the result's objects).
 ///
 /// Its cost is that of the Python objects, so none is made twice: the keys are PyO3's
 /// interned strings (`intern!`: made on first use, then immutable and shared by every call,
@@ -59,36 +60,6 @@ pub(crate) fn spectrum_items<'py>(
     d.set_item(intern!(py, "eigenvalues"), PyArray1::from_vec(py, eig))?;
     let labels = modes.iter().map(|m| group(s, &m.label));
     d.set_item(intern!(py, "labels"), PyList::new(py, labels)?)?;
-    let list = PyList::empty(py);
-    let template = MODE.get_or_try_init(py, || {
-        let t = PyDict::new(py);
-        for k in [
-            "re",
-            "im",
-            "frequency",
-            "decay_time",
-            "label",
-            "participation",
-        ] {
-            t.set_item(PyString::intern(py, k), py.None())?;
-        }
-        Ok::<_, PyErr>(t.unbind())
-    })?;
-    for m in modes {
-        let md = template.bind(py).copy()?;
-        md.set_item(intern!(py, "re"), m.re)?;
-        md.set_item(intern!(py, "im"), m.im)?;
-        md.set_item(intern!(py, "frequency"), m.frequency)?;
-        md.set_item(intern!(py, "decay_time"), decay_time(m.re, eps))?;
-        md.set_item(intern!(py, "label"), group(s, &m.label))?;
-        let part = PyDict::new(py);
-        for (group, x) in &m.participation {
-            part.set_item(self::group(s, group), x)?;
-        }
-        md.set_item(intern!(py, "participation"), part)?;
-        list.append(md)?;
-    }
-    d.set_item(intern!(py, "modes"), list)?;
     d.set_item(intern!(py, "nutation_mode"), nutation_mode)?;
     let n = modes
         .get(nutation_mode)
@@ -109,4 +80,44 @@ pub(crate) fn spectrum_items<'py>(
     v.set_item(intern!(py, "neutral_modes"), &verdict.neutral_modes)?;
     d.set_item(intern!(py, "verdict"), v)?;
     Ok(())
+}
+
+/// `modes`: one dict per mode (`re`, `im` [1/s], `frequency` [rad/s], `decay_time` [s, `inf`
+/// when |Re λ| ≤ `epsilon`], `label`, `participation`), as `nutate eigen --json` lists them.
+pub(crate) fn modes_list<'py>(
+    s: &Strings<'py>,
+    modes: &[Mode],
+    epsilon: f64,
+) -> PyResult<Bound<'py, PyList>> {
+    let py = s.py();
+    let list = PyList::empty(py);
+    let template = MODE.get_or_try_init(py, || {
+        let t = PyDict::new(py);
+        for k in [
+            "re",
+            "im",
+            "frequency",
+            "decay_time",
+            "label",
+            "participation",
+        ] {
+            t.set_item(PyString::intern(py, k), py.None())?;
+        }
+        Ok::<_, PyErr>(t.unbind())
+    })?;
+    for m in modes {
+        let md = template.bind(py).copy()?;
+        md.set_item(intern!(py, "re"), m.re)?;
+        md.set_item(intern!(py, "im"), m.im)?;
+        md.set_item(intern!(py, "frequency"), m.frequency)?;
+        md.set_item(intern!(py, "decay_time"), decay_time(m.re, epsilon))?;
+        md.set_item(intern!(py, "label"), group(s, &m.label))?;
+        let part = PyDict::new(py);
+        for (group, x) in &m.participation {
+            part.set_item(self::group(s, group), x)?;
+        }
+        md.set_item(intern!(py, "participation"), part)?;
+        list.append(md)?;
+    }
+    Ok(list)
 }

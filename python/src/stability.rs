@@ -4,8 +4,8 @@
 use crate::convert::{load_config, numbers, ser_to_py, vector};
 use crate::errors::{self, to_py_err};
 use crate::pyser::to_python_with;
-use crate::result::{Coupling, EigenResult};
-use crate::spectrum::spectrum_items;
+use crate::result::{Coupling, EigenResult, Lazy};
+use crate::spectrum::{modes_list, spectrum_items};
 use crate::strings::Strings;
 use numpy::PyArray1;
 use nutate::api::stability::{
@@ -44,8 +44,8 @@ fn assembly(name: &str) -> PyResult<AssemblyKind> {
 /// Eigen-analysis of the configured satellite, or of its ``[vehicle]`` (``nutate eigen``).
 ///
 /// Returns an ``EigenResult``: a read-only mapping that reads as a dict of the command's
-/// ``--json`` (``to_dict()`` gives that dict; ``decoupling`` and ``builder_coupling`` are
-/// converted when first read). Keys: ``eigenvalues`` (complex numpy array, Re in 1/s, Im in
+/// ``--json`` (``to_dict()`` gives that dict; ``modes``, ``decoupling`` and
+/// ``builder_coupling`` are converted when first read, and iterate last). Keys: ``eigenvalues`` (complex numpy array, Re in 1/s, Im in
 /// rad/s, one per mode in the order of ``modes``), ``labels`` (dominant coordinate group of each mode),
 /// ``modes`` (list of dicts: re [1/s], im [rad/s], frequency [rad/s], decay_time [s; inf
 /// for a neutral mode, |Re| ≤ ε], label, participation), ``nutation_mode`` (index),
@@ -83,15 +83,19 @@ pub(crate) fn eigen<'py>(
         .detach(|| analyze(&desc, &options))
         .map_err(|e| to_py_err(&e))?;
     let d = report_dict(&Strings::new(py), &rep)?;
-    let coupling = Coupling {
-        decoupling: rep.decoupling,
-        builder_coupling: rep.builder_coupling,
+    let lazy = Lazy {
+        epsilon: rep.verdict.epsilon,
+        modes: rep.modes,
+        coupling: Some(Coupling {
+            decoupling: rep.decoupling,
+            builder_coupling: rep.builder_coupling,
+        }),
     };
-    Ok(EigenResult::new(d, Some(Arc::new(coupling))))
+    Ok(EigenResult::new(d, Arc::new(lazy)))
 }
 
 /// The keys of `eigen`'s result for the paper satellite's `rep` that are converted at once
-/// (its docstring lists them; `decoupling` and `builder_coupling` wait in [`Coupling`]).
+/// (its docstring lists them; `modes`, `decoupling` and `builder_coupling` wait in [`Lazy`]).
 ///
 /// Its cost is that of the Python objects, so none is made twice: the keys are PyO3's
 /// interned strings, the group names that every mode repeats come from one [`Strings`]
@@ -139,14 +143,18 @@ pub(crate) fn _eigen_boundary<'py>(
     let desc = load_config(None, None)?.spacecraft();
     let rep = analyze(&desc, &options).map_err(|e| to_py_err(&e))?;
     // Made once and shared by every result (eigen() moves its report's into a new one).
-    let coupling = Arc::new(Coupling {
-        decoupling: rep.decoupling.clone(),
-        builder_coupling: rep.builder_coupling.clone(),
+    let lazy = Arc::new(Lazy {
+        epsilon: rep.verdict.epsilon,
+        modes: rep.modes.clone(),
+        coupling: Some(Coupling {
+            decoupling: rep.decoupling.clone(),
+            builder_coupling: rep.builder_coupling.clone(),
+        }),
     });
     let result = || -> PyResult<EigenResult> {
         Ok(EigenResult::new(
             report_dict(&Strings::new(py), &rep)?,
-            Some(Arc::clone(&coupling)),
+            Arc::clone(&lazy),
         ))
     };
     let make = || -> PyResult<Bound<'py, PyAny>> {
@@ -160,6 +168,7 @@ pub(crate) fn _eigen_boundary<'py>(
             "dict" => {
                 let s = Strings::new(py);
                 let d = report_dict(&s, &rep)?;
+                d.set_item("modes", modes_list(&s, &rep.modes, rep.verdict.epsilon)?)?;
                 d.set_item("decoupling", to_python_with(&s, &rep.decoupling)?)?;
                 d.set_item(
                     "builder_coupling",

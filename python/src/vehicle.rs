@@ -4,7 +4,7 @@
 
 use crate::convert::ser_to_py;
 use crate::errors::to_py_err;
-use crate::result::EigenResult;
+use crate::result::{EigenResult, Lazy};
 use crate::spectrum::spectrum_items;
 use crate::strings::Strings;
 use numpy::IntoPyArray;
@@ -17,6 +17,7 @@ use nutate::stability::{Solver, VehicleReport};
 use pyo3::intern;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
+use std::sync::Arc;
 
 /// A number's text in messages, as the command line's user would type it (`9.65`, `3`).
 pub(crate) fn text(x: f64) -> String {
@@ -38,7 +39,13 @@ pub(crate) fn eigen<'py>(
     let rep = py
         .detach(|| api::eigen(v, &cfg.satellite.analysis, solver))
         .map_err(|e| to_py_err(&e))?;
-    Ok(EigenResult::new(report_dict(py, &rep)?, None))
+    let d = report_dict(py, &rep)?;
+    let lazy = Lazy {
+        epsilon: rep.verdict.epsilon,
+        modes: rep.modes,
+        coupling: None,
+    };
+    Ok(EigenResult::new(d, Arc::new(lazy)))
 }
 
 /// The dict of a vehicle report: the spectrum as for the paper's satellite

@@ -124,8 +124,10 @@ def test_eigen_result_reads_as_a_dict():
     assert r.get("nope") is None and r.get("nope", 3) == 3 and r.get("stable") is r["stable"]
     with pytest.raises(KeyError, match="nope"):
         r["nope"]
-    # Converted once, on first access.
-    assert r["builder_coupling"] is r["builder_coupling"]
+    # Converted once, on first access; the lazy keys iterate last.
+    assert r["builder_coupling"] is r["builder_coupling"] and r["modes"] is r["modes"]
+    assert list(r)[-3:] == ["modes", "decoupling", "builder_coupling"]
+    assert len(r["modes"]) == len(r["eigenvalues"]) == len(r["labels"])
     # A plain dict is mutable and independent; the result is read-only and unhashable.
     d["extra"] = 1
     assert "extra" not in r
@@ -141,8 +143,9 @@ def test_eigen_result_reads_as_a_dict():
         k: v for k, v in r.items() if k != "eigenvalues"
     }
     assert repr(r).startswith("EigenResult({")
-    # A vehicle's result has no lazy keys: the same mapping.
+    # A vehicle's result has one lazy key, its modes: the same mapping.
     path = pathlib.Path(__file__).parents[2] / "examples" / "spacecraft" / "single_spin_sink.toml"
     v = nutate.eigen(config=path)
     assert isinstance(v, nutate.EigenResult) and "decoupling" not in v
-    assert list(v) == list(v.to_dict())
+    assert list(v) == list(v.to_dict()) and list(v)[-1] == "modes" and "modes" in v
+    assert v["modes"] is v["modes"] and len(v["modes"]) == len(v["eigenvalues"])

@@ -9,9 +9,10 @@ use crate::error::LagrangeError;
 use crate::frame_state::{FrameId, FrameState};
 use crate::jet::Jet;
 use crate::key::CacheKey;
-use crate::series::Series;
+use crate::series::{Pool, Series};
 use crate::shared::Shared;
 use nalgebra::Vector3;
+use std::rc::Rc;
 
 /// What a component sees while contributing: the coordinates as series, the time and the
 /// frames of the system evaluated at that time.
@@ -26,6 +27,9 @@ pub struct Context<'a> {
     /// Values shared between rebuilds at this instant (see [`Context::shared`]); `None` for a
     /// fresh expansion.
     pub(crate) shared: Option<&'a Shared>,
+    /// The buffer pool of the coordinates' series (looked up once per instant, not once per
+    /// coordinate; `None`: the thread's).
+    pub(crate) pool: Option<&'a Rc<Pool>>,
 }
 
 impl<'a> Context<'a> {
@@ -65,7 +69,12 @@ impl<'a> Context<'a> {
     /// [`LagrangeError::UnknownId`] for an id of another system.
     pub fn q(&self, id: CoordId) -> Result<Series, LagrangeError> {
         let c = self.registry.get(id)?;
-        Ok(Series::variable(self.nvars(), id.0, c.nominal))
+        Ok(Series::variable_in(
+            self.pool,
+            self.nvars(),
+            id.0,
+            c.nominal,
+        ))
     }
 
     /// The rate q̇ = δq̇ as a series (nominal rates are zero).
@@ -74,7 +83,12 @@ impl<'a> Context<'a> {
     /// [`LagrangeError::UnknownId`] for an id of another system.
     pub fn qdot(&self, id: CoordId) -> Result<Series, LagrangeError> {
         self.registry.get(id)?;
-        Ok(Series::variable(self.nvars(), self.dof() + id.0, 0.0))
+        Ok(Series::variable_in(
+            self.pool,
+            self.nvars(),
+            self.dof() + id.0,
+            0.0,
+        ))
     }
 
     /// The coordinate as a jet (q, q̇).

@@ -26,8 +26,9 @@ use nalgebra::{DMatrix, DVector};
 use num_traits::{One, Zero};
 use nutate_kinematics::Real;
 use std::rc::Rc;
+pub(crate) use storage::Pool;
 use storage::{
-    Pool, STACK_POSITIONS, buffers, outer, outer_same, packed, pool_or_thread, recycle, scatter,
+    STACK_POSITIONS, buffers, outer, outer_same, packed, pool_or_thread, recycle, scatter,
     storage_len, union_into, union_into_slice, with_positions,
 };
 
@@ -141,13 +142,29 @@ impl Series {
     /// only produces valid indices.
     #[must_use]
     pub fn variable(nvars: usize, index: usize, value: f64) -> Self {
+        Self::variable_in(None, nvars, index, value)
+    }
+
+    /// This thread's buffer pool (`None` during thread teardown), for
+    /// [`variable_in`](Self::variable_in): one look-up for the many variables of an instant.
+    pub(crate) fn thread_pool() -> Option<Rc<Pool>> {
+        pool_or_thread(None)
+    }
+
+    /// [`variable`](Self::variable) with storage from `pool` (`None`: the thread's).
+    pub(crate) fn variable_in(
+        pool: Option<&Rc<Pool>>,
+        nvars: usize,
+        index: usize,
+        value: f64,
+    ) -> Self {
         let Ok(i) = u32::try_from(index) else {
             return Self::constant(value);
         };
         if index >= nvars {
             return Self::constant(value);
         }
-        let pool = pool_or_thread(None);
+        let pool = pool_or_thread(pool);
         let (mut d, mut idx) = buffers(pool.as_ref(), 2);
         idx.push(i);
         d[0] = 1.0;

@@ -21,7 +21,7 @@ use std::rc::Rc;
 /// library (the Python extension) is a call to `__tls_get_addr`; one per series made and one
 /// per series dropped were 1.7 % of a Python `eigen()` (docs/python.md).
 #[derive(Default)]
-pub(super) struct Pool(RefCell<Vec<(Vec<f64>, Vec<u32>)>>);
+pub(crate) struct Pool(RefCell<Vec<(Vec<f64>, Vec<u32>)>>);
 
 impl core::fmt::Debug for Pool {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {

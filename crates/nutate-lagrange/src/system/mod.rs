@@ -8,7 +8,7 @@ use crate::frame_state::{FrameId, FrameState};
 use crate::frames::{Angle, FrameDef, angle_jet};
 use crate::jet::Jet;
 use crate::linear::LinearSystem;
-use crate::series::Series;
+use crate::series::{Pool, Series};
 use nalgebra::{DMatrix, Vector3};
 use nutate_core::max_abs;
 use std::rc::Rc;
@@ -230,6 +230,7 @@ impl System {
     fn frame_states(&self, t: f64) -> Result<Vec<FrameState>, LagrangeError> {
         let mut states: Vec<FrameState> = Vec::with_capacity(self.frames.len());
         let inertial = FrameState::inertial();
+        let pool = Series::thread_pool();
         for def in &self.frames {
             let ctx = Context {
                 registry: &self.registry,
@@ -237,6 +238,7 @@ impl System {
                 frames: &states,
                 frame_names: &self.frame_names,
                 shared: None,
+                pool: pool.as_ref(),
             };
             let parent = match def.parent {
                 Some(p) => ctx.frame(p)?,
@@ -262,7 +264,8 @@ impl System {
     /// contribution has non-finite coefficients.
     pub fn expand(&self, t: f64) -> Result<Expansion, LagrangeError> {
         let states = self.frame_states(t)?;
-        let ctx = self.context(t, &states);
+        let pool = Series::thread_pool();
+        let ctx = self.context(t, &states, pool.as_ref());
         let mut total = self.empty_total();
         for c in &self.components {
             total.absorb(&self.contribution(c.as_ref(), &ctx)?);
@@ -270,13 +273,19 @@ impl System {
         Ok(self.close(t, total))
     }
 
-    fn context<'a>(&'a self, t: f64, states: &'a [FrameState]) -> Context<'a> {
+    fn context<'a>(
+        &'a self,
+        t: f64,
+        states: &'a [FrameState],
+        pool: Option<&'a Rc<Pool>>,
+    ) -> Context<'a> {
         Context {
             registry: &self.registry,
             time: t,
             frames: states,
             frame_names: &self.frame_names,
             shared: None,
+            pool,
         }
     }
 

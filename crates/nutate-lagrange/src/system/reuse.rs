@@ -6,6 +6,7 @@ use crate::component::{Context, Contribution};
 use crate::error::LagrangeError;
 use crate::key::CacheKey;
 use crate::linear::LinearSystem;
+use crate::series::Series;
 
 impl System {
     /// [`linearize`](Self::linearize) taking from `cache` the expansions of every component
@@ -82,9 +83,10 @@ impl System {
     ) -> Result<Expansion, LagrangeError> {
         let n = self.components.len();
         let slot = cache.slot(t, n, || self.frame_states(t))?;
+        let pool = Series::thread_pool();
         let ctx = Context {
             shared: Some(&slot.shared),
-            ..self.context(t, &slot.states)
+            ..self.context(t, &slot.states, pool.as_ref())
         };
         let unchanged = |(key, recorded): (
             &Option<CacheKey>,
