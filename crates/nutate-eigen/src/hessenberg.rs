@@ -170,11 +170,112 @@ pub(crate) fn apply_q(h: &[f64], n: usize, ilo: usize, ihi: usize, tau: &[f64], 
     }
 }
 
+/// Block order from which the eigenvalues-only path reduces with [`reduce_block_blocked`]
+/// instead of [`reduce`]. Measured on the satellite's state matrices (`examples/eigen_compare`,
+/// one core, quiet machine, µs per `Workspace::eigenvalues`, this crate's reduction →
+/// faer's): n = 40: 117 → 138; 60: 338 → 362; 90: 955–973 → 991; 110: 1634 → 1562; 160:
+/// 3941 → 3401; 210: 8437–8678 → 7158–7644; 260: 15 750 → 13 270; 300: 23 160 → 21 520.
+pub(crate) const BLOCKED_FROM: usize = 100;
+
+/// Reduces the block ilo..=ihi of `h` (order n) to upper Hessenberg form with faer's blocked
+/// Householder reduction (`faer::linalg::evd::hessenberg`: panels of reflectors applied to
+/// the trailing matrix as matrix products, so most of its flops run at matrix-product speed
+/// where [`reduce`] makes matrix-vector passes), for the eigenvalues only. Rows and columns
+/// outside the block are not updated (as [`Extent::Block`]); the reflectors are not kept
+/// (not for [`form_q`]) and the entries below the block's subdiagonal are set to zero.
+pub(crate) fn reduce_block_blocked(h: &mut [f64], n: usize, ilo: usize, ihi: usize) {
+    use faer::dyn_stack::{MemBuffer, MemStack};
+    use faer::linalg::evd::hessenberg::{hessenberg_in_place, hessenberg_in_place_scratch};
+    use faer::linalg::qr::no_pivoting::factor::recommended_block_size;
+    if ihi < ilo + 2 {
+        return;
+    }
+    let m = ihi + 1 - ilo;
+    let bs = recommended_block_size::<f64>(m - 1, m - 1);
+    let mut householder = faer::Mat::<f64>::zeros(bs, m - 1);
+    let par = faer::Par::Seq;
+    let mut buf = MemBuffer::new(hessenberg_in_place_scratch::<f64>(
+        m,
+        bs,
+        par,
+        Default::default(),
+    ));
+    // The block as an m × m view with the matrix's column stride (its last entry, (ihi,
+    // ihi), is within the slice since ihi < n).
+    let block =
+        faer::MatMut::from_column_major_slice_with_stride_mut(&mut h[ilo + ilo * n..], m, m, n);
+    hessenberg_in_place(
+        block,
+        householder.as_mut(),
+        par,
+        MemStack::new(&mut buf),
+        Default::default(),
+    );
+    for j in ilo..=ihi {
+        if j + 2 <= ihi {
+            h[j * n + j + 2..=j * n + ihi].fill(0.0);
+        }
+    }
+}
+
 /// Sets every entry below the subdiagonal to zero (the stored reflectors), leaving H.
 pub(crate) fn clear_below_subdiagonal(h: &mut [f64], n: usize) {
     for (j, col) in h.chunks_exact_mut(n).enumerate() {
         if j + 2 < n {
             col[j + 2..].fill(0.0);
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::reduce_block_blocked;
+
+    /// The blocked reduction leaves an upper Hessenberg block, keeps what lies outside the
+    /// block, and is an orthogonal similarity of the block: its Frobenius norm and trace are
+    /// kept to rounding (‖·‖_F to 1e-13 relative, the trace to 1e-12 ‖A‖_F at n ≈ 110:
+    /// O(n ε) growth of a Householder sequence, with margin).
+    #[test]
+    fn blocked_reduction_is_a_hessenberg_similarity_of_the_block() {
+        let n = 113;
+        let (ilo, ihi) = (2, 109);
+        // A reproducible dense matrix with entries in (−1, 1).
+        let mut state = 0x2545_f491_4f6c_dd1d_u64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 52) as f64 - 1.0
+        };
+        let a: Vec<f64> = (0..n * n).map(|_| next()).collect();
+        let mut h = a.clone();
+        reduce_block_blocked(&mut h, n, ilo, ihi);
+        let block = |m: &[f64], i: usize, j: usize| m[i + j * n];
+        let (mut fa, mut fh, mut ta, mut th) = (0.0, 0.0, 0.0, 0.0);
+        for j in 0..n {
+            for i in 0..n {
+                let inside = (ilo..=ihi).contains(&i) && (ilo..=ihi).contains(&j);
+                if !inside {
+                    let (x, y) = (block(&h, i, j), block(&a, i, j));
+                    assert_eq!(x.to_bits(), y.to_bits(), "({i}, {j}) outside the block");
+                    continue;
+                }
+                if i > j + 1 {
+                    let x = block(&h, i, j);
+                    assert_eq!(x.to_bits(), 0, "({i}, {j}) below the subdiagonal: {x}");
+                }
+                fa += block(&a, i, j).powi(2);
+                fh += block(&h, i, j).powi(2);
+                if i == j {
+                    ta += block(&a, i, j);
+                    th += block(&h, i, j);
+                }
+            }
+        }
+        assert!(
+            (fh.sqrt() - fa.sqrt()).abs() <= 1e-13 * fa.sqrt(),
+            "{fh} vs {fa}"
+        );
+        assert!((th - ta).abs() <= 1e-12 * fa.sqrt(), "trace {th} vs {ta}");
     }
 }

@@ -1,7 +1,10 @@
 //! The solver's scratch space and its unchecked entry points.
 
 use crate::balance::{Balanced, back_transform, balance, norm2};
-use crate::hessenberg::{Extent, apply_q, clear_below_subdiagonal, form_q, reduce};
+use crate::hessenberg::{
+    BLOCKED_FROM, Extent, apply_q, clear_below_subdiagonal, form_q, reduce, reduce_block_blocked,
+};
+
 use crate::multishift::{Params, Scratch, multishift_qr};
 use crate::pairs::{Eigenpairs, Select};
 use crate::qr::Stall;
@@ -155,7 +158,8 @@ impl Workspace {
     }
 
     /// All eigenvalues of a real square matrix, without vectors: balancing, Hessenberg
-    /// reduction and Francis QR on the active block only (about 10 n³ flops). The slice is
+    /// reduction (blocked, by faer's routine, from a block of order 100) and Francis QR on
+    /// the active block only (about 10 n³ flops). The slice is
     /// valid until the next call; a complex pair appears as λ, λ̄ with Im λ > 0 first.
     ///
     /// # Errors
@@ -164,15 +168,19 @@ impl Workspace {
     pub fn eigenvalues(&mut self, a: &DMatrix<f64>, opts: &Options) -> Result<&[C64], EigenError> {
         let n = self.start(a, opts)?;
         if let Some(b) = self.balanced {
-            reduce(
-                &mut self.h,
-                n,
-                b.ilo,
-                b.ihi,
-                &mut self.tau,
-                &mut self.work,
-                Extent::Block,
-            );
+            if b.ihi + 1 - b.ilo >= BLOCKED_FROM {
+                reduce_block_blocked(&mut self.h, n, b.ilo, b.ihi);
+            } else {
+                reduce(
+                    &mut self.h,
+                    n,
+                    b.ilo,
+                    b.ihi,
+                    &mut self.tau,
+                    &mut self.work,
+                    Extent::Block,
+                );
+            }
             self.qr(b, false, opts)?;
         }
         Ok(&self.values)
