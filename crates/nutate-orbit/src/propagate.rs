@@ -61,34 +61,50 @@ impl OdeSystem for StateOde<'_> {
     }
 }
 
+/// The derivative of [r; v] followed by 6-component columns c = [p; q] of the variational
+/// equations, ċ = [q; G p] with G = ∂a/∂r, the last `forcing.len()` columns forced:
+/// ċ = [q; G p + f] (the sensitivities to the field parameters, f = ∂a/∂p). `N` = 6 + 6·columns.
+fn variational<const N: usize>(
+    force: &ForceModel,
+    y: &SVector<f64, N>,
+    forcing: &[Vector3<f64>],
+) -> SVector<f64, N> {
+    let r = Vector3::new(y[0], y[1], y[2]);
+    let a = force.acceleration(&r);
+    let g = force.gradient(&r);
+    let mut d = SVector::<f64, N>::zeros();
+    d[0] = y[3];
+    d[1] = y[4];
+    d[2] = y[5];
+    d[3] = a.x;
+    d[4] = a.y;
+    d[5] = a.z;
+    let columns = (N - 6) / 6;
+    let first_forced = columns - forcing.len();
+    // Column-major: column j occupies y[6 + 6j .. 12 + 6j]; top three rows ← bottom three,
+    // bottom three ← G · top three (+ the forcing).
+    for j in 0..columns {
+        let o = 6 + 6 * j;
+        let top = Vector3::new(y[o], y[o + 1], y[o + 2]);
+        let mut gt = g * top;
+        if j >= first_forced {
+            gt += forcing[j - first_forced];
+        }
+        d[o] = y[o + 3];
+        d[o + 1] = y[o + 4];
+        d[o + 2] = y[o + 5];
+        d[o + 3] = gt.x;
+        d[o + 4] = gt.y;
+        d[o + 5] = gt.z;
+    }
+    d
+}
+
 impl OdeSystem for StmOde<'_> {
     type State = SVector<f64, 42>;
     type Error = Infallible;
     fn derivative(&self, _t: f64, y: &SVector<f64, 42>) -> Result<SVector<f64, 42>, Infallible> {
-        let r = Vector3::new(y[0], y[1], y[2]);
-        let a = self.0.acceleration(&r);
-        let g = self.0.gradient(&r);
-        let mut d = SVector::<f64, 42>::zeros();
-        d[0] = y[3];
-        d[1] = y[4];
-        d[2] = y[5];
-        d[3] = a.x;
-        d[4] = a.y;
-        d[5] = a.z;
-        // Column-major Φ: column j occupies y[6 + 6j .. 12 + 6j]; top three rows ← bottom
-        // three, bottom three ← G · top three.
-        for j in 0..6 {
-            let o = 6 + 6 * j;
-            let top = Vector3::new(y[o], y[o + 1], y[o + 2]);
-            let gt = g * top;
-            d[o] = y[o + 3];
-            d[o + 1] = y[o + 4];
-            d[o + 2] = y[o + 5];
-            d[o + 3] = gt.x;
-            d[o + 4] = gt.y;
-            d[o + 5] = gt.z;
-        }
-        Ok(d)
+        Ok(variational(self.0, y, &[]))
     }
     fn error_norm(&self, err: &SVector<f64, 42>, y: &SVector<f64, 42>, tol: &Tolerance) -> f64 {
         orbit_error_norm(err, y, tol)
@@ -98,34 +114,10 @@ impl OdeSystem for StmOde<'_> {
 impl OdeSystem for SensOde<'_> {
     type State = SVector<f64, 66>;
     type Error = Infallible;
+    /// Ten columns: the six of Φ, then the four of Ψ, forced by ∂a/∂p.
     fn derivative(&self, _t: f64, y: &SVector<f64, 66>) -> Result<SVector<f64, 66>, Infallible> {
-        let r = Vector3::new(y[0], y[1], y[2]);
-        let a = self.0.acceleration(&r);
-        let g = self.0.gradient(&r);
-        let dp = self.0.parameter_partials(&r);
-        let mut d = SVector::<f64, 66>::zeros();
-        d[0] = y[3];
-        d[1] = y[4];
-        d[2] = y[5];
-        d[3] = a.x;
-        d[4] = a.y;
-        d[5] = a.z;
-        // Ten columns: the six of Φ, then the four of Ψ, which add the forcing ∂a/∂p.
-        for j in 0..10 {
-            let o = 6 + 6 * j;
-            let top = Vector3::new(y[o], y[o + 1], y[o + 2]);
-            let mut gt = g * top;
-            if j >= 6 {
-                gt += dp[j - 6];
-            }
-            d[o] = y[o + 3];
-            d[o + 1] = y[o + 4];
-            d[o + 2] = y[o + 5];
-            d[o + 3] = gt.x;
-            d[o + 4] = gt.y;
-            d[o + 5] = gt.z;
-        }
-        Ok(d)
+        let dp = self.0.parameter_partials(&Vector3::new(y[0], y[1], y[2]));
+        Ok(variational(self.0, y, &dp))
     }
     fn error_norm(&self, err: &SVector<f64, 66>, y: &SVector<f64, 66>, tol: &Tolerance) -> f64 {
         orbit_error_norm(err, y, tol)
