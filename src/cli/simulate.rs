@@ -121,33 +121,42 @@ pub fn run_simulate(args: &SimulateArgs, g: &Global) -> anyhow::Result<()> {
     };
     let text = format!(
         "nonlinear lumped-mass simulation ({kind}, {} strips/wing, {} particles), \
-         |α̇| = {:e} rad/s, h = {} s, {} s ({} steps)\n\
-         {:<14} {:>18} {:>18} {:>12}\n\
-         {:<14} {:>18.10e} {:>18.10e} {:>12.3e}\n\
-         {:<14} {:>18.10} {:>18.10} {:>12.3e}\n\
-         fit: {} samples, one-step residual {:.1e}",
+         |α̇| = {:e} rad/s, h = {} s, {} s ({} steps)\n{}",
         args.segments,
         model.particle_count(),
         args.amplitude,
         args.step,
         args.duration,
         sim.steps,
+        comparison(start.growth_rate, start.frequency, &sim.fit, &rel),
+    );
+    super::print_stdout(&text)
+}
+
+/// The text table of the nutation eigenvalue N = `re` + i `im` (1/s, rad/s) against the
+/// simulation's fit, with their relative differences, and the fit's sample count and
+/// residual, for either model.
+fn comparison(re: f64, im: f64, fit: &nutate_sim::lumped::NutationFit, rel: &Complex) -> String {
+    format!(
+        "{:<14} {:>18} {:>18} {:>12}\n\
+         {:<14} {:>18.10e} {:>18.10e} {:>12.3e}\n\
+         {:<14} {:>18.10} {:>18.10} {:>12.3e}\n\
+         fit: {} samples, one-step residual {:.1e}",
         "",
         "eigenvalue",
         "simulation",
         "rel. diff.",
         "Re N [1/s]",
-        start.growth_rate,
-        sim.fit.growth_rate,
+        re,
+        fit.growth_rate,
         rel.re,
         "Im N [rad/s]",
-        start.frequency,
-        sim.fit.frequency,
+        im,
+        fit.frequency,
         rel.im,
-        sim.fit.samples,
-        sim.fit.residual,
-    );
-    super::print_stdout(&text)
+        fit.samples,
+        fit.residual,
+    )
 }
 
 /// The checks of `--step`, `--duration` and the step cap, for either model.
@@ -247,32 +256,15 @@ fn run_vehicle(
     }
     let text = format!(
         "linear time response of vehicle {:?} (M, G, D, K, H of `nutate linearize`, {} \
-         coordinates, RK4), |α̇| = {:e} rad/s, h = {} s, {} s ({} steps)\n\
-         {:<14} {:>18} {:>18} {:>12}\n\
-         {:<14} {:>18.10e} {:>18.10e} {:>12.3e}\n\
-         {:<14} {:>18.10} {:>18.10} {:>12.3e}\n\
-         fit: {} samples, one-step residual {:.1e}; against N as RK4 propagates it \
-         (ln R(N h)/h = {:.10e} ± {:.10}i): {:.2e} (Re), {:.2e} (Im)",
+         coordinates, RK4), |α̇| = {:e} rad/s, h = {} s, {} s ({} steps)\n{}; against N as \
+         RK4 propagates it (ln R(N h)/h = {:.10e} ± {:.10}i): {:.2e} (Re), {:.2e} (Im)",
         v.name,
         sim.coordinates.len(),
         args.amplitude,
         args.step,
         args.duration,
         sim.steps,
-        "",
-        "eigenvalue",
-        "simulation",
-        "rel. diff.",
-        "Re N [1/s]",
-        sim.growth_rate,
-        sim.fit.growth_rate,
-        rel.re,
-        "Im N [rad/s]",
-        sim.frequency,
-        sim.fit.frequency,
-        rel.im,
-        sim.fit.samples,
-        sim.fit.residual,
+        comparison(sim.growth_rate, sim.frequency, &sim.fit, &rel),
         rk4.re,
         rk4.im,
         rk4_rel.re,
