@@ -121,6 +121,20 @@ impl Workspace {
         Ok(n)
     }
 
+    /// The Hessenberg reduction of the balanced block of `h` (this crate's, keeping the
+    /// reflectors for Q).
+    fn reduce(&mut self, b: Balanced, extent: Extent) {
+        reduce(
+            &mut self.h,
+            self.n,
+            b.ilo,
+            b.ihi,
+            &mut self.tau,
+            &mut self.work,
+            extent,
+        );
+    }
+
     fn qr(&mut self, b: Balanced, schur: bool, opts: &Options) -> Result<(), EigenError> {
         let n = self.n;
         let z = if schur {
@@ -171,15 +185,7 @@ impl Workspace {
             if b.ihi + 1 - b.ilo >= BLOCKED_FROM {
                 reduce_block_blocked(&mut self.h, n, b.ilo, b.ihi);
             } else {
-                reduce(
-                    &mut self.h,
-                    n,
-                    b.ilo,
-                    b.ihi,
-                    &mut self.tau,
-                    &mut self.work,
-                    Extent::Block,
-                );
+                self.reduce(b, Extent::Block);
             }
             self.qr(b, false, opts)?;
         }
@@ -204,15 +210,7 @@ impl Workspace {
         fit(&mut self.z, n * n);
         fit(&mut self.x, n * n);
         fit(&mut self.y, n * n);
-        reduce(
-            &mut self.h,
-            n,
-            b.ilo,
-            b.ihi,
-            &mut self.tau,
-            &mut self.work,
-            Extent::Full,
-        );
+        self.reduce(b, Extent::Full);
         form_q(&self.h, n, b.ilo, b.ihi, &self.tau, &mut self.z);
         clear_below_subdiagonal(&mut self.h, n);
         self.qr(b, true, opts)?;
@@ -258,15 +256,7 @@ impl Workspace {
             return Ok(empty_pairs());
         };
         fit(&mut self.z, n * n);
-        reduce(
-            &mut self.h,
-            n,
-            b.ilo,
-            b.ihi,
-            &mut self.tau,
-            &mut self.work,
-            Extent::Full,
-        );
+        self.reduce(b, Extent::Full);
         self.z.copy_from_slice(&self.h);
         self.qr(b, false, opts)?;
         let indices = select.resolve(&self.values)?;
