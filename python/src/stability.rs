@@ -45,8 +45,9 @@ fn assembly(name: &str) -> PyResult<AssemblyKind> {
 ///
 /// Returns an ``EigenResult``: a read-only mapping that reads as a dict of the command's
 /// ``--json`` (``to_dict()`` gives that dict; ``modes``, ``decoupling`` and
-/// ``builder_coupling`` are converted when first read, and iterate last). Keys: ``eigenvalues`` (complex numpy array, Re in 1/s, Im in
-/// rad/s, one per mode in the order of ``modes``), ``labels`` (dominant coordinate group of each mode),
+/// ``builder_coupling`` are converted when first read, and iterate last). Keys:
+/// ``eigenvalues`` (complex numpy array, Re in 1/s, Im in rad/s, one per mode in the order of
+/// ``modes``), ``labels`` (dominant coordinate group of each mode),
 /// ``modes`` (list of dicts: re [1/s], im [rad/s], frequency [rad/s], decay_time [s; inf
 /// for a neutral mode, |Re| ≤ ε], label, participation), ``nutation_mode`` (index),
 /// ``nutation`` (re, im, frequency, decay_time), ``decay_time`` (nutation decay time
@@ -119,6 +120,15 @@ fn report_dict<'py>(s: &Strings<'py>, rep: &EigenReport) -> PyResult<Bound<'py, 
     Ok(d)
 }
 
+/// The options of ``eigen()`` with its defaults (``solver="auto"``, ``assembly="lagrange"``),
+/// which the benchmark hooks use.
+fn default_options() -> AnalysisOptions {
+    AnalysisOptions {
+        assembly: AssemblyKind::Lagrange,
+        solver: Solver::Auto,
+    }
+}
+
 /// Not API: the benchmark hook of python/bench/eigen_overhead.py. One analysis of the
 /// default configuration as ``eigen()`` makes it, then ``repeat`` (≥ 1) times the per-call
 /// boundary work of ``eigen()`` after its Rust work: a GIL release and re-acquisition
@@ -136,10 +146,7 @@ pub(crate) fn _eigen_boundary<'py>(
     repeat: usize,
     convert: &str,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let options = AnalysisOptions {
-        assembly: AssemblyKind::Lagrange,
-        solver: Solver::Auto,
-    };
+    let options = default_options();
     let desc = load_config(None, None)?.spacecraft();
     let rep = analyze(&desc, &options).map_err(|e| to_py_err(&e))?;
     // Made once and shared by every result (eigen() moves its report's into a new one).
@@ -197,10 +204,7 @@ pub(crate) fn _eigen_boundary<'py>(
 /// same code from a ``dlopen``ed library from the cost of the Python boundary.
 #[pyfunction]
 pub(crate) fn _eigen_work(py: Python<'_>, repeat: usize) -> PyResult<f64> {
-    let options = AnalysisOptions {
-        assembly: AssemblyKind::Lagrange,
-        solver: Solver::Auto,
-    };
+    let options = default_options();
     py.detach(|| {
         let start = std::time::Instant::now();
         for _ in 0..repeat {

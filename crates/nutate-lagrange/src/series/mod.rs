@@ -109,8 +109,7 @@ impl Clone for Series {
                 pool: None,
             };
         }
-        let pool = pool_or_thread(self.pool.as_ref());
-        let (mut d, mut idx) = buffers(pool.as_ref(), 0);
+        let (mut d, mut idx, pool) = buffers(self.pool.as_ref(), 0);
         d.extend_from_slice(&self.d);
         idx.extend_from_slice(&self.idx);
         Self {
@@ -164,8 +163,7 @@ impl Series {
         if index >= nvars {
             return Self::constant(value);
         }
-        let pool = pool_or_thread(pool);
-        let (mut d, mut idx) = buffers(pool.as_ref(), 2);
+        let (mut d, mut idx, pool) = buffers(pool, 2);
         idx.push(i);
         d[0] = 1.0;
         Self {
@@ -180,8 +178,7 @@ impl Series {
     /// The zero series of `nvars` variables stored on the support `support` (sorted), with
     /// storage from `pool` (or the thread's).
     fn on_support(nvars: usize, support: &[u32], pool: Option<&Rc<Pool>>) -> Self {
-        let pool = pool_or_thread(pool);
-        let (d, mut idx) = buffers(pool.as_ref(), storage_len(support.len()));
+        let (d, mut idx, pool) = buffers(pool, storage_len(support.len()));
         idx.extend_from_slice(support);
         Self {
             c: 0.0,
@@ -202,8 +199,7 @@ impl Series {
     /// The zero series of `nvars` variables stored on the union of two supports, with
     /// storage from `pool` (or the thread's).
     fn on_union(nvars: usize, a: &[u32], b: &[u32], pool: Option<&Rc<Pool>>) -> Self {
-        let pool = pool_or_thread(pool);
-        let (mut d, mut idx) = buffers(pool.as_ref(), 0);
+        let (mut d, mut idx, pool) = buffers(pool, 0);
         union_into(a, b, &mut idx);
         d.resize(storage_len(idx.len()), 0.0);
         Self {
@@ -646,8 +642,7 @@ impl Series {
         let n = self.n.max(other.n);
         if self.idx == other.idx {
             let m = self.m();
-            let pool = pool_or_thread(self.pool.as_ref());
-            let (mut d, mut idx) = buffers(pool.as_ref(), 0);
+            let (mut d, mut idx, pool) = buffers(self.pool.as_ref(), 0);
             d.extend(self.d.iter().zip(&other.d).map(|(a, b)| a0 * b + b0 * a));
             idx.extend_from_slice(&self.idx);
             let mut out = Self {

@@ -63,17 +63,22 @@ pub(super) fn pool_or_thread(from: Option<&Rc<Pool>>) -> Option<Rc<Pool>> {
     }
 }
 
-/// A zeroed coefficient buffer of `len` entries and an empty support buffer, recycled from
-/// `pool` if it has one.
-pub(super) fn buffers(pool: Option<&Rc<Pool>>, len: usize) -> (Vec<f64>, Vec<u32>) {
-    match pool.and_then(|p| p.0.borrow_mut().pop()) {
+/// A zeroed coefficient buffer of `len` entries, an empty support buffer, and the pool they
+/// return to: the pool of `from` (an operand's) or this thread's, recycled from it if it has
+/// a pair.
+pub(super) fn buffers(
+    from: Option<&Rc<Pool>>,
+    len: usize,
+) -> (Vec<f64>, Vec<u32>, Option<Rc<Pool>>) {
+    let pool = pool_or_thread(from);
+    match pool.as_ref().and_then(|p| p.0.borrow_mut().pop()) {
         Some((mut d, mut idx)) => {
             d.clear();
             d.resize(len, 0.0);
             idx.clear();
-            (d, idx)
+            (d, idx, pool)
         }
-        None => (vec![0.0; len], Vec::new()),
+        None => (vec![0.0; len], Vec::new(), pool),
     }
 }
 
