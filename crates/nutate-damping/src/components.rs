@@ -25,7 +25,7 @@ use nalgebra::{DMatrix, Matrix3, Vector3};
 use nutate_lagrange::components::{RigidBody, despun_to_rotor};
 use nutate_lagrange::{
     Angle, Axis, CacheKey, Component, Context, Contribution, CoordId, FrameDef, FrameId, Jet,
-    KeyPart, LagrangeError, Offset, Series, System,
+    KeyPart, LagrangeError, LinearCoefficients, Offset, Part, Series, System,
 };
 use std::sync::Arc;
 
@@ -158,6 +158,31 @@ impl Component for PendulumDamperSpring {
         })?;
         out.add_potential(angles2.scale(0.5 * self.stiffness));
         out.add_dissipation(rates2.scale(0.5 * self.angular_damping));
+        Ok(())
+    }
+
+    /// k_d (N·m/rad) and c_d b_d² (N·m·s/rad).
+    fn linear_coefficients(&self) -> Option<LinearCoefficients> {
+        Some(LinearCoefficients {
+            structure: CacheKey::new("PendulumDamperSpring, linear").with(&self.delta),
+            values: vec![self.stiffness, self.angular_damping],
+        })
+    }
+
+    /// Unit 0: ½(δ1² + δ2²) as U; unit 1: ½(δ̇1² + δ̇2²) as R; nothing fixed.
+    fn contribute_part(
+        &self,
+        part: Part,
+        ctx: &Context<'_>,
+        out: &mut Contribution,
+    ) -> Result<(), LagrangeError> {
+        let Part::Unit(k) = part else { return Ok(()) };
+        let d1 = ctx.coordinate(self.delta[0])?;
+        let d2 = ctx.coordinate(self.delta[1])?;
+        match k {
+            0 => out.add_potential((&d1.value * &d1.value + &d2.value * &d2.value).scale(0.5)),
+            _ => out.add_dissipation((&d1.rate * &d1.rate + &d2.rate * &d2.rate).scale(0.5)),
+        }
         Ok(())
     }
 }
@@ -296,6 +321,46 @@ impl Component for FuelBoundaryLayer {
         if let Some((xi3, d3)) = self.axial {
             let x3 = ctx.coordinate(xi3)?;
             out.add_dissipation((&x3.rate * &x3.rate).scale(0.5 * d3));
+        }
+        Ok(())
+    }
+
+    /// D_f, then D_f3 if the axial slip is modelled (N·m·s/rad).
+    fn linear_coefficients(&self) -> Option<LinearCoefficients> {
+        let Self {
+            transverse,
+            spin,
+            xi,
+            axial,
+        } = self;
+        let mut values = vec![*transverse];
+        values.extend(axial.map(|(_, d3)| d3));
+        Some(LinearCoefficients {
+            structure: CacheKey::new("FuelBoundaryLayer, linear")
+                .with(spin)
+                .with(xi)
+                .with(&axial.map(|(x3, _)| x3)),
+            values,
+        })
+    }
+
+    /// Unit 0: ½|φ̇|²; unit 1: ½ξ̇3²; nothing fixed.
+    fn contribute_part(
+        &self,
+        part: Part,
+        ctx: &Context<'_>,
+        out: &mut Contribution,
+    ) -> Result<(), LagrangeError> {
+        match (part, self.axial) {
+            (Part::Unit(0), _) => {
+                let [p1, p2] = self.spin.phi(ctx, self.xi)?;
+                out.add_dissipation((&p1.rate * &p1.rate + &p2.rate * &p2.rate).scale(0.5));
+            }
+            (Part::Unit(_), Some((xi3, _))) => {
+                let x3 = ctx.coordinate(xi3)?;
+                out.add_dissipation((&x3.rate * &x3.rate).scale(0.5));
+            }
+            _ => {}
         }
         Ok(())
     }

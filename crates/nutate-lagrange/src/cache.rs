@@ -10,12 +10,16 @@
 //! complete description of what produced it (the model's coordinates and frames, the
 //! component's [`cache_key`](crate::Component::cache_key)); a rebuilt model expands only the
 //! components whose description changed and sums the rest from the record, in the same order,
-//! so that its equations are bit-for-bit those of a fresh build.
+//! so that its equations are bit-for-bit those of a fresh build. The cache also keeps the
+//! linear maps of a few model structures for
+//! [`System::linearize_affine`](crate::System::linearize_affine), which sums them instead of
+//! expanding when only coefficients a model is linear in changed (docs/lagrange.md §9.7).
 
 use crate::component::Contribution;
 use crate::frame_state::FrameState;
 use crate::key::CacheKey;
 use crate::shared::Shared;
+use crate::system::AffineRecord;
 
 /// Recorded expansions of one model topology (see the module documentation). Create one per
 /// sweep and pass it to [`System::linearize_reusing`](crate::System::linearize_reusing) for
@@ -28,6 +32,22 @@ pub struct ExpansionCache {
     slots: Vec<Slot>,
     reused: usize,
     expanded: usize,
+    /// The linear maps of the last few model structures ([`System::linearize_affine`](crate::System::linearize_affine)),
+    /// the most recently recorded last.
+    affine: Vec<AffineRecord>,
+    re_evaluated: usize,
+}
+
+/// Model structures whose linear maps a cache keeps (a sweep over spin rates and inertia
+/// ratios alternates between a few).
+const AFFINE_RECORDS: usize = 4;
+
+impl core::fmt::Debug for AffineRecord {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("AffineRecord")
+            .field("key words", &self.key.len())
+            .finish_non_exhaustive()
+    }
 }
 
 /// The record of one instant.
@@ -65,10 +85,36 @@ impl ExpansionCache {
         self.expanded
     }
 
-    /// Forgets the record (the counters are kept).
+    /// Linearizations summed from recorded linear maps so far
+    /// ([`System::linearize_affine`](crate::System::linearize_affine)).
+    #[must_use]
+    pub fn re_evaluated(&self) -> usize {
+        self.re_evaluated
+    }
+
+    /// Forgets the record and the linear maps (the counters are kept).
     pub fn clear(&mut self) {
         self.model = None;
         self.slots.clear();
+        self.affine.clear();
+    }
+
+    /// The linear maps recorded for the structure `key`.
+    pub(crate) fn affine_record(&self, key: &CacheKey) -> Option<&AffineRecord> {
+        self.affine.iter().rev().find(|r| &r.key == key)
+    }
+
+    /// Keeps `record`, forgetting the oldest beyond [`AFFINE_RECORDS`].
+    pub(crate) fn put_affine_record(&mut self, record: AffineRecord) {
+        if self.affine.len() >= AFFINE_RECORDS {
+            self.affine.remove(0);
+        }
+        self.affine.push(record);
+    }
+
+    /// Counts a linearization summed from linear maps.
+    pub(crate) fn count_re_evaluation(&mut self) {
+        self.re_evaluated += 1;
     }
 
     /// Keeps the record if it belongs to `model`, forgets it otherwise.

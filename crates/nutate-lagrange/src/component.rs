@@ -384,6 +384,62 @@ pub trait Component: Send + Sync {
     fn cache_key(&self) -> Option<CacheKey> {
         None
     }
+
+    /// The coefficients this component's contribution is linear in (a rotor's moments of
+    /// inertia, a spring's stiffness, a dashpot's coefficient), with a key of everything
+    /// else it depends on; `None` (the default) if there are none.
+    ///
+    /// Declaring them promises, for every value of the coefficients p,
+    /// `contribute = part(Fixed) + Σ_k p_k · part(Unit(k))` in exact arithmetic
+    /// ([`contribute_part`](Self::contribute_part)), and that the units report no mass. Then
+    /// [`System::linearize_affine`](crate::System::linearize_affine) re-evaluates a rebuilt model
+    /// whose components changed only in such coefficients from recorded linear maps, without
+    /// expanding anything (docs/lagrange.md §9.7). The promise is checked numerically when the
+    /// maps are recorded.
+    fn linear_coefficients(&self) -> Option<LinearCoefficients> {
+        None
+    }
+
+    /// One part of the contribution split by [`linear_coefficients`](Self::linear_coefficients):
+    /// [`Part::Fixed`] is the contribution with every linear coefficient zero, [`Part::Unit`]`(k)`
+    /// the contribution per unit of coefficient k alone (without the fixed part and without
+    /// mass).
+    ///
+    /// # Errors
+    /// [`LagrangeError::Unsupported`] (the default) for a component without linear
+    /// coefficients; otherwise as [`contribute`](Self::contribute).
+    fn contribute_part(
+        &self,
+        part: Part,
+        ctx: &Context<'_>,
+        out: &mut Contribution,
+    ) -> Result<(), LagrangeError> {
+        let _ = (part, ctx, out);
+        Err(LagrangeError::Unsupported {
+            component: self.name().into(),
+            reason: "no linear coefficients to split the contribution by".into(),
+        })
+    }
+}
+
+/// The coefficients a component's contribution is linear in ([`Component::linear_coefficients`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct LinearCoefficients {
+    /// Everything the contribution depends on besides `values` (built as a
+    /// [`Component::cache_key`] is), including which coefficients are present: two components
+    /// with the same structure differ only in the values of their coefficients.
+    pub structure: CacheKey,
+    /// The coefficients (SI; each component documents its own).
+    pub values: Vec<f64>,
+}
+
+/// A part of a contribution split by its linear coefficients ([`Component::contribute_part`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Part {
+    /// The contribution with every linear coefficient zero.
+    Fixed,
+    /// The contribution per unit of the coefficient of this index alone.
+    Unit(usize),
 }
 
 /// The `Debug` text of a component as its [`Component::cache_key`]: complete for a type whose

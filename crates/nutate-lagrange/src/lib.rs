@@ -46,7 +46,7 @@ mod shared;
 mod system;
 
 pub use cache::ExpansionCache;
-pub use component::{Component, Context, Contribution, debug_key};
+pub use component::{Component, Context, Contribution, LinearCoefficients, Part, debug_key};
 pub use coords::{CoordId, Coordinate, CoordinateRegistry};
 pub use coupling::{CouplingEntry, CouplingReport, GroupLink};
 pub use error::{JsonError, LagrangeError};

@@ -1,9 +1,11 @@
 //! Instruction-count harness for the figure sets (run under valgrind's callgrind or
 //! cachegrind, one thread): `profile_figs fig5 [reps]` computes the Fig. 5 boundary set of the
 //! bench `rigid_boundary/fig5_3_spins_x_100_ratios_one_core` (3 spin rates × 100 inertia
-//! ratios); `profile_figs fig6 [reps]` the Fig. 6 set of `flexible_fig6/fig6_boundary_set`.
+//! ratios); `profile_figs fig6 [reps]` the Fig. 6 set of `flexible_fig6/fig6_boundary_set`;
+//! `profile_figs fig10 [reps]` the flexible Fig. 10 set (R boundaries with rotor-only damping
+//! over 11 spin rates, rigid and (1,1,1) high-frequency array).
 
-use nutate_reproduce::series::flexible::{Fig6Options, fig6};
+use nutate_reproduce::series::flexible::{Fig6Options, Fig10Options, fig6, fig10};
 use nutate_reproduce::series::rigid::fig5;
 use nutate_spacecraft::config::PAPER_SPIN_RATES;
 use nutate_spacecraft::{SatelliteConfig, Spacecraft};
@@ -40,7 +42,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 black_box(fig6(&base, &opts)?);
             }
         }
-        other => return Err(format!("unknown mode {other:?} (fig5 | fig6)").into()),
+        "fig10" => {
+            let base = SatelliteConfig::default();
+            let opts = Fig10Options::default();
+            for _ in 0..reps {
+                black_box(fig10(&base, &opts)?);
+            }
+        }
+        other => return Err(format!("unknown mode {other:?} (fig5 | fig6 | fig10)").into()),
     }
     Ok(())
 }

@@ -32,9 +32,9 @@ impl AssemblyKind {
         }
     }
 
-    /// [`assemble`](Self::assemble), the component assembly reusing the recorded expansions of
-    /// unchanged components from `cache` ([`crate::component::transverse_reusing`]; the same
-    /// model bit for bit). The hand-derived model has nothing to record and ignores it.
+    /// [`assemble`](Self::assemble), the component assembly re-evaluated from what `cache`
+    /// recorded ([`crate::component::transverse_reusing`]; the same model to rounding). The
+    /// hand-derived model has nothing to record and ignores it.
     ///
     /// # Errors
     /// As the assembler's.

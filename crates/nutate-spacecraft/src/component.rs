@@ -233,14 +233,14 @@ pub fn build_system(sat: &Satellite) -> Result<System, SpacecraftError> {
     Ok(sys)
 }
 
-/// Linearizes (reusing `cache`'s recorded expansions if given), turning a residual nominal
+/// Linearizes (re-evaluating `cache`'s records if given), turning a residual nominal
 /// force into [`SpacecraftError::NotEquilibrium`].
 fn linearize(
     sys: &System,
     cache: Option<&mut ExpansionCache>,
 ) -> Result<LinearSystem, SpacecraftError> {
     let linear = match cache {
-        Some(c) => sys.linearize_reusing(c),
+        Some(c) => sys.linearize_affine(c),
         None => sys.linearize(),
     };
     match linear {
@@ -487,10 +487,13 @@ pub fn transverse(sat: &Satellite) -> Result<Transverse, SpacecraftError> {
     transverse_of(sat, None)
 }
 
-/// [`transverse`] with the expansions of the components that did not change since an earlier
-/// call with the same `cache` taken from it (nutate-lagrange's
-/// [`System::linearize_reusing`]): the same model bit for bit, for the price of the changed
-/// components, without the full system ([`Transverse::full`] is `None`: carrying its
+/// [`transverse`] for another point of a sweep or a boundary, re-evaluated from what `cache`
+/// recorded at an earlier call (nutate-lagrange's [`System::linearize_affine`]): a member
+/// differing only in coefficients its components enter linearly (the rotor's moments of
+/// inertia, the damper's k_d and c_d, the fuel's D_f: every inertia ratio and damper
+/// coefficient) is a sum of recorded matrices, equal to the fresh model to rounding and the
+/// same bits whatever was visited before; any other change re-expands the changed
+/// components ([`System::linearize_reusing`]). Without the full system ([`Transverse::full`] is `None`: carrying its
 /// energies into combination coordinates took a tenth of a flexible rebuild). Sweeps and
 /// boundary searches keep one cache per thread.
 ///

@@ -44,7 +44,9 @@ pub fn with_parameter(desc: &Spacecraft, p: Parameter, x: f64) -> Spacecraft {
 /// With the component assembly, the family also keeps the expansions of its members'
 /// components ([`ExpansionCache`], one per thread that uses the family at the same time), so
 /// that a member differing from the previous one in a damper coefficient or a rotor inertia
-/// expands only the changed components; the models are bit for bit those of fresh builds.
+/// is summed from recorded linear maps (nutate-lagrange's `System::linearize_affine`), and one
+/// differing in anything else expands only the changed components; the models equal fresh
+/// builds to rounding, and each member's model is the same whatever was computed before.
 #[derive(Debug, Clone)]
 pub struct Family {
     base: Spacecraft,

@@ -1,7 +1,7 @@
 //! Rigid bodies and particles attached to frames.
 
 use super::check_nonneg;
-use crate::component::{Component, Context, Contribution};
+use crate::component::{Component, Context, Contribution, LinearCoefficients, Part};
 use crate::error::LagrangeError;
 use crate::frame_state::FrameId;
 use crate::frames::Offset;
@@ -161,6 +161,72 @@ impl Component for RigidBody {
         out.add_mass(self.mass, &c);
         Ok(())
     }
+
+    /// The non-zero entries I_ij (i ≤ j, kg m²) of the inertia tensor, row by row: the
+    /// rotational energy ½ ωᵀ I ω is linear in them. The structure holds which entries are
+    /// non-zero, so that a tensor with a new non-zero entry is another structure.
+    fn linear_coefficients(&self) -> Option<LinearCoefficients> {
+        let Self {
+            name,
+            frame,
+            mass,
+            centre,
+            inertia,
+        } = self;
+        let entries = inertia_entries(inertia);
+        let mut structure = CacheKey::new("RigidBody, linear in its inertia")
+            .with(name)
+            .with(frame)
+            .with(mass)
+            .with(centre);
+        for &(i, j) in &entries {
+            structure.push(&(3 * i + j));
+        }
+        Some(LinearCoefficients {
+            structure,
+            values: entries.iter().map(|&(i, j)| inertia[(i, j)]).collect(),
+        })
+    }
+
+    /// Fixed: the translational energy ½ m |v_c|² and the mass; unit k: ω_i ω_j (or ½ ω_i²)
+    /// of the k-th non-zero entry.
+    fn contribute_part(
+        &self,
+        part: Part,
+        ctx: &Context<'_>,
+        out: &mut Contribution,
+    ) -> Result<(), LagrangeError> {
+        let f = ctx.frame(self.frame)?;
+        match part {
+            Part::Fixed => {
+                let c = f.fixed_point(&self.centre);
+                out.add_kinetic(norm2(&rates(&c)).scale(0.5 * self.mass));
+                out.add_mass(self.mass, &c);
+            }
+            Part::Unit(k) => {
+                let &(i, j) = inertia_entries(&self.inertia).get(k).ok_or_else(|| {
+                    LagrangeError::Unsupported {
+                        component: self.name.clone(),
+                        reason: format!("no inertia coefficient {k}"),
+                    }
+                })?;
+                let w = &f.angular_velocity;
+                let mut t = Series::constant(0.0);
+                t.add_product(&w[i], &w[j], if i == j { 0.5 } else { 1.0 });
+                out.add_kinetic(t);
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The positions (i, j), i ≤ j, of the non-zero entries of an inertia tensor, row by row
+/// (the terms [`rotational_energy`] sums).
+fn inertia_entries(inertia: &Matrix3<f64>) -> Vec<(usize, usize)> {
+    (0..3)
+        .flat_map(|i| (i..3).map(move |j| (i, j)))
+        .filter(|&(i, j)| inertia[(i, j)] != 0.0)
+        .collect()
 }
 
 /// A point mass (kg) at `position` relative to a frame's origin (frame axes; may move along

@@ -2,7 +2,7 @@
 //! explicit linear generalized forces (for circulatory terms that no Rayleigh function gives).
 
 use super::check_nonneg;
-use crate::component::{Component, Context, Contribution};
+use crate::component::{Component, Context, Contribution, LinearCoefficients, Part};
 use crate::coords::CoordId;
 use crate::error::LagrangeError;
 use crate::key::CacheKey;
@@ -49,6 +49,36 @@ impl Component for CoordinateInertia {
         let v = ctx.qdot(self.coordinate)?;
         out.add_kinetic((&v * &v).scale(0.5 * self.inertia));
         Ok(())
+    }
+
+    /// The inertia J (kg or kg m²).
+    fn linear_coefficients(&self) -> Option<LinearCoefficients> {
+        Some(single(
+            CacheKey::new("CoordinateInertia, linear").with(&self.coordinate),
+            self.inertia,
+        ))
+    }
+
+    /// Unit: ½ q̇²; nothing fixed.
+    fn contribute_part(
+        &self,
+        part: Part,
+        ctx: &Context<'_>,
+        out: &mut Contribution,
+    ) -> Result<(), LagrangeError> {
+        if part == Part::Unit(0) {
+            let v = ctx.qdot(self.coordinate)?;
+            out.add_kinetic((&v * &v).scale(0.5));
+        }
+        Ok(())
+    }
+}
+
+/// One linear coefficient `value` with the structure `structure`.
+fn single(structure: CacheKey, value: f64) -> LinearCoefficients {
+    LinearCoefficients {
+        structure,
+        values: vec![value],
     }
 }
 
@@ -103,6 +133,30 @@ impl Component for CoordinateSpring {
         out.add_potential((&s * &s).scale(0.5 * self.stiffness));
         Ok(())
     }
+
+    /// The stiffness k (N/m or N m/rad).
+    fn linear_coefficients(&self) -> Option<LinearCoefficients> {
+        Some(single(
+            CacheKey::new("CoordinateSpring, linear")
+                .with(&self.coordinate)
+                .with(&self.free_value),
+            self.stiffness,
+        ))
+    }
+
+    /// Unit: ½ (q − q_free)²; nothing fixed.
+    fn contribute_part(
+        &self,
+        part: Part,
+        ctx: &Context<'_>,
+        out: &mut Contribution,
+    ) -> Result<(), LagrangeError> {
+        if part == Part::Unit(0) {
+            let s = ctx.q(self.coordinate)? - self.free_value;
+            out.add_potential((&s * &s).scale(0.5));
+        }
+        Ok(())
+    }
 }
 
 /// Rayleigh dissipation R = ½ c q̇² on one coordinate (c in N s/m or N m s/rad), e.g. the
@@ -146,6 +200,28 @@ impl Component for CoordinateDamper {
     fn contribute(&self, ctx: &Context<'_>, out: &mut Contribution) -> Result<(), LagrangeError> {
         let v = ctx.qdot(self.coordinate)?;
         out.add_dissipation((&v * &v).scale(0.5 * self.coefficient));
+        Ok(())
+    }
+
+    /// The coefficient c (N s/m or N m s/rad).
+    fn linear_coefficients(&self) -> Option<LinearCoefficients> {
+        Some(single(
+            CacheKey::new("CoordinateDamper, linear").with(&self.coordinate),
+            self.coefficient,
+        ))
+    }
+
+    /// Unit: ½ q̇²; nothing fixed.
+    fn contribute_part(
+        &self,
+        part: Part,
+        ctx: &Context<'_>,
+        out: &mut Contribution,
+    ) -> Result<(), LagrangeError> {
+        if part == Part::Unit(0) {
+            let v = ctx.qdot(self.coordinate)?;
+            out.add_dissipation((&v * &v).scale(0.5));
+        }
         Ok(())
     }
 }

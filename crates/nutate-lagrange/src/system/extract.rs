@@ -11,6 +11,7 @@ use nutate_core::{LinearModel, max_abs};
 
 /// Raw coefficients before splitting: M, C (velocity), Kt (displacement), f0, and the nominal
 /// generalized momenta p0 = ∂L/∂q̇ (compared in time as well).
+#[derive(Clone)]
 pub(super) struct Raw {
     pub(super) time: f64,
     pub(super) m: DMatrix<f64>,
@@ -21,6 +22,7 @@ pub(super) struct Raw {
 }
 
 /// T, U and R of one expansion as dense quadratic forms.
+#[derive(Clone)]
 pub(super) struct Energies {
     kinetic: QuadraticForm,
     potential: QuadraticForm,
@@ -126,7 +128,67 @@ fn by_dense(n: usize, t: &Contribution) -> Blocks {
     (m, c, k, f0, lg.rows(n, n).into_owned())
 }
 
+impl Energies {
+    /// The constants, gradients and Hessians of T, U and R, as slices.
+    pub(super) fn fields(&self) -> [&[f64]; 9] {
+        let [t, u, r] = [&self.kinetic, &self.potential, &self.dissipation];
+        [
+            core::slice::from_ref(&t.constant),
+            t.gradient.as_slice(),
+            t.hessian.as_slice(),
+            core::slice::from_ref(&u.constant),
+            u.gradient.as_slice(),
+            u.hessian.as_slice(),
+            core::slice::from_ref(&r.constant),
+            r.gradient.as_slice(),
+            r.hessian.as_slice(),
+        ]
+    }
+
+    /// [`fields`](Self::fields), mutable.
+    pub(super) fn fields_mut(&mut self) -> [&mut [f64]; 9] {
+        let [t, u, r] = [
+            &mut self.kinetic,
+            &mut self.potential,
+            &mut self.dissipation,
+        ];
+        [
+            core::slice::from_mut(&mut t.constant),
+            t.gradient.as_mut_slice(),
+            t.hessian.as_mut_slice(),
+            core::slice::from_mut(&mut u.constant),
+            u.gradient.as_mut_slice(),
+            u.hessian.as_mut_slice(),
+            core::slice::from_mut(&mut r.constant),
+            r.gradient.as_mut_slice(),
+            r.hessian.as_mut_slice(),
+        ]
+    }
+}
+
 impl Raw {
+    /// M, C, Kt, f0 and p0 as slices.
+    pub(super) fn fields(&self) -> [&[f64]; 5] {
+        [
+            self.m.as_slice(),
+            self.c.as_slice(),
+            self.k.as_slice(),
+            self.f0.as_slice(),
+            self.p0.as_slice(),
+        ]
+    }
+
+    /// [`fields`](Self::fields), mutable.
+    pub(super) fn fields_mut(&mut self) -> [&mut [f64]; 5] {
+        [
+            self.m.as_mut_slice(),
+            self.c.as_mut_slice(),
+            self.k.as_mut_slice(),
+            self.f0.as_mut_slice(),
+            self.p0.as_mut_slice(),
+        ]
+    }
+
     /// The linear system: M, G, D, K, H split from the raw blocks, with the energies of the
     /// same instant.
     pub(super) fn into_linear(self, registry: &CoordinateRegistry, e: Energies) -> LinearSystem {
@@ -153,6 +215,7 @@ impl Raw {
 /// The parts of ∂L/∂q̇ = p₀ + B q + M q̇ whose explicit time derivative enters the equations
 /// (column-major n × n M and B, and p₀), read straight from the stored coefficients of T and
 /// U: each entry is T's minus U's, exactly the entry of the dense L = T − U.
+#[derive(Clone)]
 pub(super) struct MomentumParts {
     pub(super) m: DMatrix<f64>,
     pub(super) b: DMatrix<f64>,
@@ -194,6 +257,21 @@ impl MomentumParts {
         }
         // Each upper entry sums the same terms in the same order as its mirror image.
         self.m.fill_upper_triangle_with_lower_triangle();
+    }
+
+    /// M, B and p₀ as slices.
+    pub(super) fn fields(&self) -> [&[f64]; 3] {
+        self.parts()
+    }
+
+    /// [`fields`](Self::fields), mutable.
+    pub(super) fn fields_mut(&mut self) -> [&mut [f64]; 3] {
+        self.parts_mut()
+    }
+
+    /// Whether every entry is zero.
+    pub(super) fn is_zero(&self) -> bool {
+        self.parts().iter().all(|x| x.iter().all(|&v| v == 0.0))
     }
 
     /// `self = f(self, other)` entry by entry.

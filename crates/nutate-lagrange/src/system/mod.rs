@@ -13,8 +13,11 @@ use nalgebra::{DMatrix, Vector3};
 use nutate_core::max_abs;
 use std::rc::Rc;
 
+mod affine;
 mod extract;
 mod reuse;
+
+pub(crate) use affine::AffineRecord;
 
 use extract::{MomentumParts, Raw, extract};
 
@@ -314,8 +317,19 @@ impl System {
         c: &dyn Component,
         ctx: &Context<'_>,
     ) -> Result<Contribution, LagrangeError> {
+        self.checked_contribution(c, ctx, |out| c.contribute(ctx, out))
+    }
+
+    /// What `contribute` writes into an empty contribution, checked to be finite (errors
+    /// naming `c`, or the first singular frame).
+    fn checked_contribution(
+        &self,
+        c: &dyn Component,
+        ctx: &Context<'_>,
+        contribute: impl FnOnce(&mut Contribution) -> Result<(), LagrangeError>,
+    ) -> Result<Contribution, LagrangeError> {
         let mut part = Contribution::new(self.registry.len());
-        c.contribute(ctx, &mut part)?;
+        contribute(&mut part)?;
         if let Some(what) = part.first_non_finite() {
             // Name the first singular frame if there is one: it is the cause.
             if let Some(k) = ctx.frames.iter().position(|f| !f.is_finite()) {
@@ -526,27 +540,18 @@ impl System {
         let half_plus = expand(t + 0.5 * h)?;
         let half_minus = expand(t - 0.5 * h)?;
         let n = self.registry.len();
-        // Richardson: (4·D(h/2) − D(h))/3 with central differences D, formed entry by entry
-        // in three reused buffers.
-        let (s_half, s_full) = (4.0 / h, 1.0 / (2.0 * h));
-        let mut rate = MomentumParts::of(&half_plus.total, n);
-        let mut other = MomentumParts::of(&half_minus.total, n);
-        rate.combine(&other, |a, b| (a - b) * s_half);
-        let mut full = MomentumParts::of(&plus.total, n);
-        other.refill(&minus.total);
-        full.combine(&other, |a, b| (a - b) * s_full);
-        rate.combine(&full, |a, b| (a - b) / 3.0);
-        // Rounding in the coefficients (~1e2 ε of their scale) divided by h is the resolution
-        // of these differences; anything below 1e3 ε·scale/h is noise and is set to zero so
-        // that time-independent systems get exactly time-independent equations.
+        let (mut rate, mut other) = explicit_time_rates(
+            n,
+            h,
+            [
+                &plus.total,
+                &minus.total,
+                &half_plus.total,
+                &half_minus.total,
+            ],
+        );
         other.refill(&e0.total);
-        let floor = 1e3 * f64::EPSILON * other.amax() / h;
-        rate.clean(floor);
-        raw.c += &rate.m;
-        raw.k += &rate.b;
-        for i in 0..n {
-            raw.f0[i] -= rate.p0[i];
-        }
+        add_explicit_time_terms(&mut raw, &mut rate, &other, h);
         Ok((raw, true))
     }
 
@@ -574,6 +579,41 @@ impl System {
             })
             .fold(0.0, f64::max);
         if max_rate > 0.0 { 1.0 / max_rate } else { 1.0 }
+    }
+}
+
+/// The explicit time derivatives of the momentum parts Ṁ, Ḃ, ṗ₀ at an instant, from the
+/// totals at `[t + h, t − h, t + h/2, t − h/2]`: Richardson's (4·D(h/2) − D(h))/3 with central
+/// differences D, formed entry by entry in three reused buffers; with the third buffer (free
+/// for the caller to refill).
+fn explicit_time_rates(
+    n: usize,
+    h: f64,
+    [plus, minus, half_plus, half_minus]: [&Contribution; 4],
+) -> (MomentumParts, MomentumParts) {
+    let (s_half, s_full) = (4.0 / h, 1.0 / (2.0 * h));
+    let mut rate = MomentumParts::of(half_plus, n);
+    let mut other = MomentumParts::of(half_minus, n);
+    rate.combine(&other, |a, b| (a - b) * s_half);
+    let mut full = MomentumParts::of(plus, n);
+    other.refill(minus);
+    full.combine(&other, |a, b| (a - b) * s_full);
+    rate.combine(&full, |a, b| (a - b) / 3.0);
+    (rate, other)
+}
+
+/// Adds the explicit-time terms `rate` (Ṁ q̇ + Ḃ q + ṗ₀ of d/dt ∂L/∂q̇) to the coefficients,
+/// after setting to zero what is below their resolution: rounding in the coefficients (~1e2 ε
+/// of their scale, the largest of the instant's momentum parts `parts`) divided by the step
+/// h. Anything below 1e3 ε·scale/h is noise, so that time-independent systems get exactly
+/// time-independent equations.
+fn add_explicit_time_terms(raw: &mut Raw, rate: &mut MomentumParts, parts: &MomentumParts, h: f64) {
+    let floor = 1e3 * f64::EPSILON * parts.amax() / h;
+    rate.clean(floor);
+    raw.c += &rate.m;
+    raw.k += &rate.b;
+    for i in 0..raw.f0.len() {
+        raw.f0[i] -= rate.p0[i];
     }
 }
 

@@ -59,7 +59,7 @@ impl System {
     /// A description of the coordinates, frames and instants (everything a component's
     /// contribution depends on besides the component); `None` if a frame has an undescribed
     /// custom angle.
-    fn model_key(&self) -> Option<CacheKey> {
+    pub(super) fn model_key(&self) -> Option<CacheKey> {
         let described = self
             .frames
             .iter()

@@ -205,3 +205,129 @@ fn the_model_key_compares_numbers_by_their_bits() {
     assert_eq!(cache.expanded(), 2 * expanded, "−0 is another model");
     assert_eq!(lin, build(-0.0).linearize().unwrap());
 }
+
+/// The largest entry-by-entry difference of the matrices and nominal forces of two linear
+/// systems, relative to the largest entry of each matrix.
+fn relative_difference(a: &LinearSystem, b: &LinearSystem) -> f64 {
+    use nutate_lagrange::MatrixKind;
+    let mut worst: f64 = 0.0;
+    for kind in MatrixKind::ALL {
+        let (x, y) = (a.model.matrix(kind), b.model.matrix(kind));
+        worst = worst.max((x - y).amax() / y.amax().max(f64::MIN_POSITIVE));
+    }
+    let f = (&a.nominal_force - &b.nominal_force).amax();
+    worst.max(f / b.mass.amax())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(24))]
+
+    /// Rebuilds summed from recorded linear maps (`linearize_affine`) equal fresh builds to
+    /// rounding whatever changed, and the same model gives the same bits whatever was visited
+    /// before. Damper, rotor, fuel and platform parameters are linear coefficients (a
+    /// platform's principal moments are; its mass and the damper mass are not, and re-record);
+    /// a new spin rate is a new structure.
+    ///
+    /// Tolerance: each coefficient is a sum of a few dozen products added in another order
+    /// than the fresh build's, a rounding of ~1e-15 of its matrix's largest entry; 1e-12 leaves
+    /// a thousandfold margin and fails on any physical difference (a coefficient entering
+    /// nonlinearly is off by O(1)).
+    #[test]
+    fn affine_rebuilds_equal_fresh_builds_to_rounding(
+        steps in prop::collection::vec((0usize..6, 0.5..2.0f64), 1..5),
+    ) {
+        let mut ex = DualSpinExample::default();
+        let mut cache = ExpansionCache::new();
+        let affine = |ex: &DualSpinExample, cache: &mut ExpansionCache| {
+            ex.build().unwrap().linearize_affine(cache).unwrap()
+        };
+        let first = affine(&ex, &mut cache);
+        prop_assert!(relative_difference(&first, &fresh(&ex)) <= 1e-12);
+        for (which, k) in steps {
+            vary(&mut ex, which, k);
+            let lin = affine(&ex, &mut cache);
+            prop_assert!(relative_difference(&lin, &fresh(&ex)) <= 1e-12);
+            let mut other = ExpansionCache::new();
+            prop_assert_eq!(&lin, &affine(&ex, &mut other), "independent of the history");
+        }
+    }
+}
+
+/// A damper-coefficient change is summed from the maps with no expansion; a component that
+/// declares a coefficient it does not enter linearly is caught where the maps are recorded,
+/// and its structure is linearized through the expansion record instead.
+#[test]
+fn a_broken_linearity_promise_falls_back_to_expanding() {
+    use nutate_lagrange::{
+        Component, Context, Contribution, LagrangeError, LinearCoefficients, Part,
+    };
+    let mut ex = DualSpinExample::default();
+    let mut cache = ExpansionCache::new();
+    ex.build().unwrap().linearize_affine(&mut cache).unwrap();
+    let expanded = cache.expanded();
+    ex.damper_coefficient *= 3.0;
+    let lin = ex.build().unwrap().linearize_affine(&mut cache).unwrap();
+    assert_eq!(cache.expanded(), expanded, "nothing expanded");
+    assert_eq!(cache.re_evaluated(), 2);
+    assert!(relative_difference(&lin, &fresh(&ex)) <= 1e-12);
+
+    /// U = ½ k² q², declared linear in k.
+    struct Squared {
+        q: nutate_lagrange::CoordId,
+        k: f64,
+    }
+    impl Component for Squared {
+        fn name(&self) -> &str {
+            "squared"
+        }
+        fn contribute(
+            &self,
+            ctx: &Context<'_>,
+            out: &mut Contribution,
+        ) -> Result<(), LagrangeError> {
+            let q = ctx.q(self.q)?;
+            out.add_potential((&q * &q).scale(0.5 * self.k * self.k));
+            Ok(())
+        }
+        fn cache_key(&self) -> Option<nutate_lagrange::CacheKey> {
+            Some(
+                nutate_lagrange::CacheKey::new("Squared")
+                    .with(&self.q)
+                    .with(&self.k),
+            )
+        }
+        fn linear_coefficients(&self) -> Option<LinearCoefficients> {
+            Some(LinearCoefficients {
+                structure: nutate_lagrange::CacheKey::new("Squared").with(&self.q),
+                values: vec![self.k],
+            })
+        }
+        fn contribute_part(
+            &self,
+            part: Part,
+            ctx: &Context<'_>,
+            out: &mut Contribution,
+        ) -> Result<(), LagrangeError> {
+            if part == Part::Unit(0) {
+                let q = ctx.q(self.q)?;
+                out.add_potential((&q * &q).scale(0.5));
+            }
+            Ok(())
+        }
+    }
+    let build = |k: f64| {
+        let mut sys = nutate_lagrange::System::new();
+        let q = sys.add_coordinate("q", "demo").unwrap();
+        sys.add(nutate_lagrange::components::CoordinateInertia::new(q, 2.0).unwrap());
+        sys.add(Squared { q, k });
+        sys
+    };
+    let mut cache = ExpansionCache::new();
+    for k in [3.0, 5.0] {
+        let lin = build(k).linearize_affine(&mut cache).unwrap();
+        assert_eq!(lin, build(k).linearize().unwrap(), "k = {k}");
+        assert!((lin.stiffness[(0, 0)] - k * k).abs() <= 1e-12 * k * k);
+    }
+    // CoordinateInertia is linear too, but the structure's maps were refused as a whole.
+    assert_eq!(cache.re_evaluated(), 0);
+}

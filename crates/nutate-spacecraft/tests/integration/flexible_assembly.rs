@@ -263,13 +263,20 @@ fn wing_modes_of_another_array_are_refused() {
     assert!(rigid.resolve_with(modes).is_err());
 }
 
-/// A recorded rebuild (`transverse_reusing`, the path of sweeps and boundaries) gives the
-/// fresh assembly's transverse model, coupling report and modal split bit for bit, without
-/// the full system; the fresh one keeps the full system, whose energies' Hessians are in the
-/// same (combination) coordinates as its matrices and whose mass matrix is their kinetic
-/// energy's rate block.
+/// A recorded rebuild (`transverse_reusing`, the path of sweeps and boundaries: the
+/// equations summed from recorded linear maps) gives the fresh assembly's transverse model to
+/// rounding, the same coupling structure and modal split, and the same numbers bit for bit
+/// every time (the sum does not depend on what was visited before), without the full system;
+/// the fresh one keeps the full system, whose energies' Hessians are in the same
+/// (combination) coordinates as its matrices and whose mass matrix is their kinetic energy's
+/// rate block.
+///
+/// Tolerance: each entry is a sum of a few dozen products added in another order than the
+/// fresh build's, a rounding of ~1e-15 of the largest entry of its matrix; 1e-12 leaves a
+/// thousandfold margin and still fails on any physical difference.
 #[test]
 fn a_recorded_rebuild_is_the_fresh_one_without_the_full_system() {
+    use nutate_core::MatrixKind;
     for (name, desc) in [
         ("rigid", Spacecraft::default()),
         ("(2,2,1)", flexible(Preset::Low, (2, 2, 1), 0.0)),
@@ -277,14 +284,34 @@ fn a_recorded_rebuild_is_the_fresh_one_without_the_full_system() {
         let sat = desc.resolve().unwrap();
         let fresh = nutate_spacecraft::component::transverse(&sat).unwrap();
         let mut cache = nutate_lagrange::ExpansionCache::new();
+        let first = nutate_spacecraft::component::transverse_reusing(&sat, &mut cache).unwrap();
         for _ in 0..2 {
             let recorded =
                 nutate_spacecraft::component::transverse_reusing(&sat, &mut cache).unwrap();
-            assert_eq!(recorded.model, fresh.model, "{name}");
-            assert_eq!(recorded.builder_coupling, fresh.builder_coupling, "{name}");
+            assert_eq!(
+                recorded.model, first.model,
+                "{name}: the same sum every time"
+            );
+            assert_eq!(
+                recorded.model.coordinates, fresh.model.coordinates,
+                "{name}"
+            );
+            for kind in MatrixKind::ALL {
+                let (a, b) = (recorded.model.matrix(kind), fresh.model.matrix(kind));
+                let scale = b.amax().max(f64::MIN_POSITIVE);
+                assert!((a - b).amax() <= 1e-12 * scale, "{name}: {kind:?}");
+            }
+            let pairs =
+                |c: &Option<nutate_lagrange::CouplingReport>| c.as_ref().map(|c| c.blocks.clone());
+            assert_eq!(
+                pairs(&recorded.builder_coupling),
+                pairs(&fresh.builder_coupling),
+                "{name}"
+            );
             assert_eq!(recorded.modal_decoupling, fresh.modal_decoupling, "{name}");
             assert!(recorded.full.is_none(), "{name}");
         }
+        assert!(cache.re_evaluated() >= 3, "{name}: summed from the maps");
         let full = fresh
             .full
             .expect("the fresh assembly keeps the full system");
