@@ -28,7 +28,6 @@
 //! assert!((lin.stiffness[(0, 0)] / lin.mass[(0, 0)] - 4.0).abs() < 1e-12);
 //! ```
 
-mod cache;
 mod component;
 pub mod components;
 mod coords;
@@ -45,7 +44,6 @@ mod series;
 mod shared;
 mod system;
 
-pub use cache::ExpansionCache;
 pub use component::{Component, Context, Contribution, LinearCoefficients, Part, debug_key};
 pub use coords::{CoordId, Coordinate, CoordinateRegistry};
 pub use coupling::{CouplingEntry, CouplingReport, GroupLink};
@@ -57,4 +55,4 @@ pub use key::{CacheKey, KeyPart};
 pub use linear::{LinearSystem, MatrixKind, QuadraticForm};
 pub use nutate_kinematics::{Axis, EulerSequence};
 pub use series::Series;
-pub use system::{CHECK_TOLERANCE, Expansion, System};
+pub use system::{CHECK_TOLERANCE, Expansion, ExpansionCache, System};

@@ -11,11 +11,11 @@
 //! a fresh linearization (time independence, M positive definite, nominal residual) are run on
 //! that sum.
 
+use super::ExpansionCache;
 use super::extract::{Energies, MomentumParts, Raw, energies, extract};
 use super::{
     Expansion, System, add_explicit_time_terms, check_mass, compare_in_time, explicit_time_rates,
 };
-use crate::cache::ExpansionCache;
 use crate::component::{Component, Contribution, Part};
 use crate::error::LagrangeError;
 use crate::key::CacheKey;

@@ -14,10 +14,12 @@ use nutate_core::max_abs;
 use std::rc::Rc;
 
 mod affine;
+mod cache;
 mod extract;
 mod reuse;
 
-pub(crate) use affine::AffineRecord;
+use affine::AffineRecord;
+pub use cache::ExpansionCache;
 
 use extract::{MomentumParts, Raw, extract};
 

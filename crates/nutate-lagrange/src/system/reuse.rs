@@ -1,7 +1,7 @@
 //! Linearization that reuses recorded expansions ([`ExpansionCache`]).
 
+use super::ExpansionCache;
 use super::{Expansion, System};
-use crate::cache::ExpansionCache;
 use crate::component::{Context, Contribution};
 use crate::error::LagrangeError;
 use crate::key::CacheKey;

@@ -15,11 +15,11 @@
 //! [`System::linearize_affine`](crate::System::linearize_affine), which sums them instead of
 //! expanding when only coefficients a model is linear in changed (docs/lagrange.md §9.7).
 
+use super::AffineRecord;
 use crate::component::Contribution;
 use crate::frame_state::FrameState;
 use crate::key::CacheKey;
 use crate::shared::Shared;
-use crate::system::AffineRecord;
 
 /// Recorded expansions of one model topology (see the module documentation). Create one per
 /// sweep and pass it to [`System::linearize_reusing`](crate::System::linearize_reusing) for
