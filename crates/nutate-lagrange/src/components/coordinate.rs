@@ -67,11 +67,15 @@ impl Component for CoordinateInertia {
         out: &mut Contribution,
     ) -> Result<(), LagrangeError> {
         if part == Part::Unit(0) {
-            let v = ctx.qdot(self.coordinate)?;
-            out.add_kinetic((&v * &v).scale(0.5));
+            out.add_kinetic(half_square(&ctx.qdot(self.coordinate)?));
         }
         Ok(())
     }
+}
+
+/// ½ x², the unit part of the three one-coefficient components above and below.
+fn half_square(x: &Series) -> Series {
+    (x * x).scale(0.5)
 }
 
 /// One linear coefficient `value` with the structure `structure`.
@@ -152,8 +156,7 @@ impl Component for CoordinateSpring {
         out: &mut Contribution,
     ) -> Result<(), LagrangeError> {
         if part == Part::Unit(0) {
-            let s = ctx.q(self.coordinate)? - self.free_value;
-            out.add_potential((&s * &s).scale(0.5));
+            out.add_potential(half_square(&(ctx.q(self.coordinate)? - self.free_value)));
         }
         Ok(())
     }
@@ -219,8 +222,7 @@ impl Component for CoordinateDamper {
         out: &mut Contribution,
     ) -> Result<(), LagrangeError> {
         if part == Part::Unit(0) {
-            let v = ctx.qdot(self.coordinate)?;
-            out.add_dissipation((&v * &v).scale(0.5));
+            out.add_dissipation(half_square(&ctx.qdot(self.coordinate)?));
         }
         Ok(())
     }

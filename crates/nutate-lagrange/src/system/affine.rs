@@ -167,7 +167,7 @@ impl System {
             };
         }
         let lin = self.linearize_reusing(cache)?;
-        let maps = self.record_maps(cache)?;
+        let maps = self.record_maps(cache, &values)?;
         let (maps, result) = match self.evaluate(&maps, &values) {
             Ok(sum) if self.agrees(&sum, &lin) => {
                 cache.count_re_evaluation();
@@ -204,21 +204,23 @@ impl System {
 
     /// The linear maps of this model's structure: the fixed pieces (every component without
     /// linear coefficients whole, the others' fixed parts, the mass-centre correction and
-    /// gravity) and every unit, at every instant a linearization may read. The frames and the
+    /// gravity) and every unit, at every instant a linearization may read; `values` are the
+    /// components' linear coefficients (of [`affine_key`](Self::affine_key)), read for their
+    /// number only. The frames and the
     /// contributions of components without linear coefficients come from `cache`'s record of
     /// the linearization just made (the same numbers a fresh expansion gives).
-    fn record_maps(&self, cache: &mut ExpansionCache) -> Result<Maps, LagrangeError> {
+    fn record_maps(
+        &self,
+        cache: &mut ExpansionCache,
+        values: &[Vec<f64>],
+    ) -> Result<Maps, LagrangeError> {
         let h = self.time_step();
         let n = self.components.len();
         let times: Vec<f64> = core::iter::once(self.reference_time)
             .chain(self.sample_times())
             .flat_map(|t| [t, t + h, t - h, t + 0.5 * h, t - 0.5 * h])
             .collect();
-        let counts: Vec<usize> = self
-            .components
-            .iter()
-            .map(|c| c.linear_coefficients().map_or(0, |l| l.values.len()))
-            .collect();
+        let counts: Vec<usize> = values.iter().map(Vec::len).collect();
         let keys: Vec<Option<CacheKey>> = self.components.iter().map(|c| c.cache_key()).collect();
         let pool = Series::thread_pool();
         let mut fixed = Vec::with_capacity(times.len());
