@@ -37,6 +37,7 @@ mod linear;
 mod max_abs;
 mod modal;
 pub mod ode;
+mod rounding;
 pub mod serde_rows;
 mod state;
 mod traits;

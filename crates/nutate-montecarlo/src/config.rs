@@ -221,8 +221,10 @@ pub struct MonteCarloConfig {
     /// Histogram bins of the decay-time and growth-rate spreads.
     pub bins: usize,
     /// Which assembly builds each sample's model of the paper's satellite (default: the
-    /// reference assembly the sweeps and boundary searches use, tested equal to the component
-    /// assembly); a `[vehicle]` is always assembled by the component builder.
+    /// component builder, the one assembly path of the sweeps and boundary searches; the
+    /// hand-derived `reference` oracle, tested equal to it, is faster where a sample changes
+    /// more than the coefficients the builder re-evaluates); a `[vehicle]` is always
+    /// assembled by the component builder.
     pub assembly: AssemblyKind,
     /// What to do with unphysical samples.
     pub invalid_samples: InvalidSamples,
@@ -237,7 +239,7 @@ impl Default for MonteCarloConfig {
             seed: 1,
             confidence: 0.95,
             bins: 30,
-            assembly: AssemblyKind::Reference,
+            assembly: AssemblyKind::Lagrange,
             invalid_samples: InvalidSamples::Error,
             parameters: Vec::new(),
         }

@@ -29,6 +29,14 @@ fn zero_width_distributions_reproduce_the_deterministic_analysis() {
         Uncertain::uniform("satellite.spin_rate", 7.65, 7.65),
         Uncertain::log_normal("satellite.fuel.viscosity", None, 0.0),
     ]);
+    // The hand-derived oracle, whose every build is the same function of the description:
+    // bit-for-bit equality tests the sampling machinery alone (the default component
+    // assembly re-evaluates recorded maps, equal to rounding:
+    // `samples_through_the_builder_equal_their_analyses_to_rounding`).
+    let cfg = MonteCarloConfig {
+        assembly: AssemblyKind::Reference,
+        ..cfg
+    };
     let plan = Plan::new(&base, &cfg).unwrap();
     let samples = plan.run(0, 5, &no_progress).unwrap();
     let reference = analyze(
@@ -204,7 +212,7 @@ fn configuration_errors_name_the_field() {
 /// Keys in six sections (list entries, an optional given its centre, the wing, an integer
 /// mode count that no real draw fits, a spread wide enough for unphysical samples), so that
 /// every kind of sample occurs.
-fn many_sections_plan(seed: u64) -> Plan {
+fn many_sections_plan(seed: u64, assembly: AssemblyKind) -> Plan {
     let base = Spacecraft::default();
     let mut cfg = config(vec![
         Uncertain::log_normal(CD, None, 1.0),
@@ -217,6 +225,7 @@ fn many_sections_plan(seed: u64) -> Plan {
     ]);
     cfg.seed = seed;
     cfg.invalid_samples = InvalidSamples::Discard;
+    cfg.assembly = assembly;
     Plan::new(&base, &cfg).unwrap()
 }
 
@@ -225,7 +234,7 @@ fn section_descriptions_equal_the_whole_tree_read_back() {
     // The per-sample description re-reads only the sections of the keys; the definition is
     // the whole description's JSON tree with the values set, read back. Same value, same
     // error, for every sample (valid or not).
-    let plan = many_sections_plan(3);
+    let plan = many_sections_plan(3, AssemblyKind::Reference);
     assert!(plan.reads_sections());
     let (mut valid, mut invalid) = (0, 0);
     for index in 0..300 {
@@ -277,12 +286,53 @@ fn section_descriptions_equal_the_whole_tree_read_back() {
     );
 }
 
+/// The default assembly (the component builder, each thread re-evaluating the maps it
+/// recorded) gives each sample the deterministic analysis of its description to rounding.
+/// Tolerances: the re-evaluated matrices equal a fresh build's to 1e-12 of each matrix's
+/// largest entry (nutate-spacecraft's `affine_rebuilds_equal_fresh_builds_to_rounding`); the
+/// nutation eigenvalue is well separated (conditioning ~1), so 1e-9 relative is a
+/// thousandfold margin. The largest growth rate is often the fuel's neutral co-rotating mode,
+/// zero to rounding (±1e-15 s⁻¹), so it is compared absolutely, to 1e-12 s⁻¹, far below the
+/// verdict's ε = 1e-9 s⁻¹.
+#[test]
+fn samples_through_the_builder_equal_their_analyses_to_rounding() {
+    let plan = many_sections_plan(8, AssemblyKind::Lagrange);
+    let samples = plan.run(0, 40, &no_progress).unwrap();
+    let mut compared = 0;
+    for e in &samples.evaluations {
+        let Some(o) = e.outcome else { continue };
+        let desc = plan.description_from_tree(&e.values).unwrap();
+        let rep = analyze(&desc, &AnalysisOptions::default()).unwrap();
+        let n = rep.nutation();
+        assert_eq!(o.stable, rep.verdict.is_stable(), "sample {}", e.index);
+        for (what, a, b) in [
+            ("Re N", o.nutation_re, n.re),
+            ("Im N", o.nutation_frequency, n.frequency),
+            ("decay time", o.decay_time, n.decay_time),
+        ] {
+            assert!(
+                (a - b).abs() <= 1e-9 * b.abs(),
+                "sample {}: {what} {a:e} vs {b:e}",
+                e.index
+            );
+        }
+        let (g, h) = (o.max_growth_rate, rep.verdict.max_growth_rate);
+        assert!(
+            (g - h).abs() <= 1e-12 + 1e-9 * h.abs(),
+            "sample {}: max growth {g:e} vs {h:e}",
+            e.index
+        );
+        compared += 1;
+    }
+    assert!(compared > 10, "{compared}");
+}
+
 #[test]
 fn sample_outcomes_equal_the_single_sample_analysis() {
     // Each sample's outcome is the deterministic analysis of its description (the whole
     // tree read back, then analysed as `analyze` does with the reference assembly), bit
     // for bit.
-    let plan = many_sections_plan(8);
+    let plan = many_sections_plan(8, AssemblyKind::Reference);
     let samples = plan.run(0, 60, &no_progress).unwrap();
     let options = AnalysisOptions {
         assembly: AssemblyKind::Reference,

@@ -566,7 +566,10 @@ fn transverse_of(
         modal_decoupling = Some(split);
     }
     let coupling = CouplingReport::of(&full, 1e-12);
-    let model = full.select(&picked)?;
+    let mut model = full.select(&picked)?;
+    // The exact zeros of the physics (which the hand model has) back where the frames and
+    // the combinations left rounding: they decide the state matrix's blocks.
+    model.drop_rounding_couplings();
     let full = keep_full.then(|| match &basis {
         Some(t) => combined_forms(&lin, t, full),
         None => LinearSystem { model: full, ..lin },

@@ -11,7 +11,7 @@
 //!   centre, inertias, Eq. 3's nutation frequency, the tuned damper, the fuel friction and,
 //!   for flexible wings, the wing modes.
 //! * [`ComponentAssembly`] (the `nutate-lagrange` energy builder, the main path) and
-//!   [`ReferenceAssembly`] (the hand-derived model, the test oracle and fast path of sweeps),
+//!   [`ReferenceAssembly`] (the hand-derived model, the test oracle),
 //!   both [`nutate_core::Assembler`]s giving a [`Transverse`] model.
 //!
 //! ```

@@ -9,10 +9,11 @@ use serde::{Deserialize, Serialize};
 
 /// Which assembly builds the transverse model.
 ///
-/// Who uses which: single analyses (`nutate eigen`, `nutate_stability::analyze` by default)
-/// use [`AssemblyKind::Lagrange`]; the sweeps, the boundary searches and the figure series use
-/// [`AssemblyKind::Reference`], which gives the same matrices (tested to 1e-10 of each matrix,
-/// rigid and flexible) at a fraction of the cost.
+/// Who uses which: everything — single analyses, sweeps, boundary searches, the figure
+/// series of `nutate reproduce` — uses [`AssemblyKind::Lagrange`], the one assembly path.
+/// [`AssemblyKind::Reference`], the hand-derived model of the paper's topology, is the test
+/// oracle (the same matrices, tested to 1e-10 of each matrix, rigid and flexible), reachable
+/// with `nutate eigen --assembly reference`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum AssemblyKind {

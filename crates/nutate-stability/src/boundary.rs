@@ -237,7 +237,7 @@ impl CdSearch {
 /// # Errors
 /// Description or eigen failures.
 pub fn cd_band(desc: &Spacecraft, opts: &BoundaryOptions) -> Result<CdBand, StabilityError> {
-    cd_band_of(&Family::new(desc, AssemblyKind::Reference)?, opts)
+    cd_band_of(&Family::new(desc, AssemblyKind::Lagrange)?, opts)
 }
 
 /// The c_d band at the R and ω_s of `family`'s base, for sweeps that make the family (and
@@ -395,7 +395,7 @@ pub fn best_growth(
     desc: &Spacecraft,
     opts: &BoundaryOptions,
 ) -> Result<(f64, f64), StabilityError> {
-    best_growth_of(&Family::new(desc, AssemblyKind::Reference)?, opts)
+    best_growth_of(&Family::new(desc, AssemblyKind::Lagrange)?, opts)
 }
 
 /// [`best_growth`] at the base of an existing family.
@@ -434,7 +434,7 @@ pub fn lowest_stabilizable_ratio(
     lo: f64,
     hi: f64,
 ) -> Result<f64, StabilityError> {
-    lowest_stabilizable_ratio_of(&Family::new(desc, AssemblyKind::Reference)?, opts, lo, hi)
+    lowest_stabilizable_ratio_of(&Family::new(desc, AssemblyKind::Lagrange)?, opts, lo, hi)
 }
 
 /// [`lowest_stabilizable_ratio`] of a family (its assembly and wing modes).

@@ -153,11 +153,12 @@ impl Records {
 }
 
 impl Family {
-    /// The family of `base` (validated here, once), assembled by `assembly`. Asked for the
-    /// hand-derived [`AssemblyKind::Reference`] (the fast path of sweeps and boundaries) on a
-    /// description outside the paper's topology ([`nutate_spacecraft::reference::covers`]),
-    /// the family uses the component assembly instead: both give the same matrices where
-    /// both apply, so a description `config check` accepts is never refused here.
+    /// The family of `base` (validated here, once), assembled by `assembly`: the component
+    /// builder ([`AssemblyKind::Lagrange`], the main path of every sweep and boundary), or the
+    /// hand-derived oracle [`AssemblyKind::Reference`]. Asked for the oracle on a description
+    /// outside the paper's topology ([`nutate_spacecraft::reference::covers`]), the family
+    /// uses the component assembly instead: both give the same matrices where both apply, so
+    /// a description `config check` accepts is never refused here.
     ///
     /// # Errors
     /// Every problem of the description; mode-shape failures.

@@ -47,8 +47,8 @@ pub struct NutationPath {
 }
 
 impl NutationPath {
-    /// A path along `param` through `family` (its reference assembly is the fast path, tested
-    /// equal to the component assembly).
+    /// A path along `param` through `family` (assembled as the family is: the component
+    /// builder on the main path, the hand-derived model when a test asks for the oracle).
     ///
     /// # Errors
     /// [`StabilityError::InvalidSetting`] for a damper-coefficient path without an active
@@ -84,12 +84,12 @@ impl NutationPath {
         })
     }
 
-    /// A path along `param` from the description `base`, with the reference assembly.
+    /// A path along `param` from the description `base`, assembled by the component builder (the main path).
     ///
     /// # Errors
     /// As [`Family::new`] and [`Self::new`].
     pub fn of(base: &Spacecraft, param: Parameter) -> Result<Self, StabilityError> {
-        Self::new(Family::new(base, AssemblyKind::Reference)?, param)
+        Self::new(Family::new(base, AssemblyKind::Lagrange)?, param)
     }
 
     /// The satellite resolved once for a damper-coefficient path (`None` for other paths).

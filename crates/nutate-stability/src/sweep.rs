@@ -52,8 +52,8 @@ pub struct SweepPoint {
 }
 
 /// Full eigen-analysis on the grid R × ω_s × c_d (every combination), in parallel, with the
-/// reference assembly (tested equal to the component assembly) and the wing modes computed
-/// once.
+/// component assembly (its records re-evaluated from point to point) and the wing modes
+/// computed once.
 ///
 /// # Errors
 /// The first failing point.
@@ -64,7 +64,7 @@ pub fn grid(
     cds: &[f64],
     progress: Progress<'_>,
 ) -> Result<Vec<SweepPoint>, StabilityError> {
-    let family = Family::new(desc, AssemblyKind::Reference)?;
+    let family = Family::new(desc, AssemblyKind::Lagrange)?;
     let mut jobs = Vec::new();
     for &r in ratios {
         for &w in spin_rates {

@@ -15,10 +15,10 @@ use nutate_stability::boundary::BoundaryOptions;
 use nutate_stability::sweep::{self, linspace};
 use nutate_stability::{AnalysisOptions, analyze};
 
-/// The single analyses of the report use the hand-derived model, as the sweeps do (the two
-/// assemblies are tested equal to rounding; this keeps every number on one path).
-const REFERENCE: AnalysisOptions = AnalysisOptions {
-    assembly: AssemblyKind::Reference,
+/// The single analyses of the report use the component assembly, as the sweeps do (one
+/// assembly path; the hand-derived model is the test oracle).
+const MAIN_PATH: AnalysisOptions = AnalysisOptions {
+    assembly: AssemblyKind::Lagrange,
     solver: nutate_stability::Solver::Auto,
 };
 
@@ -35,9 +35,9 @@ pub fn model_checks(ctx: &Ctx) -> Result<Outcome> {
     let mut undamped = desc.clone();
     undamped.satellite.damper.mode = BodyMode::Locked;
     undamped.satellite.fuel.mode = BodyMode::Locked;
-    let rep = analyze(&undamped, &REFERENCE)?;
+    let rep = analyze(&undamped, &MAIN_PATH)?;
     let rel = (rep.nutation().frequency / rep.eq3_nutation_frequency - 1.0).abs();
-    let damped = analyze(desc, &REFERENCE)?;
+    let damped = analyze(desc, &MAIN_PATH)?;
     let rel_damped = (damped.nutation().frequency / damped.eq3_nutation_frequency - 1.0).abs();
     // 1e-9: a closed form against an eigen-solve with residual ≤ 1e-9.
     data.findings.push(Finding {

@@ -192,7 +192,7 @@ struct RigidRun {
 fn rigid_run(ctx: &Ctx) -> Result<RigidRun> {
     let desc = &ctx.inputs.spacecraft;
     let options = AnalysisOptions {
-        assembly: AssemblyKind::Reference,
+        assembly: AssemblyKind::Lagrange,
         solver: Solver::Auto,
     };
     let report = analyze(desc, &options)?;

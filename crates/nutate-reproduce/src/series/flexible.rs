@@ -61,7 +61,7 @@ impl ArrayKind {
         };
         let mut satellite = base.clone();
         satellite.flexible = flexible.unwrap_or_default();
-        Family::new(&Spacecraft::new(satellite, array), AssemblyKind::Reference)
+        Family::new(&Spacecraft::new(satellite, array), AssemblyKind::Lagrange)
     }
 }
 
@@ -223,7 +223,7 @@ pub fn performance(
     satellite.flexible = flex.filter(|f| f.enabled).cloned().unwrap_or_default();
     let ev = Family::new(
         &Spacecraft::new(satellite, ArrayConfig::default()),
-        AssemblyKind::Reference,
+        AssemblyKind::Lagrange,
     )?;
     spin_rates
         .iter()

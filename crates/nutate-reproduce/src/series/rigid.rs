@@ -54,13 +54,13 @@ pub fn fig5(
         spin_rates,
         opts,
         progress,
-        AssemblyKind::Reference,
+        AssemblyKind::Lagrange,
     )
 }
 
-/// [`fig5`] with the members assembled by `assembly` (the hand model, where it covers the
-/// description, or the component builder with its recorded expansions; the same bands to the
-/// boundary tolerance).
+/// [`fig5`] with the members assembled by `assembly` (the component builder with its
+/// recorded linear maps, or the hand-derived oracle where it covers the description; the
+/// same bands to the boundary tolerance).
 ///
 /// # Errors
 /// The first failing point.

@@ -4,13 +4,12 @@
 use super::{LumpedModel, LumpedState};
 use crate::error::{SimError, invalid, positive};
 use nalgebra::{UnitQuaternion, Vector3};
-use nutate_spacecraft::wing::{SatelliteMode, Symmetry, mirror_sign};
+use nutate_spacecraft::component::{Combination, combinations};
 use nutate_spacecraft::{AssemblyKind, Spacecraft, groups};
 use nutate_stability::analysis::state_space;
 use nutate_stability::eigen::{Solver, eigenpairs};
 use nutate_stability::{C64, StabilityError, analyze_model};
 use serde::Serialize;
-use std::f64::consts::FRAC_1_SQRT_2;
 
 /// The start on the linear nutation eigenvector and the linear eigenvalue it belongs to.
 #[derive(Debug, Clone, PartialEq)]
@@ -85,8 +84,8 @@ pub struct Simulation {
 impl LumpedModel {
     /// The linear model's nutation eigenvalue and the state on the real part of its
     /// eigenvector (phase: α̇1 real), scaled to |(ω1, ω2)| = `amplitude` (rad/s). The linear
-    /// model is the hand-derived one of the same description (hybrid coordinates with
-    /// flexible wings).
+    /// model is the component assembly's of the same description (hybrid coordinates with
+    /// flexible wings, the combinations found by name).
     /// An active fuel body's tilt ξ and rate ξ̇ map to its attitude and rate (first order).
     ///
     /// # Errors
@@ -95,8 +94,9 @@ impl LumpedModel {
     pub fn linear_start(&self, desc: &Spacecraft, amplitude: f64) -> Result<LinearStart, SimError> {
         positive("amplitude", amplitude)?;
         let sat = desc.resolve()?;
-        let transverse = AssemblyKind::fastest_for(&desc.satellite).assemble(&sat)?;
-        let kept = &transverse.modes;
+        let transverse = AssemblyKind::Lagrange.assemble(&sat)?;
+        // The modal coordinates of the linear model are wing combinations, found by name.
+        let combos = sat.flexible.as_ref().map(combinations).unwrap_or_default();
         let nut = analyze_model(&sat, &transverse, Solver::Auto)?
             .nutation()
             .clone();
@@ -135,7 +135,6 @@ impl LumpedModel {
                 .map_or(0.0, |z| value(*z))
         };
         let mut state = self.nominal(Vector3::new(value(w1), value(w2), 0.0));
-        let mut appendage = 0;
         let (mut xi, mut xi_rate) = ([0.0; 2], [0.0; 2]);
         for (i, coord) in sys.coordinates.iter().enumerate() {
             let name = &coord.name;
@@ -151,11 +150,10 @@ impl LumpedModel {
                     xi_rate[k] = value(v[i]);
                 }
                 _ if coord.group == groups::APPENDAGE => {
-                    let mode = kept.get(appendage).ok_or_else(|| {
+                    let combo = combos.iter().find(|c| c.name == *name).ok_or_else(|| {
                         invalid("linear appendage coordinate", i as f64, "no mode data")
                     })?;
-                    appendage += 1;
-                    self.add_combination(&mut state, mode, displacement(i), value(v[i]))?;
+                    self.add_combination(&mut state, combo, displacement(i), value(v[i]))?;
                 }
                 _ => {}
             }
@@ -178,29 +176,25 @@ impl LumpedModel {
     }
 
     /// Adds a symmetric/antisymmetric coordinate (η, η̇) to the per-wing coordinates:
-    /// η_a += η/√2, η_b += ±s_c η/√2 (+ symmetric, − antisymmetric).
+    /// η_a += w_a η, η_b += w_b η with the combination's weights (1/√2, ±s_c/√2).
     fn add_combination(
         &self,
         s: &mut LumpedState,
-        mode: &SatelliteMode,
+        combo: &Combination,
         eta: f64,
         rate: f64,
     ) -> Result<(), SimError> {
         let find = |wing: usize| {
             self.modes
                 .iter()
-                .position(|m| m.wing == wing && m.class == mode.class && m.index == mode.index)
-                .ok_or_else(|| invalid(&format!("linear mode {}", mode.name), 0.0, "not lumped"))
+                .position(|m| m.wing == wing && m.class == combo.class && m.index == combo.index)
+                .ok_or_else(|| invalid(&format!("linear mode {}", combo.name), 0.0, "not lumped"))
         };
-        let (a, b) = (find(0)?, find(1)?);
-        let sign = match mode.symmetry {
-            Symmetry::Symmetric => 1.0,
-            Symmetry::Antisymmetric => -1.0,
-        } * mirror_sign(mode.class);
-        s.eta[a] += eta * FRAC_1_SQRT_2;
-        s.eta_rate[a] += rate * FRAC_1_SQRT_2;
-        s.eta[b] += sign * eta * FRAC_1_SQRT_2;
-        s.eta_rate[b] += sign * rate * FRAC_1_SQRT_2;
+        for (wing, w) in combo.weights.into_iter().enumerate() {
+            let k = find(wing)?;
+            s.eta[k] += eta * w;
+            s.eta_rate[k] += rate * w;
+        }
         Ok(())
     }
 

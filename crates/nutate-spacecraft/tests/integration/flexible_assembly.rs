@@ -3,7 +3,7 @@
 //! names and groups, the spectra, and the balance-condition errors.
 #![allow(clippy::field_reassign_with_default)] // tests build variants of the default
 
-use nutate_core::{Assembler, LinearModel};
+use nutate_core::{Assembler, LinearModel, MatrixKind};
 use nutate_damping::BodyMode;
 use nutate_modes::ArrayConfig;
 use nutate_spacecraft::{
@@ -159,6 +159,59 @@ fn offset_mount_couples_the_symmetric_lateral_mode_in_both() {
 /// matrix perturbation times its condition number, O(1–1e3) here except at the
 /// near-resonant avoided crossing (R = 0.42), where two modes are 1 % apart in frequency:
 /// 1e-8 of the spectral radius covers condition numbers up to 1e5.
+/// The builder's transverse model has the hand model's exact zeros, off the diagonal, entry
+/// for entry (M, G, D, K, H), on every case and the rigid satellite: the rounding-level
+/// couplings of the frames and the wing combinations are dropped
+/// (`LinearModel::drop_rounding_couplings`) and nothing real is (the hand model through the
+/// same floor, which finds rounding in it only where a case subtracts a product of inertia). The drop is the last step of
+/// the assembly: the full system's rows, picked and cleaned here, give the model bit for bit.
+#[test]
+fn the_builder_has_the_hands_exact_zeros() {
+    let mut all = cases();
+    all.push(("rigid", Spacecraft::default()));
+    for (name, desc) in all {
+        let sat = desc.resolve().unwrap();
+        let mut hand = ReferenceAssembly.assemble(&sat).unwrap().model;
+        // The hand model has its own rounding where a case cancels a product of inertia by
+        // subtraction (M[α1, α2] = −7e-15 kg·m² with the offset mount): the same floor.
+        let hand_dropped = hand.drop_rounding_couplings();
+        let lag = ComponentAssembly.assemble(&sat).unwrap();
+        assert_eq!(hand.coordinates, lag.model.coordinates, "{name}");
+        let n = hand.dof();
+        for kind in MatrixKind::ALL {
+            let (h, l) = (hand.matrix(kind), lag.model.matrix(kind));
+            for i in 0..n {
+                for j in (0..n).filter(|&j| j != i) {
+                    assert_eq!(
+                        h[(i, j)] == 0.0,
+                        l[(i, j)] == 0.0,
+                        "{name}: {}[{}, {}] hand {:e}, builder {:e}",
+                        kind.symbol(),
+                        hand.coordinates[i].name,
+                        hand.coordinates[j].name,
+                        h[(i, j)],
+                        l[(i, j)]
+                    );
+                }
+            }
+        }
+        let full = lag.full.expect("a fresh build keeps the full system").model;
+        let picked: Vec<usize> = hand
+            .coordinates
+            .iter()
+            .map(|c| full.index(&c.name).unwrap())
+            .collect();
+        let mut raw = full.select(&picked).unwrap();
+        let dropped = raw.drop_rounding_couplings();
+        println!(
+            "{name}: {dropped} rounding-level entries dropped ({hand_dropped} in the hand model)"
+        );
+        assert_eq!(raw, lag.model, "{name}");
+        // The flexible cases' mirror wing always leaves some; each is a pair.
+        assert!(dropped % 2 == 0, "{name}: {dropped}");
+    }
+}
+
 #[test]
 fn lagrange_and_hand_flexible_models_have_the_same_spectrum() {
     for (name, c) in cases() {
