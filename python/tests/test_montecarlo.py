@@ -12,14 +12,24 @@ def test_zero_width_distributions_reproduce_the_deterministic_verdict():
         {"key": CD_KEY, "distribution": "normal", "std": 0.0},
         {"key": "satellite.fuel.viscosity", "distribution": "log_normal", "sigma": 0.0},
     ]
-    mc = nutate.montecarlo(20, set={"montecarlo.parameters": params})
-    # The Monte Carlo evaluates each sample with the reference assembly.
+    # With the hand-derived oracle, each sample is the deterministic analysis bit for bit.
+    mc = nutate.montecarlo(
+        20, set={"montecarlo.parameters": params, "montecarlo.assembly": "reference"}
+    )
     e = nutate.eigen(assembly="reference")
     s = mc["samples"]
     assert np.all(s.stable == e["stable"])
     assert np.all(s.decay_time == e["decay_time"])
     assert mc["summary"]["unstable"] == (0 if e["stable"] else 20)
     assert mc["nominal"]["decay_time"] == e["decay_time"]
+    # The default component assembly re-evaluates recorded linear maps per sample: the same
+    # analysis to rounding (matrices to 1e-12 of their largest entry; 1e-9 is a wide margin).
+    mc = nutate.montecarlo(20, set={"montecarlo.parameters": params})
+    e = nutate.eigen()
+    s = mc["samples"]
+    assert np.all(s.stable == e["stable"])
+    assert np.allclose(s.decay_time, e["decay_time"], rtol=1e-9, atol=0.0)
+    assert mc["summary"]["unstable"] == (0 if e["stable"] else 20)
 
 
 def test_interval_covers_the_probability_known_from_the_cd_band():

@@ -137,7 +137,7 @@ impl DampingError {
 
 /// `Err(InvalidParameter)` unless `value` is finite and in `[min, max]` (unit `unit`).
 pub(crate) fn within(
-    field: &str,
+    field: impl core::fmt::Display,
     value: f64,
     min: f64,
     max: f64,

@@ -148,7 +148,7 @@ impl FuelConfig {
         }
         for (i, x) in self.tank_position.iter().enumerate() {
             push(within(
-                &format!("fuel.tank_position[{i}]"),
+                format_args!("fuel.tank_position[{i}]"),
                 *x,
                 -1e3,
                 1e3,

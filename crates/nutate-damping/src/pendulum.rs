@@ -100,7 +100,13 @@ impl DamperConfig {
             out.push(e);
         }
         for (i, x) in self.hinge_position.iter().enumerate() {
-            if let Err(e) = within(&format!("damper.hinge_position[{i}]"), *x, -1e3, 1e3, "m") {
+            if let Err(e) = within(
+                format_args!("damper.hinge_position[{i}]"),
+                *x,
+                -1e3,
+                1e3,
+                "m",
+            ) {
                 out.push(e);
             }
         }

@@ -495,7 +495,8 @@ pub fn transverse(sat: &Satellite) -> Result<Transverse, SpacecraftError> {
 /// same bits whatever was visited before; any other change re-expands the changed
 /// components ([`System::linearize_reusing`]). Without the full system ([`Transverse::full`] is `None`: carrying its
 /// energies into combination coordinates took a tenth of a flexible rebuild). Sweeps and
-/// boundary searches keep one cache per thread.
+/// boundary searches keep one cache per thread. Without the builder's coupling report either
+/// ([`Transverse::builder_coupling`] is `None`; a sweep point reads the model alone).
 ///
 /// # Errors
 /// As [`transverse`].
@@ -565,7 +566,7 @@ fn transverse_of(
         }
         modal_decoupling = Some(split);
     }
-    let coupling = CouplingReport::of(&full, 1e-12);
+    let coupling = keep_full.then(|| CouplingReport::of(&full, 1e-12));
     let mut model = full.select(&picked)?;
     // The exact zeros of the physics (which the hand model has) back where the frames and
     // the combinations left rounding: they decide the state matrix's blocks.
@@ -578,7 +579,7 @@ fn transverse_of(
         model,
         modes: Vec::new(),
         modal_decoupling,
-        builder_coupling: Some(coupling),
+        builder_coupling: coupling,
         full,
         assembly: AssemblyKind::Lagrange,
     })

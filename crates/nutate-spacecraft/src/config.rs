@@ -292,7 +292,7 @@ impl FlexibleConfig {
             }
             for (i, &z) in list.iter().enumerate() {
                 if let Err(e) = within(
-                    &format!("satellite.flexible.mode_damping.{}[{i}]", class.name()),
+                    format_args!("satellite.flexible.mode_damping.{}[{i}]", class.name()),
                     z,
                     0.0,
                     1.0,
@@ -420,7 +420,7 @@ impl SatelliteConfig {
         };
         for (i, w) in self.spin_rates.iter().enumerate() {
             chk(within(
-                &format!("satellite.spin_rates[{i}]"),
+                format_args!("satellite.spin_rates[{i}]"),
                 *w,
                 1e-6,
                 MAX_SPIN_RATE,
@@ -490,7 +490,7 @@ impl SatelliteConfig {
         chk(within("satellite.platform.mass", p.mass, 1e-6, 1e7, "kg"));
         for i in 0..3 {
             chk(within(
-                &format!("satellite.platform.cm_position[{i}]"),
+                format_args!("satellite.platform.cm_position[{i}]"),
                 p.cm_position[i],
                 -1e3,
                 1e3,
@@ -498,7 +498,7 @@ impl SatelliteConfig {
             ));
             for j in 0..3 {
                 chk(within(
-                    &format!("satellite.platform.inertia[{i}][{j}]"),
+                    format_args!("satellite.platform.inertia[{i}][{j}]"),
                     p.inertia[i][j],
                     -1e12,
                     1e12,

@@ -171,7 +171,7 @@ pub(crate) fn non_negative(field: &str, value: f64) -> Result<f64, SpacecraftErr
 
 /// Checks `value` is finite and in `[min, max]` (unit `unit`).
 pub(crate) fn within(
-    field: &str,
+    field: impl core::fmt::Display,
     value: f64,
     min: f64,
     max: f64,
@@ -181,7 +181,7 @@ pub(crate) fn within(
         Ok(value)
     } else {
         Err(invalid(
-            field,
+            &field.to_string(),
             value,
             &format!("must be finite and in [{min:e}, {max:e}] {unit}"),
         ))

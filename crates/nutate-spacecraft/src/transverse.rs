@@ -46,7 +46,9 @@ pub struct Transverse {
     pub modes: Vec<SatelliteMode>,
     /// With flexible wings: how the modal combinations split by the balance conditions.
     pub modal_decoupling: Option<ModalDecoupling>,
-    /// The builder's group-coupling analysis of the full system (component path).
+    /// The builder's group-coupling analysis of the full system (component path; `None`
+    /// when built through an [`ExpansionCache`](nutate_lagrange::ExpansionCache), as
+    /// [`full`](Self::full)).
     pub builder_coupling: Option<CouplingReport>,
     /// The full linear system, spin and transverse variables (component path; `None` when
     /// built through an [`ExpansionCache`](nutate_lagrange::ExpansionCache), the path of

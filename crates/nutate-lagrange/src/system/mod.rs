@@ -710,6 +710,9 @@ fn time_error(
 /// M must be symmetric positive definite: smallest eigenvalue above 1e-12 of the largest
 /// (the mass-matrix eigenvalues of a gimbal-locked sequence are rounding-level, ~1e-16).
 fn check_mass(lin: &LinearSystem) -> Result<(), LagrangeError> {
+    if clearly_definite(&lin.mass) {
+        return Ok(());
+    }
     let eig = lin.mass.clone().symmetric_eigen();
     let min = eig.eigenvalues.min();
     let max = eig.eigenvalues.max();
@@ -717,4 +720,24 @@ fn check_mass(lin: &LinearSystem) -> Result<(), LagrangeError> {
         return Err(lin.mass_error());
     }
     Ok(())
+}
+
+/// A sufficient test for [`check_mass`]'s condition λ_min > 1e-12 λ_max, at a sixth of the
+/// cost of the eigenvalues: B = ‖M‖_∞ bounds λ_max, so a Cholesky factorization of
+/// M − 2e-12 B I proves λ_min > 2e-12 B ≥ 2e-12 λ_max, up to the factorization's backward error
+/// (n ε B ≪ 1e-12 B). Where it fails, the eigenvalues decide (and name the culprit), so no
+/// decision changes.
+fn clearly_definite(m: &DMatrix<f64>) -> bool {
+    let b = m
+        .row_iter()
+        .map(|r| r.iter().map(|x| x.abs()).sum::<f64>())
+        .fold(0.0, f64::max);
+    if !(b.is_finite() && b > 0.0) {
+        return false;
+    }
+    let mut shifted = m.clone();
+    for i in 0..m.nrows() {
+        shifted[(i, i)] -= 2e-12 * b;
+    }
+    shifted.cholesky().is_some()
 }

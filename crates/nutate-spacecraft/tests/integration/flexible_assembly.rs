@@ -318,8 +318,9 @@ fn wing_modes_of_another_array_are_refused() {
 
 /// A recorded rebuild (`transverse_reusing`, the path of sweeps and boundaries: the
 /// equations summed from recorded linear maps) gives the fresh assembly's transverse model to
-/// rounding, the same coupling structure and modal split, and the same numbers bit for bit
-/// every time (the sum does not depend on what was visited before), without the full system;
+/// rounding and the same modal split, and the same numbers bit for bit every time (the sum
+/// does not depend on what was visited before), without the full system and its coupling
+/// report;
 /// the fresh one keeps the full system, whose energies' Hessians are in the same
 /// (combination) coordinates as its matrices and whose mass matrix is their kinetic energy's
 /// rate block.
@@ -354,15 +355,9 @@ fn a_recorded_rebuild_is_the_fresh_one_without_the_full_system() {
                 let scale = b.amax().max(f64::MIN_POSITIVE);
                 assert!((a - b).amax() <= 1e-12 * scale, "{name}: {kind:?}");
             }
-            let pairs =
-                |c: &Option<nutate_lagrange::CouplingReport>| c.as_ref().map(|c| c.blocks.clone());
-            assert_eq!(
-                pairs(&recorded.builder_coupling),
-                pairs(&fresh.builder_coupling),
-                "{name}"
-            );
             assert_eq!(recorded.modal_decoupling, fresh.modal_decoupling, "{name}");
             assert!(recorded.full.is_none(), "{name}");
+            assert!(recorded.builder_coupling.is_none(), "{name}");
         }
         assert!(cache.re_evaluated() >= 3, "{name}: summed from the maps");
         let full = fresh
