@@ -68,7 +68,7 @@ fn montecarlo(c: &mut Criterion) {
     });
     let family = Family::new(
         &NutateConfig::default().spacecraft(),
-        AssemblyKind::Reference,
+        AssemblyKind::Lagrange,
     )
     .unwrap();
     let desc = plan.description(&values).unwrap();

@@ -66,6 +66,8 @@ fn boundaries(c: &mut Criterion) {
         .build()
         .unwrap();
     let ratios = linspace(0.2, 1.1, 100);
+    // The main path: every member assembled by the nutate-lagrange builder, re-evaluating
+    // the linear maps recorded for its structure (issue 17's target: <= 0.2 s).
     g.bench_function("fig5_3_spins_x_100_ratios_one_core", |b| {
         b.iter(|| {
             pool.install(|| {
@@ -73,10 +75,9 @@ fn boundaries(c: &mut Criterion) {
             })
         })
     });
-    // The same set with every member assembled by the nutate-lagrange builder, reusing the
-    // recorded expansions of the components a member shares with the previous one.
+    // The same set through the hand-derived oracle, for the assembly's share of the time.
     g.bench_function(
-        "fig5_3_spins_x_100_ratios_one_core_through_the_builder",
+        "fig5_3_spins_x_100_ratios_one_core_hand_model_oracle",
         |b| {
             b.iter(|| {
                 pool.install(|| {
@@ -86,7 +87,7 @@ fn boundaries(c: &mut Criterion) {
                         &PAPER_SPIN_RATES,
                         &opts,
                         &no_progress,
-                        AssemblyKind::Lagrange,
+                        AssemblyKind::Reference,
                     );
                     black_box(set.unwrap())
                 })

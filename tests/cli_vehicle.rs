@@ -279,7 +279,7 @@ fn fuel_by_tank_runs_and_bad_fill_is_named() {
 /// moment I3 drawn uniformly. The energy-sink rule decides every sample: with I1 = I2 =
 /// 100 kg m² (plus the damper's ≈ 2 kg m² about the mass centre), I3 ∈ [60, 90] kg m² is a
 /// minor-axis spin and every sample grows, I3 ∈ [115, 140] kg m² a major-axis spin and every
-/// sample decays. The nominal outcome is `nutate eigen`'s, to the bit.
+/// sample decays. The nominal outcome is `nutate eigen`'s, to rounding.
 #[test]
 fn vehicle_montecarlo_follows_the_major_axis_rule() {
     let file = example("single_spin_sink.toml");
@@ -308,11 +308,10 @@ fn vehicle_montecarlo_follows_the_major_axis_rule() {
     let eigen = json(&nutate(&["--config", &file, "eigen", "--json"]));
     let nominal = &major["nominal"];
     assert_eq!(nominal["stable"], eigen["verdict"]["stable"], "{eigen}");
-    assert_eq!(
-        f(nominal, "nutation_re").to_bits(),
-        f(&eigen["nutation"], "re").to_bits(),
-        "{eigen}"
-    );
+    // The run re-evaluates recorded linear maps: `eigen`'s fresh build to rounding (matrices
+    // to 1e-12 of their largest entry; 1e-9 relative is a thousandfold margin).
+    let (a, b) = (f(nominal, "nutation_re"), f(&eigen["nutation"], "re"));
+    assert!((a - b).abs() <= 1e-9 * b.abs(), "{a:e} vs {b:e}: {eigen}");
     // A paper key on a vehicle is refused, naming the prefix to use.
     let o = nutate(&[
         "--config",

@@ -213,8 +213,8 @@ pub fn nutation_at(cfg: &NutateConfig, key: &str, value: f64) -> Result<KeyPoint
     nutation_reusing(cfg, key, value, &mut ExpansionCache::new())
 }
 
-/// [`nutation_at`], a vehicle's unchanged parts taken from `cache` (the same numbers bit for
-/// bit: see `System::linearize_reusing`).
+/// [`nutation_at`], a vehicle re-evaluated from what `cache` recorded (a fresh analysis's
+/// numbers to rounding, independent of the points before: see `System::linearize_affine`).
 fn nutation_reusing(
     cfg: &NutateConfig,
     key: &str,

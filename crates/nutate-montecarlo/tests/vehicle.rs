@@ -57,16 +57,20 @@ fn zero_width_distributions_reproduce_the_vehicle_analysis() {
         .chain([nominal])
     {
         // The drawn values are the configured ones to the bit (JSON round trips f64 exactly),
-        // and the cache gives a fresh analysis's numbers, so every outcome is the reference.
+        // and the cache re-evaluates recorded linear maps: the fresh analysis to rounding.
+        // Tolerances as for the paper's satellite (runs.rs): matrices to 1e-12 of their
+        // largest entry, a well-separated nutation eigenvalue to 1e-9 relative, the largest
+        // growth rate (often a neutral mode, zero to rounding) to 1e-12 s⁻¹ absolute.
         assert_eq!(o.stable, reference.verdict.is_stable());
         for (a, b) in [
             (o.nutation_re, n.re),
             (o.nutation_frequency, n.frequency),
             (o.decay_time, n.decay_time),
-            (o.max_growth_rate, reference.verdict.max_growth_rate),
         ] {
-            assert_eq!(a.to_bits(), b.to_bits());
+            assert!((a - b).abs() <= 1e-9 * b.abs(), "{a:e} vs {b:e}");
         }
+        let (g, h) = (o.max_growth_rate, reference.verdict.max_growth_rate);
+        assert!((g - h).abs() <= 1e-12 + 1e-9 * h.abs(), "{g:e} vs {h:e}");
     }
     assert_eq!(
         samples.evaluations[2].values,

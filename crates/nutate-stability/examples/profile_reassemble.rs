@@ -5,7 +5,7 @@
 //! values (the bench `flexible_lagrange_reassemble_and_eigen_221_new_ratio`);
 //! `profile_reassemble fig5 [points]` computes the c_d band of `points` members of the Fig. 5
 //! set (spin rate 7.65 rad/s, R stepping from 0.2) through the builder, as the bench
-//! `fig5_3_spins_x_100_ratios_one_core_through_the_builder` does for 300.
+//! `fig5_3_spins_x_100_ratios_one_core` (the main path) does for 300.
 
 use nutate_core::Assembler;
 use nutate_spacecraft::{AssemblyKind, ComponentAssembly, FlexibleConfig, ModeCounts, Spacecraft};

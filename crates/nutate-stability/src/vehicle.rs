@@ -126,9 +126,9 @@ pub fn analyze_vehicle(
     report_of(v, opts, None)
 }
 
-/// [`analyze_vehicle`] with the expansions of the parts that did not change since an earlier
-/// call with the same `cache` taken from it ([`Vehicle::linearize_reusing`]): the same report
-/// bit for bit, for sweeps over a few fields of one vehicle.
+/// [`analyze_vehicle`] re-evaluated from what `cache` recorded at an earlier call
+/// ([`Vehicle::linearize_reusing`]): the same report to rounding, independent of the points
+/// visited before, for sweeps over a few fields of one vehicle.
 ///
 /// # Errors
 /// As [`analyze_vehicle`].

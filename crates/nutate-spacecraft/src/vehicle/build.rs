@@ -402,10 +402,12 @@ impl Vehicle {
         self.linearize_by(None)
     }
 
-    /// [`linearize`](Self::linearize) with the expansions of the parts that did not change
-    /// since an earlier call with the same `cache` taken from it (nutate-lagrange's
-    /// `System::linearize_reusing`): the same equations bit for bit, for the price of the
-    /// changed parts. For sweeps that vary a few fields of one vehicle.
+    /// [`linearize`](Self::linearize) re-evaluated from what `cache` recorded at an earlier
+    /// call (nutate-lagrange's `System::linearize_affine`): a vehicle differing only in
+    /// coefficients its components enter linearly (moments of inertia, damper k_d and c_d,
+    /// fuel D_f) is a sum of recorded matrices, equal to a fresh linearization to rounding and
+    /// the same bits whatever was visited before; any other change re-expands the changed
+    /// parts only. For sweeps that vary a few fields of one vehicle.
     ///
     /// # Errors
     /// As [`linearize`](Self::linearize).
@@ -422,7 +424,7 @@ impl Vehicle {
     ) -> Result<LinearSystem, SpacecraftError> {
         let sys = self.build_system()?;
         let linear = match cache {
-            Some(c) => sys.linearize_reusing(c),
+            Some(c) => sys.linearize_affine(c),
             None => sys.linearize(),
         };
         match linear {
