@@ -12,10 +12,13 @@ same machine load. Each time is the median over 7 repeats of the mean of a batch
 >= 0.2 s; the table shows the median over the rounds, and ratio = nutate / numpy (below 1:
 nutate is faster). Columns:
 
-- eigvals: Workspace::eigenvalues vs numpy.linalg.eigvals;
+- eigvals: Workspace::eigenvalues vs numpy.linalg.eigvals; "unsplit": the same without the
+  split into irreducible diagonal blocks (Options::split_blocks = false), the whole matrix
+  at once as numpy solves it;
 - eig: Workspace::eigenpairs (this crate's Schur vectors) vs numpy.linalg.eig;
 - auto eig: the solver the crate's decision table picks for all eigenpairs (this crate up to
-  n = 100, faer above), without the residual check;
+  n = 100 and where the matrix splits into unlinked blocks of at most that order, faer
+  otherwise), without the residual check;
 - selected: eigenvalues plus the vectors of the three slowest oscillatory modes;
 - |dλ|/‖A‖: largest distance between nutate's and numpy's eigenvalues after matching,
   relative to ‖A‖_F (a few 1e-16 for these well-conditioned modes).
@@ -78,7 +81,8 @@ def main():
     print(f"# numpy {np.__version__}; {rounds} rounds; load average {os.getloadavg()[0]:.2f} at start")
     with open(os.path.join(out, "matrices.json")) as f:
         mats = json.load(f)
-    hdr = ("label", "n", "nutate eigvals", "numpy eigvals", "ratio", "nutate eig", "numpy eig",
+    hdr = ("label", "n", "nutate eigvals", "numpy eigvals", "ratio", "unsplit", "ratio",
+           "nutate eig", "numpy eig",
            "ratio", "auto eig", "ratio", "selected", "|dλ|/‖A‖")
     print("| " + " | ".join(hdr) + " |")
     print("|---|" + "---:|" * (len(hdr) - 1))
@@ -93,12 +97,14 @@ def main():
             ours.append(json.loads(res.stdout))
         med = lambda key: float(np.median([o[key] for o in ours]))
         nv, ne, ns = med("eigenvalues"), med("eigenpairs"), med("selected")
-        auto = ne if n <= 100 else med("faer_eigen")
+        nw = med("eigenvalues_whole")
+        auto = ne if ours[0]["auto_solver"] == "Nutate" else med("faer_eigen")
         pv, pe = float(np.median(tv)), float(np.median(te))
         mine = np.array(m["values_re"]) + 1j * np.array(m["values_im"])
         d = matched_distance(mine, np.linalg.eigvals(a)) / np.linalg.norm(a)
         us = lambda t: f"{t * 1e6:.1f} µs"
-        print(f"| {m['label']} | {n} | {us(nv)} | {us(pv)} | {nv / pv:.2f} | {us(ne)} | {us(pe)} | "
+        print(f"| {m['label']} | {n} | {us(nv)} | {us(pv)} | {nv / pv:.2f} | {us(nw)} | {nw / pv:.2f} | "
+              f"{us(ne)} | {us(pe)} | "
               f"{ne / pe:.2f} | {us(auto)} | {auto / pe:.2f} | {us(ns)} | {d:.1e} |", flush=True)
     print(f"# load average {os.getloadavg()[0]:.2f} at end")
 

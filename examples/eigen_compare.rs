@@ -106,6 +106,11 @@ fn time_one(dir: &str, label: &str) {
     let tv = time(|| {
         black_box(ws.eigenvalues(black_box(&a), &opts).expect("eigenvalues"));
     });
+    // The same solve without the split into irreducible blocks (the whole matrix at once).
+    let whole = opts.with_split_blocks(false);
+    let tw = time(|| {
+        black_box(ws.eigenvalues(black_box(&a), &whole).expect("eigenvalues"));
+    });
     let tp = time(|| {
         black_box(ws.eigenpairs(black_box(&a), &opts).expect("eigenpairs"));
     });
@@ -121,6 +126,12 @@ fn time_one(dir: &str, label: &str) {
                 .expect("checked"),
         );
     });
+    // Which solver the decision table picks for all eigenpairs of this matrix.
+    let auto_solver = ws
+        .eigenpairs_checked(&a, &opts, Select::All)
+        .expect("checked")
+        .pairs
+        .solver;
     let fv = time(|| {
         black_box(black_box(&fm).eigenvalues().expect("faer"));
     });
@@ -130,8 +141,10 @@ fn time_one(dir: &str, label: &str) {
     println!(
         "{}",
         serde_json::json!({
-            "label": label, "n": n, "eigenvalues": tv, "eigenpairs": tp, "selected": ts,
+            "label": label, "n": n, "eigenvalues": tv, "eigenvalues_whole": tw,
+            "eigenpairs": tp, "selected": ts,
             "checked_auto": tc, "faer_eigenvalues": fv, "faer_eigen": fp,
+            "auto_solver": format!("{auto_solver:?}"),
         })
     );
 }

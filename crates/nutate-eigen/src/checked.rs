@@ -234,7 +234,15 @@ impl Workspace {
         } else {
             Task::Selected
         };
-        let first = first_solver(opts, task, n);
+        // A matrix this crate solves block by block goes to this crate under Auto: block by
+        // block beats faer's whole-matrix solve at every order measured (docs/eigen.md,
+        // "Irreducible blocks": 0.30–0.51 of numpy's `eig` against faer's 0.84–1.10 from 110
+        // to 300).
+        let splits = task == Task::Eigenpairs && self.splits_pairs(a, opts)?;
+        let first = match opts.solver {
+            SolverChoice::Auto if splits => Solver::Nutate,
+            _ => first_solver(opts, task, n),
+        };
         let tol = opts.residual_tolerance;
         let primary = self
             .pairs_by(first, a, opts, select, None)

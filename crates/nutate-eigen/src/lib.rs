@@ -77,6 +77,7 @@ mod multishift;
 mod options;
 mod pairs;
 mod qr;
+mod reducible;
 mod reorder;
 #[cfg(test)]
 mod schur_tests;
@@ -90,8 +91,9 @@ pub use error::EigenError;
 pub use lu::ComplexLu;
 pub use options::{Balancing, Options, SolverChoice};
 pub use pairs::{Eigenpairs, Select, relative_residual};
+pub use reducible::Components;
 pub use solver::{DECISION_TABLE, Solver, Task, preferred};
-pub use workspace::Workspace;
+pub use workspace::{PAIRS_SPLIT_ABOVE, Workspace};
 
 /// Complex scalar of the results (nalgebra's re-export of `num_complex::Complex<f64>`).
 pub type C64 = nalgebra::Complex<f64>;

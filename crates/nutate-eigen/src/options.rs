@@ -47,7 +47,7 @@ pub enum SolverChoice {
 ///
 /// Defaults: `balancing = Both`, `iteration_factor = 30` (LAPACK `dlahqr`'s budget of
 /// 30·max(10, m) QR iterations for each eigenvalue split off an active block of order m),
-/// `residual_tolerance = 1e-10`, `fallback = true`, `solver = Auto`.
+/// `residual_tolerance = 1e-10`, `fallback = true`, `solver = Auto`, `split_blocks = true`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[must_use]
@@ -68,6 +68,16 @@ pub struct Options {
     pub fallback: bool,
     /// Which solver the checked entry points try first.
     pub solver: SolverChoice,
+    /// Whether [`Workspace::eigenvalues`](crate::Workspace::eigenvalues) splits a reducible
+    /// matrix into its irreducible diagonal blocks ([`Components`](crate::Components)) and
+    /// solves each alone (the same eigenvalues, each block's to its own rounding).
+    #[cfg_attr(feature = "serde", serde(default = "split_by_default"))]
+    pub split_blocks: bool,
+}
+
+#[cfg(feature = "serde")]
+const fn split_by_default() -> bool {
+    true
 }
 
 impl Default for Options {
@@ -78,6 +88,7 @@ impl Default for Options {
             residual_tolerance: 1e-10,
             fallback: true,
             solver: SolverChoice::Auto,
+            split_blocks: true,
         }
     }
 }
@@ -112,6 +123,14 @@ impl Options {
     /// These options with first solver `solver`.
     pub const fn with_solver(self, solver: SolverChoice) -> Self {
         Self { solver, ..self }
+    }
+
+    /// These options with (or without) the split into irreducible blocks.
+    pub const fn with_split_blocks(self, split_blocks: bool) -> Self {
+        Self {
+            split_blocks,
+            ..self
+        }
     }
 
     /// Checks the ranges of the fields.

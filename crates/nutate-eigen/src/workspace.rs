@@ -8,8 +8,13 @@ use crate::hessenberg::{
 use crate::multishift::{Params, Scratch, multishift_qr};
 use crate::pairs::{Eigenpairs, Select};
 use crate::qr::Stall;
+use crate::reducible::Components;
 use crate::{C64, EigenError, Options, Solver};
 use nalgebra::{DMatrix, DMatrixView, DMatrixViewMut};
+
+/// The order above which [`Workspace::eigenpairs`] splits a matrix into unlinked blocks (the
+/// bound of [`crate::DECISION_TABLE`]'s whole-matrix row for all eigenpairs).
+pub const PAIRS_SPLIT_ABOVE: usize = 100;
 
 /// Scratch buffers for eigen-analyses, reused across calls: repeated solves of the same
 /// order allocate nothing but their owned results (and [`Workspace::eigenvalues`] not even
@@ -38,6 +43,8 @@ pub struct Workspace {
     sweeps: usize,
     /// Buffers of the multishift iteration with aggressive early deflation.
     multishift: Scratch,
+    /// The irreducible blocks of the last matrix ([`Options::split_blocks`]).
+    components: Components,
 }
 
 /// Square and finite, or the typed reason why not.
@@ -173,13 +180,64 @@ impl Workspace {
 
     /// All eigenvalues of a real square matrix, without vectors: balancing, Hessenberg
     /// reduction (blocked, by faer's routine, from a block of order 100) and Francis QR on
-    /// the active block only (about 10 n³ flops). The slice is
-    /// valid until the next call; a complex pair appears as λ, λ̄ with Im λ > 0 first.
+    /// the active block only (about 10 n³ flops). With [`Options::split_blocks`] (the
+    /// default) a reducible matrix is first split into its irreducible diagonal blocks
+    /// ([`Components`]), whose eigenvalues are exactly A's, and each block is solved alone:
+    /// Σ 10 n_k³ flops instead of 10 n³. The slice is valid until the next call; a complex
+    /// pair appears as λ, λ̄ with Im λ > 0 first (block after block when split).
     ///
     /// # Errors
     /// [`EigenError::NotSquare`], [`EigenError::NonFinite`], [`EigenError::InvalidOption`],
     /// [`EigenError::NoConvergence`].
     pub fn eigenvalues(&mut self, a: &DMatrix<f64>, opts: &Options) -> Result<&[C64], EigenError> {
+        if opts.split_blocks && a.nrows() > 2 {
+            opts.validate()?;
+            check_input(a)?;
+            if self.components.find(a.nrows(), |i, j| a[(i, j)] != 0.0) > 1 {
+                return self.eigenvalues_by_blocks(a, opts);
+            }
+        }
+        self.eigenvalues_whole(a, opts)
+    }
+
+    /// [`Self::eigenvalues`] block by block over `self.components` (found for `a`).
+    fn eigenvalues_by_blocks(
+        &mut self,
+        a: &DMatrix<f64>,
+        opts: &Options,
+    ) -> Result<&[C64], EigenError> {
+        let components = core::mem::take(&mut self.components);
+        let mut values = Vec::with_capacity(a.nrows());
+        let mut sweeps = 0;
+        let mut solved = Ok(());
+        for s in components.iter() {
+            if let [i] = *s {
+                values.push(C64::new(a[(i, i)], 0.0));
+                continue;
+            }
+            let block = DMatrix::from_fn(s.len(), s.len(), |r, c| a[(s[r], s[c])]);
+            match self.eigenvalues_whole(&block, opts) {
+                Ok(v) => values.extend_from_slice(v),
+                Err(e) => {
+                    solved = Err(e);
+                    break;
+                }
+            }
+            sweeps += self.sweeps;
+        }
+        self.components = components;
+        solved?;
+        self.sweeps = sweeps;
+        self.values = values;
+        Ok(&self.values)
+    }
+
+    /// [`Self::eigenvalues`] of the whole matrix, as one block.
+    fn eigenvalues_whole(
+        &mut self,
+        a: &DMatrix<f64>,
+        opts: &Options,
+    ) -> Result<&[C64], EigenError> {
         let n = self.start(a, opts)?;
         if let Some(b) = self.balanced {
             if b.ihi + 1 - b.ilo >= BLOCKED_FROM {
@@ -198,7 +256,87 @@ impl Workspace {
     ///
     /// # Errors
     /// As [`Self::eigenvalues`].
+    ///
+    /// Above order [`PAIRS_SPLIT_ABOVE`], with [`Options::split_blocks`], a matrix whose
+    /// irreducible blocks are unlinked (block diagonal after a permutation, as the uncoupled
+    /// appendage modes of a spacecraft are) is solved block by block: each block's
+    /// eigenvectors, embedded, are the matrix's. Below it the whole solve is kept: it is
+    /// already ahead of LAPACK there (docs/eigen.md), and the analyses' numbers stay those of
+    /// one solve.
     pub fn eigenpairs(
+        &mut self,
+        a: &DMatrix<f64>,
+        opts: &Options,
+    ) -> Result<Eigenpairs, EigenError> {
+        if self.splits_pairs(a, opts)? {
+            return self.eigenpairs_by_blocks(a, opts);
+        }
+        self.eigenpairs_whole(a, opts)
+    }
+
+    /// Whether [`Self::eigenpairs`] solves `a` block by block (`self.components` then holds
+    /// the blocks).
+    pub(crate) fn splits_pairs(
+        &mut self,
+        a: &DMatrix<f64>,
+        opts: &Options,
+    ) -> Result<bool, EigenError> {
+        let n = a.nrows();
+        if !(opts.split_blocks && n > PAIRS_SPLIT_ABOVE) {
+            return Ok(false);
+        }
+        opts.validate()?;
+        check_input(a)?;
+        let edge = |i: usize, j: usize| a[(i, j)] != 0.0;
+        Ok(self.components.find(n, edge) > 1 && self.components.unlinked(n, edge))
+    }
+
+    /// [`Self::eigenpairs`] block by block over the unlinked `self.components` of `a`.
+    fn eigenpairs_by_blocks(
+        &mut self,
+        a: &DMatrix<f64>,
+        opts: &Options,
+    ) -> Result<Eigenpairs, EigenError> {
+        let n = a.nrows();
+        let components = core::mem::take(&mut self.components);
+        let mut values = Vec::with_capacity(n);
+        let mut vectors = DMatrix::from_element(n, n, C64::new(0.0, 0.0));
+        let mut solved = Ok(());
+        for s in components.iter() {
+            if let [i] = *s {
+                vectors[(i, values.len())] = C64::new(1.0, 0.0);
+                values.push(C64::new(a[(i, i)], 0.0));
+                continue;
+            }
+            let block = DMatrix::from_fn(s.len(), s.len(), |r, c| a[(s[r], s[c])]);
+            match self.eigenpairs_whole(&block, opts) {
+                Ok(p) => {
+                    for (j, &k) in p.indices.iter().enumerate() {
+                        for (r, &row) in s.iter().enumerate() {
+                            vectors[(row, values.len())] = p.vectors[(r, j)];
+                        }
+                        values.push(p.values[k]);
+                    }
+                }
+                Err(e) => {
+                    solved = Err(e);
+                    break;
+                }
+            }
+        }
+        self.components = components;
+        solved?;
+        self.values.clone_from(&values);
+        Ok(Eigenpairs {
+            values,
+            indices: (0..n).collect(),
+            vectors,
+            solver: Solver::Nutate,
+        })
+    }
+
+    /// [`Self::eigenpairs`] of the whole matrix, as one block.
+    fn eigenpairs_whole(
         &mut self,
         a: &DMatrix<f64>,
         opts: &Options,

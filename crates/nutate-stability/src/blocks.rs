@@ -13,7 +13,7 @@
 //! once, and each evaluation solves only the rest (for the default flexible satellite, 16 of
 //! 20 states instead of 20).
 
-use crate::eigen::{Solver, eigenvalues};
+use crate::eigen::{Solver, eigenvalues_of_irreducible};
 use crate::error::StabilityError;
 use nalgebra::DMatrix;
 
@@ -81,9 +81,9 @@ pub(crate) fn max_real_eigenvalue(a: &DMatrix<f64>) -> Result<f64, StabilityErro
         .try_fold(f64::NEG_INFINITY, |m, s| Ok(m.max(block_max(a, s)?)))
 }
 
-/// Largest Re λ of a whole matrix by one eigenvalue solve.
+/// Largest Re λ of an irreducible matrix by one eigenvalue solve.
 fn solve_max(a: &DMatrix<f64>) -> Result<f64, StabilityError> {
-    let ev = eigenvalues(a, Solver::Auto)?;
+    let ev = eigenvalues_of_irreducible(a, Solver::Auto)?;
     Ok(ev.iter().map(|z| z.re).fold(f64::NEG_INFINITY, f64::max))
 }
 
@@ -97,77 +97,16 @@ fn block_max(a: &DMatrix<f64>, s: &[usize]) -> Result<f64, StabilityError> {
 }
 
 /// The strongly connected components of the graph on 0..n with edges i → j where
-/// `edge(i, j)` (Tarjan's algorithm, iterative), each component's indices ascending.
+/// `edge(i, j)` (`nutate_eigen::Components`: Tarjan's algorithm), each ascending.
 fn strongly_connected(n: usize, edge: impl Fn(usize, usize) -> bool) -> Vec<Vec<usize>> {
-    const UNSEEN: usize = usize::MAX;
-    let mut index = vec![UNSEEN; n];
-    let mut low = vec![0; n];
-    let mut on_stack = vec![false; n];
-    let mut stack = Vec::new();
-    let mut out = Vec::new();
-    let mut next = 0;
-    for root in 0..n {
-        if index[root] != UNSEEN {
-            continue;
-        }
-        // (vertex, next neighbour to look at)
-        let mut call = vec![(root, 0usize)];
-        index[root] = next;
-        low[root] = next;
-        next += 1;
-        stack.push(root);
-        on_stack[root] = true;
-        while let Some(&(v, j)) = call.last() {
-            if let Some(w) = (j..n).find(|&w| edge(v, w)) {
-                if let Some(top) = call.last_mut() {
-                    top.1 = w + 1;
-                }
-                if index[w] == UNSEEN {
-                    index[w] = next;
-                    low[w] = next;
-                    next += 1;
-                    stack.push(w);
-                    on_stack[w] = true;
-                    call.push((w, 0));
-                } else if on_stack[w] {
-                    low[v] = low[v].min(index[w]);
-                }
-                continue;
-            }
-            call.pop();
-            if let Some(&(u, _)) = call.last() {
-                low[u] = low[u].min(low[v]);
-            }
-            if low[v] == index[v] {
-                let mut c = Vec::new();
-                while let Some(w) = stack.pop() {
-                    on_stack[w] = false;
-                    c.push(w);
-                    if w == v {
-                        break;
-                    }
-                }
-                c.sort_unstable();
-                out.push(c);
-            }
-        }
-    }
-    out
+    let mut c = nutate_eigen::Components::new();
+    c.find(n, edge);
+    c.iter().map(<[usize]>::to_vec).collect()
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// Components of a small graph with a cycle, a chain and an isolated vertex.
-    #[test]
-    fn components_of_a_known_graph() {
-        // 0 → 1 → 2 → 0 (cycle), 2 → 3, 3 → 4 → 3 (cycle), 5 alone.
-        let edges = [(0, 1), (1, 2), (2, 0), (2, 3), (3, 4), (4, 3)];
-        let mut c = strongly_connected(6, |i, j| edges.contains(&(i, j)));
-        c.sort();
-        assert_eq!(c, vec![vec![0, 1, 2], vec![3, 4], vec![5]]);
-    }
 
     /// The blocks' largest Re λ equals the full matrix's at every c, for a matrix with a
     /// c-dependent 3×3 block coupled one way to a fixed 2×2 oscillator and a fixed 1×1 state.

@@ -77,6 +77,21 @@ pub fn eigenvalues(a: &DMatrix<f64>, solver: Solver) -> Result<Vec<C64>, Stabili
     Ok(with_workspace(|ws| ws.eigenvalues_checked(a, &opts))?.values)
 }
 
+/// [`eigenvalues`] of a matrix known to be irreducible (a block of `crate::blocks`): without
+/// `nutate-eigen`'s search for blocks, which would find none.
+///
+/// # Errors
+/// As [`eigenvalues`].
+pub(crate) fn eigenvalues_of_irreducible(
+    a: &DMatrix<f64>,
+    solver: Solver,
+) -> Result<Vec<C64>, StabilityError> {
+    let opts = solver
+        .options(Options::default().residual_tolerance)
+        .with_split_blocks(false);
+    Ok(with_workspace(|ws| ws.eigenvalues_checked(a, &opts))?.values)
+}
+
 /// Eigenvalues and right eigenvectors of a real square matrix, every pair checked:
 /// ‖Av − λv‖/(‖A‖_F‖v‖) ≤ `tolerance` (dimensionless, in (0, 1)).
 ///

@@ -6,3 +6,4 @@ mod common;
 mod large;
 mod lu;
 mod properties;
+mod reducible;
