@@ -54,6 +54,30 @@ pub fn match_distances(computed: &[C64], expected: &[C64]) -> Vec<f64> {
         .collect()
 }
 
+/// The first eigenvalue of `reference` (with condition numbers `kappa`) whose match in
+/// `computed` ([`match_distances`]) is farther than the bound of two backward-stable solves
+/// of A: each eigenvalue is exact for a matrix within c n ε ‖A‖_F of A, so it moves by at
+/// most c n ε ‖A‖_F κ_k (first order); with c = 10 and both errors added, 20 n ε ‖A‖_F κ_k,
+/// plus 8 ε ‖A‖_F for the reference's own rounding. Eigenvalues whose bound exceeds ‖A‖_F
+/// are skipped (first-order theory is void there). Returns (λ, distance, bound).
+pub fn beyond_backward_error(
+    reference: &[C64],
+    kappa: &[f64],
+    computed: &[C64],
+    anorm: f64,
+) -> Option<(C64, f64, f64)> {
+    let n = reference.len() as f64;
+    match_distances(computed, reference)
+        .into_iter()
+        .zip(reference)
+        .zip(kappa)
+        .map(|((d, &l), &k)| {
+            let bound = 20.0 * n * f64::EPSILON * anorm * k + 8.0 * f64::EPSILON * anorm;
+            (l, d, bound)
+        })
+        .find(|&(_, d, bound)| bound < anorm && d > bound)
+}
+
 /// The largest of [`match_distances`]: the worst error of the computed values.
 pub fn worst_match(computed: &[C64], expected: &[C64]) -> f64 {
     match_distances(computed, expected)

@@ -1,7 +1,7 @@
 //! Invariants on random matrices: eigenvalue sets agree with faer's within a bound argued
 //! from each eigenvalue's condition number, and every computed pair has a small residual.
 
-use crate::common::condition_numbers;
+use crate::common::{beyond_backward_error, condition_numbers};
 use nalgebra::DMatrix;
 use nutate_eigen::{Options, Select, Workspace, faer_eigenvalues};
 use proptest::prelude::*;
@@ -30,37 +30,20 @@ proptest! {
     /// (first-order theory is void there).
     #[test]
     fn eigenvalues_agree_with_faer(a in matrices()) {
-        let n = a.nrows();
         let mut ws = Workspace::new();
         let pairs = ws.eigenpairs(&a, &Options::default()).unwrap();
         let ours = pairs.values.clone();
         let theirs = faer_eigenvalues(&a).unwrap();
         let anorm = a.norm();
         let Some(kappa) = condition_numbers(&pairs.vectors) else { return Ok(()); };
-        let mut used = vec![false; n];
-        for (k, l) in ours.iter().enumerate() {
-            let bound = 20.0 * n as f64 * f64::EPSILON * anorm * kappa[k] + 8.0 * f64::EPSILON * anorm;
-            let (j, d) = theirs.iter().enumerate().filter(|(j, _)| !used[*j])
-                .map(|(j, t)| (j, (t - l).norm()))
-                .min_by(|x, y| x.1.total_cmp(&y.1)).unwrap();
-            used[j] = true;
-            if bound < anorm {
-                prop_assert!(d <= bound, "λ = {l}: distance {d:e} > bound {bound:e} (κ = {:e})", kappa[k]);
-            }
+        if let Some((l, d, bound)) = beyond_backward_error(&ours, &kappa, &theirs, anorm) {
+            prop_assert!(false, "λ = {l}: distance {d:e} > bound {bound:e}");
         }
         // The eigenvalues-only path gives the same values as the Schur path up to rounding
         // of the same size.
         let only = ws.eigenvalues(&a, &Options::default()).unwrap().to_vec();
-        let mut used = vec![false; n];
-        for (k, l) in ours.iter().enumerate() {
-            let bound = 20.0 * n as f64 * f64::EPSILON * anorm * kappa[k] + 8.0 * f64::EPSILON * anorm;
-            let (j, d) = only.iter().enumerate().filter(|(j, _)| !used[*j])
-                .map(|(j, t)| (j, (t - l).norm()))
-                .min_by(|x, y| x.1.total_cmp(&y.1)).unwrap();
-            used[j] = true;
-            if bound < anorm {
-                prop_assert!(d <= bound, "values-only λ: {d:e} > {bound:e}");
-            }
+        if let Some((l, d, bound)) = beyond_backward_error(&ours, &kappa, &only, anorm) {
+            prop_assert!(false, "values-only λ = {l}: {d:e} > {bound:e}");
         }
     }
 

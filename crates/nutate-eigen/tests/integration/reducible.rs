@@ -2,7 +2,7 @@
 //! has the eigenvalues of the whole-matrix solve, on random block-triangular matrices hidden
 //! by a random permutation, and on the satellite-like block-diagonal case.
 
-use crate::common::condition_numbers;
+use crate::common::{beyond_backward_error, condition_numbers};
 use nalgebra::DMatrix;
 use nutate_eigen::{Components, Options, Workspace};
 use proptest::prelude::*;
@@ -67,17 +67,8 @@ proptest! {
         let Some(kappa) = condition_numbers(&pairs.vectors) else { return Ok(()); };
         let split = ws.eigenvalues(&a, &Options::default()).unwrap().to_vec();
         prop_assert_eq!(split.len(), n);
-        let anorm = a.norm();
-        let mut used = vec![false; n];
-        for (k, l) in pairs.values.iter().enumerate() {
-            let bound = 20.0 * n as f64 * f64::EPSILON * anorm * kappa[k] + 8.0 * f64::EPSILON * anorm;
-            let (j, d) = split.iter().enumerate().filter(|(j, _)| !used[*j])
-                .map(|(j, t)| (j, (t - l).norm()))
-                .min_by(|x, y| x.1.total_cmp(&y.1)).unwrap();
-            used[j] = true;
-            if bound < anorm {
-                prop_assert!(d <= bound, "λ = {l}: {d:e} > {bound:e}");
-            }
+        if let Some((l, d, bound)) = beyond_backward_error(&pairs.values, &kappa, &split, a.norm()) {
+            prop_assert!(false, "λ = {l}: {d:e} > {bound:e}");
         }
     }
 }
@@ -157,21 +148,9 @@ fn unlinked_blocks_give_the_eigenpairs_block_by_block() {
         .eigenpairs(&a, &Options::default().with_split_blocks(false))
         .unwrap();
     let kappa = condition_numbers(&whole.vectors).expect("diagonalizable");
-    let mut used = vec![false; n];
-    for (k, l) in whole.values.iter().enumerate() {
-        let bound = 20.0 * n as f64 * f64::EPSILON * anorm * kappa[k] + 8.0 * f64::EPSILON * anorm;
-        let (j, d) = split
-            .values
-            .iter()
-            .enumerate()
-            .filter(|(j, _)| !used[*j])
-            .map(|(j, t)| (j, (t - l).norm()))
-            .min_by(|x, y| x.1.total_cmp(&y.1))
-            .unwrap();
-        used[j] = true;
-        if bound < anorm {
-            assert!(d <= bound, "λ = {l}: {d:e} > {bound:e}");
-        }
+    if let Some((l, d, bound)) = beyond_backward_error(&whole.values, &kappa, &split.values, anorm)
+    {
+        panic!("λ = {l}: {d:e} > {bound:e}");
     }
     let checked = ws
         .eigenpairs_checked(&a, &Options::default(), nutate_eigen::Select::All)
