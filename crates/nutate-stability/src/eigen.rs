@@ -72,9 +72,7 @@ fn with_workspace<T>(f: impl FnOnce(&mut Workspace) -> T) -> T {
 /// # Errors
 /// [`StabilityError::Eigen`] for a non-finite matrix or when no solver converges.
 pub fn eigenvalues(a: &DMatrix<f64>, solver: Solver) -> Result<Vec<C64>, StabilityError> {
-    // The tolerance is not used without vectors; the default keeps the options valid.
-    let opts = solver.options(Options::default().residual_tolerance);
-    Ok(with_workspace(|ws| ws.eigenvalues_checked(a, &opts))?.values)
+    values_split_or_not(a, solver, true)
 }
 
 /// [`eigenvalues`] of a matrix known to be irreducible (a block of `crate::blocks`): without
@@ -86,9 +84,18 @@ pub(crate) fn eigenvalues_of_irreducible(
     a: &DMatrix<f64>,
     solver: Solver,
 ) -> Result<Vec<C64>, StabilityError> {
+    values_split_or_not(a, solver, false)
+}
+
+fn values_split_or_not(
+    a: &DMatrix<f64>,
+    solver: Solver,
+    split: bool,
+) -> Result<Vec<C64>, StabilityError> {
+    // The tolerance is not used without vectors; the default keeps the options valid.
     let opts = solver
         .options(Options::default().residual_tolerance)
-        .with_split_blocks(false);
+        .with_split_blocks(split);
     Ok(with_workspace(|ws| ws.eigenvalues_checked(a, &opts))?.values)
 }
 

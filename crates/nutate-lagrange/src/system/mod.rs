@@ -710,23 +710,27 @@ fn time_error(
 /// M must be symmetric positive definite: smallest eigenvalue above 1e-12 of the largest
 /// (the mass-matrix eigenvalues of a gimbal-locked sequence are rounding-level, ~1e-16).
 fn check_mass(lin: &LinearSystem) -> Result<(), LagrangeError> {
-    if clearly_definite(&lin.mass) {
-        return Ok(());
+    if clearly_definite(&lin.mass) || definite_by_eigenvalues(&lin.mass) {
+        Ok(())
+    } else {
+        Err(lin.mass_error())
     }
-    let eig = lin.mass.clone().symmetric_eigen();
-    let min = eig.eigenvalues.min();
-    let max = eig.eigenvalues.max();
-    if !(min.is_finite() && max.is_finite()) || min <= 1e-12 * max.abs().max(f64::MIN_POSITIVE) {
-        return Err(lin.mass_error());
-    }
-    Ok(())
 }
 
-/// A sufficient test for [`check_mass`]'s condition λ_min > 1e-12 λ_max, at a sixth of the
-/// cost of the eigenvalues: B = ‖M‖_∞ bounds λ_max, so a Cholesky factorization of
-/// M − 2e-12 B I proves λ_min > 2e-12 B ≥ 2e-12 λ_max, up to the factorization's backward error
-/// (n ε B ≪ 1e-12 B). Where it fails, the eigenvalues decide (and name the culprit), so no
-/// decision changes.
+/// [`check_mass`]'s condition from the eigenvalues: λ_min > 1e-12 λ_max, both finite.
+fn definite_by_eigenvalues(m: &DMatrix<f64>) -> bool {
+    let eig = m.clone().symmetric_eigen();
+    let min = eig.eigenvalues.min();
+    let max = eig.eigenvalues.max();
+    min.is_finite() && max.is_finite() && min > 1e-12 * max.abs().max(f64::MIN_POSITIVE)
+}
+
+/// A sufficient test for [`check_mass`]'s condition λ_min > 1e-12 λ_max, for about half the
+/// cost of the eigenvalues (the rigid satellite's M: ~22 k instructions instead of ~40 k):
+/// B = ‖M‖_∞ bounds λ_max, so a Cholesky factorization of M − 2e-12 B I proves
+/// λ_min > 2e-12 B ≥ 2e-12 λ_max, up to the factorization's backward error (n ε B ≪ 1e-12 B).
+/// Where it fails, the eigenvalues decide (and name the culprit), so no decision changes
+/// (test `tests::the_quick_test_never_accepts_what_the_eigenvalues_refuse`).
 fn clearly_definite(m: &DMatrix<f64>) -> bool {
     let b = m
         .row_iter()
@@ -740,4 +744,45 @@ fn clearly_definite(m: &DMatrix<f64>) -> bool {
         shifted[(i, i)] -= 2e-12 * b;
     }
     shifted.cholesky().is_some()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{clearly_definite, definite_by_eigenvalues};
+    use nalgebra::{DMatrix, DVector};
+    use proptest::prelude::*;
+
+    proptest! {
+        /// On symmetric matrices Q diag(λ) Qᵀ with λ_min/λ_max from 1e-15 to 1 (and some
+        /// negative): whatever the quick Cholesky test accepts, the eigenvalues accept too,
+        /// and it accepts every matrix clear of the threshold (λ_min ≥ 1e-10 λ_max, 100 × the
+        /// threshold; the ∞-norm can exceed λ_max by √n ≤ 3.2 here), so the fast path is the
+        /// one taken in practice.
+        #[test]
+        fn the_quick_test_never_accepts_what_the_eigenvalues_refuse(
+            n in 1usize..=10,
+            entries in proptest::collection::vec(-1.0f64..1.0, 100),
+            log_ratio in -15.0f64..0.0,
+            negative in any::<bool>(),
+            scale in -3.0f64..6.0,
+        ) {
+            let a = DMatrix::from_fn(n, n, |i, j| entries[i * 10 + j]);
+            let q = a.qr().q();
+            let top = 10f64.powf(scale);
+            let mut lambda = DVector::from_fn(n, |i, _| {
+                top * 10f64.powf(log_ratio * i as f64 / (n.max(2) - 1) as f64)
+            });
+            if negative {
+                lambda[n - 1] = -lambda[n - 1];
+            }
+            let m = &q * DMatrix::from_diagonal(&lambda) * q.transpose();
+            let m = (&m + m.transpose()) * 0.5;
+            if clearly_definite(&m) {
+                prop_assert!(definite_by_eigenvalues(&m), "λ = {lambda}");
+            }
+            if !negative && log_ratio >= -10.0 {
+                prop_assert!(clearly_definite(&m), "λ = {lambda}");
+            }
+        }
+    }
 }
